@@ -1,0 +1,434 @@
+//! Guidance laws, the total field of Eq. 22, and the parts a picture shows.
+//!
+//! A law maps a position (and the target's current state) to a horizontal
+//! vector. The total field normalizes that vector to unit length and adds the
+//! obstacles' repulsion (SPEC §4); the vehicle flies the total's angle.
+
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+
+use super::gvf::{self, GvfMode};
+use super::lyapunov;
+use super::obstacle::{self, Obstacle};
+use super::real::{Real, V2};
+
+/// Orbit direction, one scenario-wide choice for every law (SPEC §1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Orbit {
+    /// Clockwise (the seed's GVF figures).
+    #[default]
+    Cw,
+    /// Counter-clockwise.
+    Ccw,
+}
+
+impl Orbit {
+    /// +1 for counter-clockwise, −1 for clockwise.
+    pub fn ccw_sign<T: Real>(self) -> T {
+        match self {
+            Self::Cw => -T::ONE,
+            Self::Ccw => T::ONE,
+        }
+    }
+
+    /// The name used in scenario files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Cw => "cw",
+            Self::Ccw => "ccw",
+        }
+    }
+
+    /// Parses a scenario-file name.
+    pub fn from_name(s: &str) -> Option<Self> {
+        [Self::Cw, Self::Ccw].into_iter().find(|o| o.name() == s)
+    }
+}
+
+/// How the Lyapunov field accounts for a moving target (SPEC §3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum LyapunovMode {
+    /// Command the direction of `V_L + c`, `c = ċ − w` (the seed's).
+    #[default]
+    Add,
+    /// Make the velocity relative to the target point along `V_L` (wind
+    /// triangle), falling back to `add` where that has no solution.
+    Exact,
+}
+
+impl LyapunovMode {
+    /// The name used in scenario files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Add => "add",
+            Self::Exact => "exact",
+        }
+    }
+
+    /// Parses a scenario-file name.
+    pub fn from_name(s: &str) -> Option<Self> {
+        [Self::Add, Self::Exact].into_iter().find(|m| m.name() == s)
+    }
+}
+
+/// The three built-in laws.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum LawKind {
+    /// The Gonçalves GVF, parts summed (Eq. 4).
+    GvfSum,
+    /// The Gonçalves GVF, parts normalized then weighted (Eq. 11).
+    GvfNormalized,
+    /// The Lyapunov field (SPEC §3).
+    Lyapunov,
+}
+
+impl LawKind {
+    /// All three, in the order tables and plots show them.
+    pub const ALL: [Self; 3] = [Self::GvfSum, Self::GvfNormalized, Self::Lyapunov];
+
+    /// The law's name (`gvf-sum`, `gvf-normalized`, `lyapunov`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::GvfSum => "gvf-sum",
+            Self::GvfNormalized => "gvf-normalized",
+            Self::Lyapunov => "lyapunov",
+        }
+    }
+
+    /// Parses a law name.
+    pub fn from_name(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == s)
+    }
+
+    /// Whether this is one of the two GVF laws (which have parts).
+    pub fn is_gvf(self) -> bool {
+        !matches!(self, Self::Lyapunov)
+    }
+}
+
+impl std::fmt::Display for LawKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// What a picture (or a probe) evaluates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Part {
+    /// The whole Eq. 22 field: `û(law) + Σ W·P·û(repulsion)`.
+    Total,
+    /// The law's own vector.
+    Law,
+    /// GVF only: the convergence part as the law adds it.
+    Convergence,
+    /// GVF only: the circulation part as the law adds it.
+    Circulation,
+    /// GVF only: the time-varying part as the law adds it.
+    TimeVarying,
+    /// The obstacles' sum `Σ W·P·û(repulsion)` alone.
+    Repulsion,
+}
+
+impl Part {
+    /// Every part, in a fixed order.
+    pub const ALL: [Self; 6] = [
+        Self::Total,
+        Self::Law,
+        Self::Convergence,
+        Self::Circulation,
+        Self::TimeVarying,
+        Self::Repulsion,
+    ];
+
+    /// The part's name (`total`, `law`, `convergence`, `circulation`,
+    /// `time-varying`, `repulsion`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Total => "total",
+            Self::Law => "law",
+            Self::Convergence => "convergence",
+            Self::Circulation => "circulation",
+            Self::TimeVarying => "time-varying",
+            Self::Repulsion => "repulsion",
+        }
+    }
+
+    /// Parses a part name.
+    pub fn from_name(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.name() == s)
+    }
+
+    /// Whether the part exists for `law` (the three GVF parts only for the
+    /// GVF laws).
+    pub fn applies_to(self, law: LawKind) -> bool {
+        law.is_gvf()
+            || !matches!(
+                self,
+                Self::Convergence | Self::Circulation | Self::TimeVarying
+            )
+    }
+}
+
+/// The guidance parameters shared by the laws.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GuidanceParams {
+    /// Standoff (orbit) radius `r`.
+    pub standoff_radius: f64,
+    /// Convergence gain G.
+    pub g: f64,
+    /// Circulation gain H.
+    pub h: f64,
+    /// Time-varying gain L.
+    pub l: f64,
+    /// `Δz`, the vehicle's height above the guidance plane (SPEC §2).
+    pub plane_offset: f64,
+    /// Orbit direction for every law.
+    pub orbit: Orbit,
+    /// Moving-target mode of the Lyapunov law.
+    pub lyapunov_mode: LyapunovMode,
+}
+
+impl Default for GuidanceParams {
+    fn default() -> Self {
+        Self {
+            standoff_radius: 1.0,
+            g: 1.0,
+            h: 1.0,
+            l: 1.0,
+            plane_offset: 1.0,
+            orbit: Orbit::Cw,
+            lyapunov_mode: LyapunovMode::Add,
+        }
+    }
+}
+
+/// Everything the field needs besides the position and the target's state.
+#[derive(Clone, Debug, PartialEq, Default, Serialize, Deserialize)]
+pub struct FieldConfig {
+    /// Law parameters.
+    pub guidance: GuidanceParams,
+    /// The vehicle's airspeed `v` (the Lyapunov field's magnitude).
+    pub vehicle_speed: f64,
+    /// Constant wind `w`.
+    pub wind: DVec2,
+    /// Obstacles.
+    pub obstacles: Vec<Obstacle>,
+}
+
+/// The target as the guidance sees it: position and velocity now, nothing of
+/// its future path.
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
+pub struct TargetState {
+    /// Centre `c` of the orbit.
+    pub position: DVec2,
+    /// Velocity `ċ`.
+    pub velocity: DVec2,
+}
+
+/// A law's output at one point.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct LawSample {
+    /// The law's horizontal vector (finite; zero where it has no direction).
+    pub vector: DVec2,
+    /// For Lyapunov `exact`: this point fell back to `add`.
+    pub exact_fallback: bool,
+}
+
+/// A guidance law: what a researcher implements to fly a law of their own
+/// beside the built-in three (see `examples/custom_law.rs`).
+///
+/// The world normalizes the returned vector, adds the obstacles (Eq. 22) and
+/// flies its angle, so only the direction matters to the vehicle. Return a
+/// finite vector; a zero vector means "hold heading".
+pub trait GuidanceLaw: Send + Sync {
+    /// Name shown in tables, plots and files.
+    fn name(&self) -> &str;
+
+    /// The law's horizontal vector at `p`.
+    fn law_vector(&self, config: &FieldConfig, target: &TargetState, p: DVec2) -> LawSample;
+
+    /// Whether the law can fall back (Lyapunov `exact`), so the metrics
+    /// report `exact_fallback_fraction`.
+    fn reports_exact_fallback(&self, config: &FieldConfig) -> bool {
+        let _ = config;
+        false
+    }
+}
+
+/// One of the three built-in laws as a [`GuidanceLaw`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BuiltinLaw(pub LawKind);
+
+impl GuidanceLaw for BuiltinLaw {
+    fn name(&self) -> &str {
+        self.0.name()
+    }
+
+    fn law_vector(&self, config: &FieldConfig, target: &TargetState, p: DVec2) -> LawSample {
+        let prep = Prepared::<f64>::new(config, target);
+        let (v, fb) = prep.law(self.0, V2::from_glam(p));
+        LawSample {
+            vector: v.to_glam(),
+            exact_fallback: fb,
+        }
+    }
+
+    fn reports_exact_fallback(&self, config: &FieldConfig) -> bool {
+        self.0 == LawKind::Lyapunov && config.guidance.lyapunov_mode == LyapunovMode::Exact
+    }
+}
+
+impl FieldConfig {
+    /// `Σ W·P(ρ_o)·û(repulsion)` at `p` (the part `repulsion`).
+    pub fn repulsion(&self, p: DVec2) -> DVec2 {
+        repulsion_sum(&self.obstacles, V2::from_glam(p)).to_glam()
+    }
+
+    /// The total field of Eq. 22 for any law: `û(law) + Σ W·P·û(repulsion)`,
+    /// with the law's own sample.
+    pub fn total(
+        &self,
+        law: &dyn GuidanceLaw,
+        target: &TargetState,
+        p: DVec2,
+    ) -> (DVec2, LawSample) {
+        let mut s = law.law_vector(self, target, p);
+        if !s.vector.is_finite() {
+            s.vector = DVec2::ZERO;
+        }
+        let total = (s.vector.normalize_or_zero() + self.repulsion(p)).finite_or_zero();
+        (total, s)
+    }
+
+    /// One part of a built-in law at `p` (see [`Part`]); `None` when the part
+    /// does not exist for the law.
+    pub fn part(&self, law: LawKind, part: Part, target: &TargetState, p: DVec2) -> Option<DVec2> {
+        if !part.applies_to(law) {
+            return None;
+        }
+        let prep = Prepared::<f64>::new(self, target);
+        Some(
+            prep.eval(law, part, &self.obstacles, V2::from_glam(p))
+                .to_glam(),
+        )
+    }
+}
+
+trait FiniteOrZero {
+    fn finite_or_zero(self) -> Self;
+}
+
+impl FiniteOrZero for DVec2 {
+    fn finite_or_zero(self) -> Self {
+        if self.is_finite() { self } else { DVec2::ZERO }
+    }
+}
+
+/// The field's constants at one instant, in the evaluation's float type.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Prepared<T> {
+    pub center: V2<T>,
+    pub cdot: V2<T>,
+    /// `c = ċ − w`, the target's velocity relative to the air.
+    pub c_rel: V2<T>,
+    pub r: T,
+    pub r2: T,
+    pub dz: T,
+    pub ccw_sign: T,
+    pub g: T,
+    pub h: T,
+    pub l: T,
+    pub speed: T,
+    pub lyapunov_mode: LyapunovMode,
+}
+
+impl<T: Real> Prepared<T> {
+    pub fn new(config: &FieldConfig, target: &TargetState) -> Self {
+        let f = T::from_f64;
+        let gp = &config.guidance;
+        let c_rel = target.velocity - config.wind;
+        Self {
+            center: V2::new(f(target.position.x), f(target.position.y)),
+            cdot: V2::new(f(target.velocity.x), f(target.velocity.y)),
+            c_rel: V2::new(f(c_rel.x), f(c_rel.y)),
+            r: f(gp.standoff_radius),
+            r2: f(gp.standoff_radius * gp.standoff_radius),
+            dz: f(gp.plane_offset),
+            ccw_sign: gp.orbit.ccw_sign(),
+            g: f(gp.g),
+            h: f(gp.h),
+            l: f(gp.l),
+            speed: f(config.vehicle_speed),
+            lyapunov_mode: gp.lyapunov_mode,
+        }
+    }
+
+    #[inline(always)]
+    pub fn gvf_weighted(&self, mode: GvfMode, p: V2<T>) -> [V2<T>; 3] {
+        let d = p.sub(self.center);
+        let parts = gvf::parts(d, self.r2, self.dz, self.ccw_sign, self.cdot);
+        gvf::weighted(&parts, mode, self.g, self.h, self.l)
+    }
+
+    /// The law's vector and whether `exact` fell back.
+    #[inline(always)]
+    pub fn law(&self, law: LawKind, p: V2<T>) -> (V2<T>, bool) {
+        match law {
+            LawKind::GvfSum | LawKind::GvfNormalized => {
+                let mode = if law == LawKind::GvfSum {
+                    GvfMode::Sum
+                } else {
+                    GvfMode::Normalized
+                };
+                let [a, b, c] = self.gvf_weighted(mode, p);
+                (a.add(b).add(c).finite_or_zero(), false)
+            }
+            LawKind::Lyapunov => {
+                let d = p.sub(self.center);
+                let vl = lyapunov::field(d, self.r, self.speed, self.ccw_sign);
+                let (v, fb) = lyapunov::moving(vl, self.c_rel, self.speed, self.lyapunov_mode);
+                (v.finite_or_zero(), fb)
+            }
+        }
+    }
+
+    /// Any part of a built-in law (the caller checks [`Part::applies_to`];
+    /// a GVF part asked of Lyapunov is zero).
+    #[inline(always)]
+    pub fn eval(&self, law: LawKind, part: Part, obstacles: &[Obstacle], p: V2<T>) -> V2<T> {
+        let gvf_part = |i: usize| {
+            let mode = match law {
+                LawKind::GvfSum => GvfMode::Sum,
+                LawKind::GvfNormalized => GvfMode::Normalized,
+                LawKind::Lyapunov => return V2::ZERO,
+            };
+            self.gvf_weighted(mode, p)[i].finite_or_zero()
+        };
+        match part {
+            Part::Law => self.law(law, p).0,
+            Part::Total => self
+                .law(law, p)
+                .0
+                .normalize_or_zero()
+                .add(repulsion_sum(obstacles, p))
+                .finite_or_zero(),
+            Part::Repulsion => repulsion_sum(obstacles, p),
+            Part::Convergence => gvf_part(0),
+            Part::Circulation => gvf_part(1),
+            Part::TimeVarying => gvf_part(2),
+        }
+    }
+}
+
+#[inline(always)]
+pub(crate) fn repulsion_sum<T: Real>(obstacles: &[Obstacle], p: V2<T>) -> V2<T> {
+    let mut sum = V2::ZERO;
+    for o in obstacles {
+        sum = sum.add(obstacle::repulsion(o, p));
+    }
+    sum.finite_or_zero()
+}

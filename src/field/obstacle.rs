@@ -1,0 +1,174 @@
+//! Repulsive obstacle fields (paper §VIII.A, Eq. 20–22; SPEC §4).
+//!
+//! An obstacle pushes with the inverted convergence field of a tiny circle
+//! (radius `r_o`) around its centre, as a unit vector, weighted by `W` and an
+//! activation `P(ρ_o)` that falls from 1 at the centre to 0 beyond the
+//! keep-out radius `R`. There is no cut-off and no guarantee of clearance.
+
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+
+use super::real::{Real, V2};
+
+/// How the activation falls off with the distance `ρ_o` to the centre.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Activation {
+    /// `P = ½ (1 + tanh(π − 2π ρ_o/R))`: Eq. 20 read with the normalized depth
+    /// `1 − ρ_o/R` and without its leading factor `R`. `P(R/2) = ½`.
+    #[default]
+    Paper,
+    /// `P = ½ (1 − tanh(6 ρ_o/R − 4))`: the seed authors' `hyper` decay.
+    /// `P(2R/3) = ½`.
+    SeedCode,
+}
+
+impl Activation {
+    /// Both shapes, in a fixed order.
+    pub const ALL: [Self; 2] = [Self::Paper, Self::SeedCode];
+
+    /// The name used in scenario files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Paper => "paper",
+            Self::SeedCode => "seed-code",
+        }
+    }
+
+    /// Parses a scenario-file name.
+    pub fn from_name(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|a| a.name() == s)
+    }
+
+    /// `P(ρ_o)` for keep-out radius `radius`.
+    pub fn eval(self, rho_o: f64, radius: f64) -> f64 {
+        activation(self, rho_o, radius)
+    }
+
+    /// The distance, as a fraction of `R`, at which `P = ½` (the faint ring
+    /// the renderer draws).
+    pub fn half_radius_fraction(self) -> f64 {
+        match self {
+            Self::Paper => 0.5,
+            Self::SeedCode => 2.0 / 3.0,
+        }
+    }
+}
+
+#[inline(always)]
+pub(crate) fn activation<T: Real>(shape: Activation, rho_o: T, radius: T) -> T {
+    let half = T::ONE / T::TWO;
+    let s = rho_o / radius;
+    match shape {
+        Activation::Paper => half * (T::ONE + (T::PI - T::TWO * T::PI * s).tanh()),
+        Activation::SeedCode => half * (T::ONE - (T::from_f64(6.0) * s - T::from_f64(4.0)).tanh()),
+    }
+}
+
+/// One circular obstacle.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Obstacle {
+    /// Centre `o` in world coordinates.
+    pub center: DVec2,
+    /// Keep-out radius `R` (drawn, and used by the clearance metric).
+    pub radius: f64,
+    /// Weight `W` of the repulsion in Eq. 22.
+    pub weight: f64,
+    /// Radius `r_o` of the tiny inverted circle; the field flips inside it.
+    pub inner_radius: f64,
+    /// Activation shape.
+    pub activation: Activation,
+}
+
+impl Obstacle {
+    /// Default inner radius `r_o` (the paper's 0.01).
+    pub const DEFAULT_INNER_RADIUS: f64 = 0.01;
+
+    /// `û((|d_o|² − r_o²) d_o)` with `d_o = p − o`: away from `o` outside `r_o`.
+    pub fn repulsion_direction(&self, p: DVec2) -> DVec2 {
+        repulsion_dir(
+            V2::from_glam(p - self.center),
+            self.inner_radius * self.inner_radius,
+        )
+        .to_glam()
+    }
+
+    /// `W · P(ρ_o) · û(repulsion)` at `p`.
+    pub fn repulsion(&self, p: DVec2) -> DVec2 {
+        repulsion(self, V2::from_glam(p)).to_glam()
+    }
+}
+
+#[inline(always)]
+pub(crate) fn repulsion_dir<T: Real>(d_o: V2<T>, ro2: T) -> V2<T> {
+    d_o.scale(d_o.length_squared() - ro2).normalize_or_zero()
+}
+
+#[inline(always)]
+pub(crate) fn repulsion<T: Real>(o: &Obstacle, p: V2<T>) -> V2<T> {
+    let c = V2::new(T::from_f64(o.center.x), T::from_f64(o.center.y));
+    let d_o = p.sub(c);
+    let r = T::from_f64(o.radius);
+    let ri = T::from_f64(o.inner_radius);
+    let rho = d_o.length_squared().sqrt();
+    let w = T::from_f64(o.weight) * activation(o.activation, rho, r);
+    repulsion_dir(d_o, ri * ri).scale(w).finite_or_zero()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn activation_values_match_spec() {
+        let r = 5.0;
+        // (value, decimals printed in the SPEC) at ρ_o = 0, R/2, 2R/3, R.
+        let table = [
+            (
+                Activation::Paper,
+                [(0.998, 3), (0.5, 1), (0.110, 3), (0.0019, 4)],
+            ),
+            (
+                Activation::SeedCode,
+                [(0.9997, 4), (0.881, 3), (0.5, 1), (0.018, 3)],
+            ),
+        ];
+        for (shape, want) in table {
+            for (rho, (w, decimals)) in [0.0, r / 2.0, 2.0 * r / 3.0, r].into_iter().zip(want) {
+                let got = shape.eval(rho, r);
+                let tol = 0.5 * 10f64.powi(-decimals);
+                assert!(
+                    (got - w).abs() <= tol,
+                    "{shape:?} P({rho}) = {got}, SPEC {w}"
+                );
+            }
+            let half = shape.eval(shape.half_radius_fraction() * r, r);
+            assert!((half - 0.5).abs() < 1e-12, "{shape:?} half at {half}");
+        }
+    }
+
+    #[test]
+    fn repulsion_points_away_outside_inner_radius() {
+        let o = Obstacle {
+            center: DVec2::new(3.0, -2.0),
+            radius: 5.0,
+            weight: 2.0,
+            inner_radius: 0.5,
+            activation: Activation::Paper,
+        };
+        for p in [
+            DVec2::new(4.0, -2.0),
+            DVec2::new(3.0, 1.0),
+            DVec2::new(-1.0, -5.0),
+        ] {
+            let r = o.repulsion_direction(p);
+            assert!((r - (p - o.center).normalize_or_zero()).length() < 1e-12);
+        }
+        // Inside the inner radius the inverted field flips.
+        let inside = DVec2::new(3.2, -2.0);
+        assert!(o.repulsion_direction(inside).x < 0.0);
+        // At the centre and on the inner circle: zero, never NaN.
+        assert_eq!(o.repulsion(o.center), DVec2::ZERO);
+        assert_eq!(o.repulsion(DVec2::new(3.5, -2.0)), DVec2::ZERO);
+    }
+}

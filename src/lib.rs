@@ -1,0 +1,11 @@
+//! circumnav: a lab for vector-field guidance of fixed-wing UAVs that circle
+//! a moving ground target at a standoff radius while avoiding obstacles.
+//!
+//! The maths is the seed paper's, corrected as in `SPEC.md`. Dependencies
+//! point one way: [`field`] ← [`sim`] ← everything that does I/O.
+
+pub mod field;
+pub mod output;
+pub mod presets;
+pub mod report;
+pub mod sim;

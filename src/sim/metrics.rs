@@ -1,0 +1,390 @@
+//! The paper's measurements (SPEC §7), accumulated online, one sample per
+//! step, so a run of any length needs constant memory.
+//!
+//! Samples are `e_k = |p_k − c_k| − r` and `θ̇_k = Δθ_k/dt` for `k = 1..N`,
+//! stamped `t_k = k·dt`; the initial state is not a sample.
+
+use glam::DVec2;
+use serde::Serialize;
+
+/// One step's sample, as the world hands it over.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepSample {
+    /// Signed radial error `e_k`.
+    pub error: f64,
+    /// Turn rate `θ̇_k = Δθ_k / dt`.
+    pub turn_rate: f64,
+    /// Whether the turn-rate limit was applied this step.
+    pub saturated: bool,
+    /// Vehicle position `p_k`.
+    pub position: DVec2,
+    /// Ground distance flown this step.
+    pub step_length: f64,
+    /// Lyapunov `exact` fell back to `add` this step.
+    pub exact_fallback: bool,
+}
+
+/// What the accumulator needs to know about the run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MetricsSetup {
+    /// Time step.
+    pub dt_s: f64,
+    /// Tracking band `ε`.
+    pub epsilon: f64,
+    /// `m = ceil(2π r / (v dt))`, one orbit period in steps.
+    pub orbit_steps: u64,
+    /// First sample index of the steady window.
+    pub steady_start_k: u64,
+    /// `peak_abs_error` counts samples with `t_k ≥` this.
+    pub peak_after_s: f64,
+    /// `(centre, radius)` of each obstacle.
+    pub obstacles: Vec<(DVec2, f64)>,
+    /// Whether `exact_fallback_fraction` is reported (Lyapunov `exact`).
+    pub reports_fallback: bool,
+}
+
+impl MetricsSetup {
+    /// The steady window's first index for `n` steps: from the first `t_k` at
+    /// or after the target stopped, else the last quarter of the run.
+    pub fn steady_start(n: u64, dt_s: f64, stop_time: Option<f64>) -> u64 {
+        let last_quarter = n - n / 4 + 1;
+        let Some(ts) = stop_time else {
+            return last_quarter;
+        };
+        let mut k = (ts / dt_s).ceil().max(1.0) as u64;
+        while k > 1 && (k - 1) as f64 * dt_s >= ts {
+            k -= 1;
+        }
+        while (k as f64) * dt_s < ts {
+            k += 1;
+        }
+        if k <= n { k } else { last_quarter }
+    }
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct ErrorStats {
+    count: u64,
+    sum_sq: f64,
+    max_abs: f64,
+}
+
+impl ErrorStats {
+    fn push(&mut self, e: f64) {
+        self.count += 1;
+        self.sum_sq += e * e;
+        self.max_abs = self.max_abs.max(e.abs());
+    }
+
+    fn rms(&self) -> Option<f64> {
+        (self.count > 0).then(|| (self.sum_sq / self.count as f64).sqrt())
+    }
+
+    fn max(&self) -> Option<f64> {
+        (self.count > 0).then_some(self.max_abs)
+    }
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct Chatter {
+    prev_rate: Option<f64>,
+    total_variation: f64,
+    sign_flips: u64,
+    saturated: u64,
+    count: u64,
+}
+
+impl Chatter {
+    fn push(&mut self, rate: f64, saturated: bool) {
+        if let Some(prev) = self.prev_rate {
+            self.total_variation += (rate - prev).abs();
+            if rate * prev < 0.0 {
+                self.sign_flips += 1;
+            }
+        }
+        self.prev_rate = Some(rate);
+        self.saturated += u64::from(saturated);
+        self.count += 1;
+    }
+
+    fn per_s(&self, x: f64, dt: f64) -> f64 {
+        if self.count == 0 {
+            0.0
+        } else {
+            x / (self.count as f64 * dt)
+        }
+    }
+}
+
+/// Closest approach to one obstacle.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ObstacleClearance {
+    /// The obstacle's index in the scenario.
+    pub index: usize,
+    /// `min ρ_o` over the samples.
+    pub min_distance: f64,
+    /// `min ρ_o / R`.
+    pub min_distance_over_radius: f64,
+    /// Time with `ρ_o < R`.
+    pub time_inside_s: f64,
+}
+
+/// The metrics of SPEC §7 for one law (the JSON shape of `circumnav run`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LawMetrics {
+    /// The law's name.
+    pub law: String,
+    /// Number of samples `N`.
+    pub samples: u64,
+    /// Least `t_k` with `|e_k| ≤ ε`.
+    pub first_entry_time_s: Option<f64>,
+    /// Settled: `t_j` for the least `j` with `|e_i| ≤ ε` on `[j, j+m]`.
+    pub convergence_time_s: Option<f64>,
+    /// RMS of `e_k` for `k ≥ j`.
+    pub rms_error_after_convergence: Option<f64>,
+    /// Max `|e_k|` for `k ≥ j`.
+    pub max_error_after_convergence: Option<f64>,
+    /// Start of the steady window.
+    pub steady_window_start_s: f64,
+    /// RMS of `e_k` over the steady window.
+    pub steady_rms_error: f64,
+    /// Max `|e_k|` over the steady window.
+    pub steady_max_error: f64,
+    /// `Σ |θ̇_k − θ̇_{k−1}| / T`.
+    pub turn_rate_total_variation_per_s: f64,
+    /// Sign changes of `θ̇` per second.
+    pub turn_rate_sign_flips_per_s: f64,
+    /// Share of steps at the turn-rate limit.
+    pub saturated_fraction: f64,
+    /// Sign flips per second over the steady window.
+    pub steady_turn_rate_sign_flips_per_s: f64,
+    /// Total variation per second over the steady window.
+    pub steady_turn_rate_total_variation_per_s: f64,
+    /// Saturated share over the steady window.
+    pub steady_saturated_fraction: f64,
+    /// Max `|e_k|` for `t_k ≥ peak_after_s`.
+    pub peak_abs_error: f64,
+    /// Ground distance flown.
+    pub path_length: f64,
+    /// Lyapunov `exact` only: share of steps that fell back to `add`.
+    pub exact_fallback_fraction: Option<f64>,
+    /// Clearance of each obstacle.
+    pub obstacles: Vec<ObstacleClearance>,
+}
+
+/// The online accumulator for one vehicle.
+#[derive(Clone, Debug)]
+pub struct MetricsAccumulator {
+    setup: MetricsSetup,
+    k: u64,
+    first_entry_k: Option<u64>,
+    /// The current run of in-band samples, not yet one orbit long.
+    candidate: Option<(u64, ErrorStats)>,
+    /// From the settled index on.
+    converged: Option<(u64, ErrorStats)>,
+    steady_errors: ErrorStats,
+    all: Chatter,
+    steady: Chatter,
+    peak_abs_error: f64,
+    min_distance: Vec<f64>,
+    inside_steps: Vec<u64>,
+    path_length: f64,
+    fallbacks: u64,
+}
+
+impl MetricsAccumulator {
+    /// An empty accumulator.
+    pub fn new(setup: MetricsSetup) -> Self {
+        let n = setup.obstacles.len();
+        Self {
+            setup,
+            k: 0,
+            first_entry_k: None,
+            candidate: None,
+            converged: None,
+            steady_errors: ErrorStats::default(),
+            all: Chatter::default(),
+            steady: Chatter::default(),
+            peak_abs_error: 0.0,
+            min_distance: vec![f64::INFINITY; n],
+            inside_steps: vec![0; n],
+            path_length: 0.0,
+            fallbacks: 0,
+        }
+    }
+
+    /// The setup it was made with.
+    pub fn setup(&self) -> &MetricsSetup {
+        &self.setup
+    }
+
+    /// Adds sample `k` (the next one).
+    pub fn push(&mut self, s: &StepSample) {
+        self.k += 1;
+        let k = self.k;
+        let dt = self.setup.dt_s;
+        let t = k as f64 * dt;
+        let in_band = s.error.abs() <= self.setup.epsilon;
+        if in_band && self.first_entry_k.is_none() {
+            self.first_entry_k = Some(k);
+        }
+        if let Some((_, stats)) = &mut self.converged {
+            stats.push(s.error);
+        } else if in_band {
+            let (start, stats) = self.candidate.get_or_insert((k, ErrorStats::default()));
+            stats.push(s.error);
+            if stats.count > self.setup.orbit_steps {
+                self.converged = Some((*start, *stats));
+                self.candidate = None;
+            }
+        } else {
+            self.candidate = None;
+        }
+
+        self.all.push(s.turn_rate, s.saturated);
+        if k >= self.setup.steady_start_k {
+            self.steady.push(s.turn_rate, s.saturated);
+            self.steady_errors.push(s.error);
+        }
+        if t >= self.setup.peak_after_s {
+            self.peak_abs_error = self.peak_abs_error.max(s.error.abs());
+        }
+        for (i, &(c, r)) in self.setup.obstacles.iter().enumerate() {
+            let d = (s.position - c).length();
+            self.min_distance[i] = self.min_distance[i].min(d);
+            if d < r {
+                self.inside_steps[i] += 1;
+            }
+        }
+        self.path_length += s.step_length;
+        self.fallbacks += u64::from(s.exact_fallback);
+    }
+
+    /// Number of samples so far.
+    pub fn samples(&self) -> u64 {
+        self.k
+    }
+
+    /// The metrics over the samples so far.
+    pub fn report(&self, law: &str) -> LawMetrics {
+        let dt = self.setup.dt_s;
+        let t_of = |k: u64| k as f64 * dt;
+        let conv = self.converged.as_ref();
+        let n = self.k.max(1) as f64;
+        LawMetrics {
+            law: law.to_owned(),
+            samples: self.k,
+            first_entry_time_s: self.first_entry_k.map(t_of),
+            convergence_time_s: conv.map(|&(j, _)| t_of(j)),
+            rms_error_after_convergence: conv.and_then(|(_, s)| s.rms()),
+            max_error_after_convergence: conv.and_then(|(_, s)| s.max()),
+            steady_window_start_s: t_of(self.setup.steady_start_k),
+            steady_rms_error: self.steady_errors.rms().unwrap_or(0.0),
+            steady_max_error: self.steady_errors.max().unwrap_or(0.0),
+            turn_rate_total_variation_per_s: self.all.per_s(self.all.total_variation, dt),
+            turn_rate_sign_flips_per_s: self.all.per_s(self.all.sign_flips as f64, dt),
+            saturated_fraction: self.all.saturated as f64 / n,
+            steady_turn_rate_sign_flips_per_s: self.steady.per_s(self.steady.sign_flips as f64, dt),
+            steady_turn_rate_total_variation_per_s: self
+                .steady
+                .per_s(self.steady.total_variation, dt),
+            steady_saturated_fraction: if self.steady.count == 0 {
+                0.0
+            } else {
+                self.steady.saturated as f64 / self.steady.count as f64
+            },
+            peak_abs_error: self.peak_abs_error,
+            path_length: self.path_length,
+            exact_fallback_fraction: self
+                .setup
+                .reports_fallback
+                .then(|| self.fallbacks as f64 / n),
+            obstacles: self
+                .setup
+                .obstacles
+                .iter()
+                .enumerate()
+                .map(|(i, &(_, r))| ObstacleClearance {
+                    index: i,
+                    min_distance: self.min_distance[i],
+                    min_distance_over_radius: self.min_distance[i] / r,
+                    time_inside_s: self.inside_steps[i] as f64 * dt,
+                })
+                .collect(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn setup(m: u64) -> MetricsSetup {
+        MetricsSetup {
+            dt_s: 0.5,
+            epsilon: 0.1,
+            orbit_steps: m,
+            steady_start_k: 5,
+            peak_after_s: 1.0,
+            obstacles: vec![],
+            reports_fallback: false,
+        }
+    }
+
+    fn feed(acc: &mut MetricsAccumulator, errors: &[f64], rates: &[f64]) {
+        for (&e, &r) in errors.iter().zip(rates) {
+            acc.push(&StepSample {
+                error: e,
+                turn_rate: r,
+                saturated: r.abs() >= 1.0,
+                position: DVec2::ZERO,
+                step_length: 1.0,
+                exact_fallback: false,
+            });
+        }
+    }
+
+    #[test]
+    fn convergence_needs_one_orbit_in_band() {
+        // m = 2: three consecutive in-band samples settle.
+        let mut acc = MetricsAccumulator::new(setup(2));
+        let e = [1.0, 0.05, 0.05, 0.5, 0.05, 0.0, -0.1, 0.2, 0.0];
+        let r = [1.0, -1.0, 1.0, 1.0, 0.5, 0.5, -0.5, 0.0, 0.0];
+        feed(&mut acc, &e, &r);
+        let m = acc.report("x");
+        assert_eq!(m.first_entry_time_s, Some(1.0)); // k = 2
+        assert_eq!(m.convergence_time_s, Some(2.5)); // j = 5
+        assert_eq!(m.max_error_after_convergence, Some(0.2));
+        let rms = ((0.05f64 * 0.05 + 0.01 + 0.04) / 5.0).sqrt();
+        assert!((m.rms_error_after_convergence.unwrap_or(0.0) - rms).abs() < 1e-15);
+        // Sign flips: (1,-1), (-1,1), (0.5,-0.5): 3 over T = 4.5 s.
+        assert!((m.turn_rate_sign_flips_per_s - 3.0 / 4.5).abs() < 1e-15);
+        // Total variation: 2 + 2 + 0 + 0.5 + 0 + 1 + 0.5 + 0 = 6.
+        assert!((m.turn_rate_total_variation_per_s - 6.0 / 4.5).abs() < 1e-15);
+        assert!((m.saturated_fraction - 4.0 / 9.0).abs() < 1e-15);
+        // Steady window k ≥ 5: rates 0.5, 0.5, -0.5, 0, 0 → one flip in 2.5 s.
+        assert!((m.steady_turn_rate_sign_flips_per_s - 1.0 / 2.5).abs() < 1e-15);
+        assert_eq!(m.steady_max_error, 0.2);
+        // Peak counts t_k ≥ 1.0, i.e. k ≥ 2.
+        assert_eq!(m.peak_abs_error, 0.5);
+        assert_eq!(m.path_length, 9.0);
+    }
+
+    #[test]
+    fn no_convergence_without_a_full_orbit() {
+        let mut acc = MetricsAccumulator::new(setup(3));
+        feed(&mut acc, &[0.0, 0.0, 0.0, 1.0, 0.0, 0.0], &[0.0; 6]);
+        let m = acc.report("x");
+        assert_eq!(m.first_entry_time_s, Some(0.5));
+        assert_eq!(m.convergence_time_s, None);
+        assert_eq!(m.rms_error_after_convergence, None);
+    }
+
+    #[test]
+    fn steady_start_follows_the_stop_time() {
+        assert_eq!(MetricsSetup::steady_start(3000, 0.1, Some(200.0)), 2000);
+        assert_eq!(MetricsSetup::steady_start(3000, 0.1, None), 2251);
+        assert_eq!(MetricsSetup::steady_start(3000, 0.1, Some(400.0)), 2251);
+        assert_eq!(MetricsSetup::steady_start(8, 1.0, None), 7);
+    }
+}

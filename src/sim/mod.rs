@@ -1,0 +1,19 @@
+//! The simulation (SPEC §5–7): pure and fixed-step; it reads no clock.
+//!
+//! A [`Scenario`] says what is flown; a [`World`] flies one Dubins vehicle per
+//! law side by side and accumulates each one's [`LawMetrics`];
+//! [`feasibility_warnings`] says when the scenario cannot be flown.
+
+pub mod feasibility;
+pub mod metrics;
+pub mod scenario;
+pub mod target;
+pub mod vehicle;
+pub mod world;
+
+pub use feasibility::{Warning, WarningKind, feasibility_warnings};
+pub use metrics::{LawMetrics, ObstacleClearance};
+pub use scenario::{Scenario, ScenarioError, VehicleConfig, Wind};
+pub use target::{AfterLastLeg, Leg, TargetPath, TargetTrack};
+pub use vehicle::{HeadingMode, Vehicle};
+pub use world::{Flight, Sample, World};
