@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The one test command (README): installs what a fresh Debian machine lacks,
+# then runs formatting, lints, every test (GPU tests on Mesa's software Vulkan,
+# window tests under Xvfb, recording checks with the official rerun reader)
+# and builds the benches. CI runs exactly this (.ci/run).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# System packages: lavapipe (software Vulkan) for wgpu, Xvfb for a real X
+# window, the X client libraries winit loads at run time.
+packages=(mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri
+  xvfb xauth libxkbcommon0 libxkbcommon-x11-0 libx11-xcb1 libxcursor1 libxi6 libxrandr2
+  python3-venv)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# Python tools in a venv: the official rerun reader (same version as the
+# crate) and the researchers' baselines (numpy, matplotlib).
+venv="${CIRCUMNAV_VENV:-$PWD/.venv}"
+[ -x "$venv/bin/python" ] || python3 -m venv "$venv"
+if ! "$venv/bin/python" -c 'import rerun, numpy, matplotlib; assert rerun.__version__ == "0.36.3"' 2>/dev/null; then
+  "$venv/bin/pip" install -q --disable-pip-version-check rerun-sdk==0.36.3 numpy matplotlib
+fi
+export CIRCUMNAV_VENV="$venv"
+
+# One profile (release) for tests, the smoke binary and the benches; a target
+# directory outside the clone, reused between runs when it exists.
+export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$HOME/.cache/circumnav-target}"
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
+chmod 700 "$XDG_RUNTIME_DIR"
+
+cargo fmt --all -- --check
+cargo clippy --release --all-targets -- -D warnings
+cargo test --release
+cargo bench --no-run
