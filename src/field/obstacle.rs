@@ -55,14 +55,19 @@ impl Activation {
     }
 }
 
+/// `½(1 ± tanh x)` written as the logistic `1 / (1 + e^{∓2x})`: the same
+/// value, but without the cancellation `1 − tanh x` suffers in the far tail
+/// (in f32 it would round to exactly zero a few radii out).
 #[inline(always)]
 pub(crate) fn activation<T: Real>(shape: Activation, rho_o: T, radius: T) -> T {
-    let half = T::ONE / T::TWO;
     let s = rho_o / radius;
-    match shape {
-        Activation::Paper => half * (T::ONE + (T::PI - T::TWO * T::PI * s).tanh()),
-        Activation::SeedCode => half * (T::ONE - (T::from_f64(6.0) * s - T::from_f64(4.0)).tanh()),
-    }
+    let exponent = match shape {
+        // ½(1 + tanh(π − 2πs)) = 1 / (1 + e^{2π(2s − 1)})
+        Activation::Paper => T::TWO * T::PI * (T::TWO * s - T::ONE),
+        // ½(1 − tanh(6s − 4)) = 1 / (1 + e^{12s − 8})
+        Activation::SeedCode => T::from_f64(12.0) * s - T::from_f64(8.0),
+    };
+    T::ONE / (T::ONE + exponent.exp())
 }
 
 /// One circular obstacle.
@@ -170,5 +175,24 @@ mod tests {
         // At the centre and on the inner circle: zero, never NaN.
         assert_eq!(o.repulsion(o.center), DVec2::ZERO);
         assert_eq!(o.repulsion(DVec2::new(3.5, -2.0)), DVec2::ZERO);
+    }
+
+    #[test]
+    fn logistic_form_equals_the_tanh_form() {
+        for i in 0..=400 {
+            let s = i as f64 / 100.0;
+            let paper =
+                0.5 * (1.0 + (std::f64::consts::PI - 2.0 * std::f64::consts::PI * s).tanh());
+            let seed = 0.5 * (1.0 - (6.0 * s - 4.0).tanh());
+            for (shape, want) in [(Activation::Paper, paper), (Activation::SeedCode, seed)] {
+                let got = shape.eval(s, 1.0);
+                assert!(
+                    (got - want).abs() <= 1e-15,
+                    "{shape:?} at {s}: {got} vs {want}"
+                );
+            }
+        }
+        // The far tail stays positive in f32 instead of rounding to zero.
+        assert!(activation(Activation::SeedCode, 3.0f32, 1.0) > 0.0);
     }
 }
