@@ -7,5 +7,6 @@
 pub mod field;
 pub mod output;
 pub mod presets;
+pub mod render;
 pub mod report;
 pub mod sim;

@@ -1,0 +1,1 @@
+//! `circumnav field`: the command's logic (the binary only parses).

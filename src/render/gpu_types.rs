@@ -1,0 +1,98 @@
+//! The structs the GPU reads, laid out exactly as the WGSL declares them:
+//! `#[repr(C)]`, `bytemuck::Pod`, every padding byte an explicit field, and
+//! sizes checked at compile time.
+
+use bytemuck::{Pod, Zeroable};
+
+/// Number of control points of the colormap table in [`Globals::lut`].
+pub const LUT_LEN: usize = 33;
+
+/// One arrow of the quiver: an instance (WGSL `ArrowInstance`, 24 bytes).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct ArrowInstance {
+    /// The grid point (the arrow's middle), world coordinates.
+    pub position: [f32; 2],
+    /// The field vector there (its direction is drawn; zero: no arrow).
+    pub vector: [f32; 2],
+    /// `|vector|`, the horizontal length, for colour and scaled length.
+    pub magnitude: f32,
+    /// Padding to a multiple of 8 bytes.
+    pub _pad: f32,
+}
+
+/// One straight line segment, width in pixels (WGSL `LineInstance`, 48 bytes).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct LineInstance {
+    /// Start, world coordinates.
+    pub a: [f32; 2],
+    /// End, world coordinates.
+    pub b: [f32; 2],
+    /// sRGB colour, straight alpha.
+    pub color: [f32; 4],
+    /// Width in physical pixels.
+    pub width_px: f32,
+    /// Padding to 16-byte multiples.
+    pub _pad: [f32; 3],
+}
+
+/// One vertex of a filled marker triangle (WGSL `MarkerVertex`, 32 bytes):
+/// the screen position is the world `anchor` plus a pixel `offset_px` (y up),
+/// so markers keep their size when zooming; world-sized fills use a zero
+/// offset.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct MarkerVertex {
+    /// Anchor, world coordinates.
+    pub anchor: [f32; 2],
+    /// Offset from the anchor in physical pixels, y up.
+    pub offset_px: [f32; 2],
+    /// sRGB colour, straight alpha.
+    pub color: [f32; 4],
+}
+
+/// The per-frame uniform shared by both shaders (WGSL `Globals`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct Globals {
+    /// World coordinates at the viewport's bottom-left corner.
+    pub world_min: [f32; 2],
+    /// World width and height of the viewport.
+    pub world_size: [f32; 2],
+    /// Viewport size in physical pixels.
+    pub viewport_px: [f32; 2],
+    /// Full arrow length in world units (along x).
+    pub arrow_length: f32,
+    /// 0: unit arrows; 1: scaled by magnitude (clamped).
+    pub arrow_mode: u32,
+    /// Scaled mode: the magnitude drawn at full length.
+    pub scale_ref: f32,
+    /// Scaled mode: the shortest arrow, as a fraction of full length.
+    pub min_length_fraction: f32,
+    /// 0: linear colour scale; 1: log10.
+    pub color_scale: u32,
+    /// Padding.
+    pub _pad0: u32,
+    /// The magnitudes at the two ends of the colormap.
+    pub color_range: [f32; 2],
+    /// Shaft half-width as a fraction of the arrow's length.
+    pub shaft_half_width: f32,
+    /// The thinnest shaft half-width in pixels.
+    pub min_half_width_px: f32,
+    /// Head length as a fraction of the arrow's length.
+    pub head_length: f32,
+    /// Head half-width as a fraction of the arrow's length.
+    pub head_half_width: f32,
+    /// 1 when the target format is `*Srgb` (colours are then linearised).
+    pub srgb_target: u32,
+    /// Padding.
+    pub _pad1: u32,
+    /// The colormap's control points, sRGB, alpha 1.
+    pub lut: [[f32; 4]; LUT_LEN],
+}
+
+const _: () = assert!(std::mem::size_of::<ArrowInstance>() == 24);
+const _: () = assert!(std::mem::size_of::<LineInstance>() == 48);
+const _: () = assert!(std::mem::size_of::<MarkerVertex>() == 32);
+const _: () = assert!(std::mem::size_of::<Globals>() == 80 + 16 * LUT_LEN);

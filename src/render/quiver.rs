@@ -1,0 +1,239 @@
+//! The quiver's data: one [`ArrowInstance`] per grid point, the field
+//! evaluated on the CPU by [`crate::field::batch`] in f32 (the very maths the
+//! simulation runs), so the arrows show exactly the field `src/field`
+//! computes.
+
+use serde::{Deserialize, Serialize};
+
+use crate::field::batch::BatchSpec;
+
+use super::colormap::ColorScale;
+use super::gpu_types::ArrowInstance;
+use super::{RenderError, WorldView};
+
+/// The most arrows a side (`--grid`): 2048² ≈ 4.2 M arrows, 100 MB of
+/// instances, under wgpu's default 256 MB buffer limit.
+pub const MAX_GRID: u32 = 2048;
+
+/// Unit-length arrows or arrows scaled by magnitude.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ArrowMode {
+    /// Every arrow the same length (the paper's "normalized vectors for
+    /// viewing"); the colour carries the magnitude.
+    #[default]
+    Unit,
+    /// Length proportional to magnitude, clamped: at most the full length
+    /// (reached at [`Quiver::scale_ref`], the 90th percentile of the
+    /// magnitudes), at least [`QuiverStyle::min_length_fraction`] of it, so
+    /// every arrow stays readable.
+    Scaled,
+}
+
+/// How the quiver looks.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct QuiverStyle {
+    /// Unit or scaled arrows.
+    pub arrows: ArrowMode,
+    /// Linear or log colour scale.
+    pub color_scale: ColorScale,
+    /// The magnitudes at the colormap's ends; `None`: the smallest and
+    /// largest non-zero magnitude on the grid.
+    pub color_range: Option<[f32; 2]>,
+    /// Full arrow length as a fraction of the grid spacing.
+    pub length_fraction: f32,
+    /// Scaled mode: the shortest arrow as a fraction of the full length.
+    pub min_length_fraction: f32,
+}
+
+impl Default for QuiverStyle {
+    fn default() -> Self {
+        Self {
+            arrows: ArrowMode::Unit,
+            color_scale: ColorScale::Log,
+            color_range: None,
+            length_fraction: 0.85,
+            min_length_fraction: 0.2,
+        }
+    }
+}
+
+/// Where the arrows stand: `nx × ny` points at the centres of equal cells
+/// of `[x0, x1] × [y0, y1]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct QuiverGrid {
+    /// x range.
+    pub x: [f64; 2],
+    /// y range.
+    pub y: [f64; 2],
+    /// Points along x.
+    pub nx: u32,
+    /// Points along y.
+    pub ny: u32,
+}
+
+impl QuiverGrid {
+    /// `n × n` points over the view.
+    pub fn covering(view: &WorldView, n: u32) -> Self {
+        Self {
+            x: view.x,
+            y: view.y,
+            nx: n,
+            ny: n,
+        }
+    }
+
+    /// Cell size along x and y.
+    pub fn spacing(&self) -> [f64; 2] {
+        [
+            (self.x[1] - self.x[0]) / f64::from(self.nx.max(1)),
+            (self.y[1] - self.y[0]) / f64::from(self.ny.max(1)),
+        ]
+    }
+
+    /// The `(i, j)` point (column `i` from the left, row `j` from the
+    /// bottom), in f64.
+    pub fn point(&self, i: u32, j: u32) -> glam::DVec2 {
+        let [dx, dy] = self.spacing();
+        glam::DVec2::new(
+            self.x[0] + (f64::from(i) + 0.5) * dx,
+            self.y[0] + (f64::from(j) + 0.5) * dy,
+        )
+    }
+
+    /// Fails for 0 or more than [`MAX_GRID`] points a side.
+    pub fn check(&self) -> Result<(), RenderError> {
+        for n in [self.nx, self.ny] {
+            if n == 0 || n > MAX_GRID {
+                return Err(RenderError::BadGrid(n));
+            }
+        }
+        Ok(())
+    }
+
+    /// The points as f32 structures of arrays, row by row from the bottom.
+    pub fn points_f32(&self) -> (Vec<f32>, Vec<f32>) {
+        let n = self.nx as usize * self.ny as usize;
+        let (mut xs, mut ys) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        for j in 0..self.ny {
+            for i in 0..self.nx {
+                let p = self.point(i, j);
+                xs.push(p.x as f32);
+                ys.push(p.y as f32);
+            }
+        }
+        (xs, ys)
+    }
+}
+
+/// A quiver ready to draw.
+#[derive(Clone, Debug)]
+pub struct Quiver {
+    /// One per grid point, row by row from the bottom (index `j·nx + i`).
+    pub arrows: Vec<ArrowInstance>,
+    /// The grid.
+    pub grid: QuiverGrid,
+    /// The style.
+    pub style: QuiverStyle,
+    /// The resolved colour range (low > 0 for the log scale).
+    pub color_range: [f32; 2],
+    /// Scaled mode: the magnitude drawn at full length.
+    pub scale_ref: f32,
+}
+
+impl Quiver {
+    /// Evaluates `spec` on the grid (in parallel, f32) and builds the arrows.
+    pub fn compute(
+        spec: &BatchSpec<'_>,
+        grid: &QuiverGrid,
+        style: &QuiverStyle,
+    ) -> Result<Self, RenderError> {
+        grid.check()?;
+        let (xs, ys) = grid.points_f32();
+        let mut ux = vec![0.0f32; xs.len()];
+        let mut uy = vec![0.0f32; xs.len()];
+        spec.eval_par(&xs, &ys, &mut ux, &mut uy)?;
+        Ok(Self::from_vectors(grid, &xs, &ys, &ux, &uy, style))
+    }
+
+    /// Builds the arrows from vectors already evaluated at the grid's points
+    /// (`xs`, `ys` as [`QuiverGrid::points_f32`] gives them).
+    pub fn from_vectors(
+        grid: &QuiverGrid,
+        xs: &[f32],
+        ys: &[f32],
+        ux: &[f32],
+        uy: &[f32],
+        style: &QuiverStyle,
+    ) -> Self {
+        let arrows: Vec<ArrowInstance> = xs
+            .iter()
+            .zip(ys)
+            .zip(ux.iter().zip(uy))
+            .map(|((&x, &y), (&vx, &vy))| {
+                let (vx, vy) = if vx.is_finite() && vy.is_finite() {
+                    (vx, vy)
+                } else {
+                    (0.0, 0.0)
+                };
+                ArrowInstance {
+                    position: [x, y],
+                    vector: [vx, vy],
+                    magnitude: vx.hypot(vy),
+                    _pad: 0.0,
+                }
+            })
+            .collect();
+        let mut mags: Vec<f32> = arrows
+            .iter()
+            .map(|a| a.magnitude)
+            .filter(|m| *m > 0.0 && m.is_finite())
+            .collect();
+        mags.sort_by(f32::total_cmp);
+        let (lo, hi) = match (mags.first(), mags.last()) {
+            (Some(&lo), Some(&hi)) => (lo, hi),
+            _ => (0.0, 1.0),
+        };
+        let scale_ref = if mags.is_empty() {
+            1.0
+        } else {
+            mags[((mags.len() - 1) as f64 * 0.9).round() as usize]
+        };
+        let color_range = resolve_range(style.color_range.unwrap_or([lo, hi]), style.color_scale);
+        Self {
+            arrows,
+            grid: *grid,
+            style: *style,
+            color_range,
+            scale_ref,
+        }
+    }
+
+    /// Full arrow length in world units (along x).
+    pub fn arrow_length(&self) -> f32 {
+        let [dx, dy] = self.grid.spacing();
+        (dx.abs().min(dy.abs()) as f32) * self.style.length_fraction
+    }
+}
+
+/// Makes a colour range drawable: low < high, and low > 0 for log.
+fn resolve_range(r: [f32; 2], scale: ColorScale) -> [f32; 2] {
+    let (mut lo, mut hi) = (r[0].min(r[1]), r[0].max(r[1]));
+    if !lo.is_finite() || !hi.is_finite() {
+        return [1e-3, 1.0];
+    }
+    if scale == ColorScale::Log {
+        if hi <= 0.0 {
+            hi = 1.0;
+        }
+        if lo <= 0.0 {
+            lo = hi * 1e-6;
+        }
+        if hi <= lo {
+            return [lo / 2.0, lo * 2.0];
+        }
+    } else if hi <= lo {
+        return [lo - 0.5, lo + 0.5];
+    }
+    [lo, hi]
+}
