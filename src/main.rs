@@ -30,6 +30,8 @@ enum Command {
     Run(RunArgs),
     /// List the scenario presets.
     Presets,
+    /// Draw a guidance field (or the activation curves) as a PNG, on the GPU.
+    Field(circumnav::render::cli::FieldArgs),
 }
 
 #[derive(clap::Args)]
@@ -95,6 +97,14 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run(args) => run(args),
+        Command::Field(args) => {
+            circumnav::render::cli::run(&args)
+                .map(|_| ())
+                .map_err(|e| Failure {
+                    code: e.exit_code(),
+                    error: e.into(),
+                })
+        }
         Command::Presets => {
             for (name, description) in presets::describe_presets() {
                 println!("{name:16} {description}");

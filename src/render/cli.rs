@@ -1,1 +1,407 @@
-//! `circumnav field`: the command's logic (the binary only parses).
+//! `circumnav field`: the field picture of a scenario as a PNG. The
+//! argument struct and the whole command live here so the binary only
+//! dispatches and tests can reach everything.
+//!
+//! Defaults: grid 32 (arrows a side), size 800x800, log colour scale,
+//! T = 0, unit arrows off (scaled), the extent centred on the target at T
+//! and wide enough for the orbit and the obstacles (and the flown paths with
+//! `--trajectory`).
+
+use std::path::PathBuf;
+
+use glam::DVec2;
+
+use crate::field::batch::BatchSpec;
+use crate::field::{Activation, LawKind, Part};
+use crate::output::AtomicFile;
+use crate::presets;
+use crate::sim::World;
+
+use super::offscreen::{Figure, Gpu, OffscreenRenderer, write_png};
+use super::overlay::ColorLegend;
+use super::quiver::{ArrowMode, MAX_GRID, Quiver, QuiverGrid, QuiverStyle};
+use super::scene::{Marker, Scene};
+use super::{ColorScale, RenderError, WorldFrame, WorldView, palette};
+
+/// The largest image side the command accepts before asking the adapter
+/// (which may allow less).
+pub const MAX_SIZE: u32 = 16384;
+
+/// `circumnav field` arguments.
+#[derive(Clone, Debug, clap::Args)]
+pub struct FieldArgs {
+    /// A scenario file (TOML) or a preset name (see `circumnav presets`).
+    pub scenario: String,
+    /// Which law: gvf-sum, gvf-normalized or lyapunov.
+    #[arg(long, value_name = "LAW", required_unless_present = "activation")]
+    pub law: Option<String>,
+    /// Which part: total (Eq. 22, with obstacles), law, convergence,
+    /// circulation, time-varying (these three for the GVF laws only) or
+    /// repulsion.
+    #[arg(long, value_name = "PART", required_unless_present = "activation")]
+    pub part: Option<String>,
+    /// Draw every arrow the same length (colour still shows the magnitude);
+    /// default: length by magnitude, clamped.
+    #[arg(long)]
+    pub unit_arrows: bool,
+    /// Arrows a side (1 to 2048).
+    #[arg(long, value_name = "N", default_value_t = 32)]
+    pub grid: u32,
+    /// Image size in pixels, WxH.
+    #[arg(long, value_name = "WxH", default_value = "800x800")]
+    pub size: String,
+    /// World extent x0,x1,y0,y1 (default: centred on the target at T, wide
+    /// enough for the orbit and the obstacles).
+    #[arg(long, value_name = "x0,x1,y0,y1", allow_hyphen_values = true)]
+    pub extent: Option<String>,
+    /// Colour scale of the magnitude: linear or log.
+    #[arg(long, value_name = "SCALE", default_value = "log")]
+    pub color_scale: String,
+    /// Fly the scenario to this time (seconds) first; the field is drawn
+    /// for the target's state then.
+    #[arg(long, value_name = "T", default_value_t = 0.0)]
+    pub time: f64,
+    /// Overlay every law's flown path (and the target's) up to T.
+    #[arg(long)]
+    pub trajectory: bool,
+    /// Draw the obstacle activation curves P(ρ_o/R) of both shapes (the
+    /// paper's Fig. 11) instead of a field.
+    #[arg(long)]
+    pub activation: bool,
+    /// The picture's title (default: scenario, law, part, arrows, time).
+    #[arg(long, value_name = "TEXT")]
+    pub title: Option<String>,
+    /// The PNG to write.
+    #[arg(long, value_name = "FILE")]
+    pub png: PathBuf,
+}
+
+/// Why `circumnav field` failed.
+#[derive(Debug, thiserror::Error)]
+pub enum FieldError {
+    /// Bad input (exit code 2).
+    #[error("{0}")]
+    Input(String),
+    /// Rendering failed.
+    #[error(transparent)]
+    Render(#[from] RenderError),
+    /// Writing the PNG failed.
+    #[error("writing the PNG file {path}: {source}")]
+    Io {
+        /// The PNG path.
+        path: String,
+        /// The cause.
+        source: std::io::Error,
+    },
+}
+
+impl FieldError {
+    /// 2 for bad input (including a size the adapter does not allow), 1
+    /// otherwise.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            Self::Input(_) => 2,
+            Self::Render(
+                RenderError::BadSize { .. } | RenderError::BadGrid(_) | RenderError::Batch(_),
+            ) => 2,
+            Self::Render(_) | Self::Io { .. } => 1,
+        }
+    }
+}
+
+fn input(msg: impl Into<String>) -> FieldError {
+    FieldError::Input(msg.into())
+}
+
+/// What was drawn.
+#[derive(Clone, Debug)]
+pub struct FieldSummary {
+    /// Arrows drawn.
+    pub arrows: usize,
+    /// The world extent.
+    pub view: WorldView,
+    /// The adapter used.
+    pub adapter: String,
+}
+
+/// Parses `WxH`.
+pub fn parse_size(s: &str) -> Result<[u32; 2], FieldError> {
+    let bad = || {
+        input(format!(
+            "--size {s:?}: expected WxH, each side 1 to {MAX_SIZE} pixels (e.g. 800x800)"
+        ))
+    };
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let w: u32 = w.trim().parse().map_err(|_| bad())?;
+    let h: u32 = h.trim().parse().map_err(|_| bad())?;
+    if w == 0 || h == 0 || w > MAX_SIZE || h > MAX_SIZE {
+        return Err(bad());
+    }
+    Ok([w, h])
+}
+
+/// Parses `x0,x1,y0,y1` (finite, x0 < x1, y0 < y1).
+pub fn parse_extent(s: &str) -> Result<[f64; 4], FieldError> {
+    let bad = || {
+        input(format!(
+            "--extent {s:?}: expected x0,x1,y0,y1 with x0 < x1 and y0 < y1 (e.g. -20,20,-20,20)"
+        ))
+    };
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|p| p.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| bad())?;
+    match v[..] {
+        [x0, x1, y0, y1] if v.iter().all(|x| x.is_finite()) && x0 < x1 && y0 < y1 => {
+            Ok([x0, x1, y0, y1])
+        }
+        _ => Err(bad()),
+    }
+}
+
+/// Parses a law name.
+pub fn parse_law(s: &str) -> Result<LawKind, FieldError> {
+    LawKind::from_name(s).ok_or_else(|| {
+        input(format!(
+            "unknown law {s:?}: expected one of {}",
+            LawKind::ALL.map(LawKind::name).join(", ")
+        ))
+    })
+}
+
+/// Parses a part name and checks that it exists for `law`.
+pub fn parse_part(s: &str, law: LawKind) -> Result<Part, FieldError> {
+    let part = Part::from_name(s).ok_or_else(|| {
+        input(format!(
+            "unknown part {s:?}: expected one of {}",
+            Part::ALL.map(Part::name).join(", ")
+        ))
+    })?;
+    if !part.applies_to(law) {
+        return Err(input(format!(
+            "part `{}` does not exist for law `{}`: only the GVF laws have the parts \
+             convergence, circulation and time-varying",
+            part.name(),
+            law.name()
+        )));
+    }
+    Ok(part)
+}
+
+/// Runs `circumnav field`: checks every input before any work, proves the
+/// PNG path writable, renders, writes the PNG. Nothing is written on error.
+pub fn run(args: &FieldArgs) -> Result<FieldSummary, FieldError> {
+    let (law, part) = if args.activation {
+        (None, None)
+    } else {
+        let law = parse_law(args.law.as_deref().unwrap_or_default())?;
+        let part = parse_part(args.part.as_deref().unwrap_or_default(), law)?;
+        (Some(law), Some(part))
+    };
+    let color_scale = ColorScale::from_name(&args.color_scale).ok_or_else(|| {
+        input(format!(
+            "unknown colour scale {:?}: expected linear or log",
+            args.color_scale
+        ))
+    })?;
+    if args.grid == 0 || args.grid > MAX_GRID {
+        return Err(input(format!(
+            "--grid {}: must be 1 to {MAX_GRID} arrows a side",
+            args.grid
+        )));
+    }
+    let [w, h] = parse_size(&args.size)?;
+    let extent = args.extent.as_deref().map(parse_extent).transpose()?;
+    if !(args.time.is_finite() && args.time >= 0.0) {
+        return Err(input(format!(
+            "--time {}: must be a finite time ≥ 0 s",
+            args.time
+        )));
+    }
+    let loaded = presets::load_scenario(&args.scenario).map_err(|e| input(format!("{e}")))?;
+    let scenario = loaded.scenario;
+    let file = AtomicFile::create(&args.png).map_err(|e| {
+        input(format!(
+            "cannot write the PNG file {}: {e}",
+            args.png.display()
+        ))
+    })?;
+
+    let gpu = Gpu::fallback()?;
+    let adapter = gpu.describe();
+    let mut offscreen = OffscreenRenderer::new(gpu, w, h)?;
+
+    let (figure, arrows) = if args.activation {
+        (
+            activation_figure(&scenario, [w, h], args.title.as_deref()),
+            0,
+        )
+    } else {
+        let (Some(law), Some(part)) = (law, part) else {
+            return Err(input("--law and --part are required"));
+        };
+        let mut world = World::new(&scenario);
+        if args.trajectory {
+            world.record_series();
+        }
+        let steps = (args.time / scenario.dt_s).round() as u64;
+        for _ in 0..steps {
+            world.step();
+        }
+        let target = world.target();
+        let style = QuiverStyle {
+            arrows: if args.unit_arrows {
+                ArrowMode::Unit
+            } else {
+                ArrowMode::Scaled
+            },
+            color_scale,
+            ..QuiverStyle::default()
+        };
+        let mut scene = Scene::from_world(&world, args.trajectory);
+        if !args.trajectory {
+            // Without the flown paths the vehicles are not part of the picture.
+            scene = Scene::default();
+            for o in &scenario.obstacles {
+                scene.obstacle(o);
+            }
+            scene.standoff(target.position, scenario.guidance.standoff_radius);
+            scene.target(target.position, &[]);
+        }
+        let [x0, x1, y0, y1] = match extent {
+            Some(e) => e,
+            None => default_extent(&world, args.trajectory),
+        };
+        let plot = Figure::plot_rect([w, h], true, true);
+        let view = WorldView::fit_extent(x0, x1, y0, y1, plot.size());
+        let spec = BatchSpec {
+            config: world.field_config(),
+            target,
+            law,
+            part,
+        };
+        let quiver = Quiver::compute(&spec, &QuiverGrid::covering(&view, args.grid), &style)?;
+        let legend = ColorLegend::of(&quiver);
+        let n = quiver.arrows.len();
+        let title = args.title.clone().unwrap_or_else(|| {
+            format!(
+                "{}: {} / {} ({} arrows), t = {} s",
+                scenario.name,
+                law.name(),
+                part.name(),
+                if args.unit_arrows { "unit" } else { "scaled" },
+                args.time
+            )
+        });
+        let mut fig = Figure::new(
+            WorldFrame {
+                view,
+                quiver: Some(quiver),
+                scene,
+            },
+            title,
+        );
+        fig.legend = Some(legend);
+        if args.trajectory {
+            fig.lines = world
+                .flights()
+                .iter()
+                .enumerate()
+                .map(|(i, f)| (f.name().to_owned(), palette::law_color_by_name(f.name(), i)))
+                .chain([("target".to_owned(), palette::TARGET_TRAIL)])
+                .collect();
+        }
+        (fig, n)
+    };
+    let image = offscreen.render(&figure)?;
+    let path = args.png.display().to_string();
+    write_png(&image, file).map_err(|source| FieldError::Io { path, source })?;
+    Ok(FieldSummary {
+        arrows,
+        view: figure.frame.view,
+        adapter,
+    })
+}
+
+/// The extent centred on the target, wide enough for the orbit, the
+/// obstacles and (with `trajectory`) every flown path, with a margin.
+pub fn default_extent(world: &World, trajectory: bool) -> [f64; 4] {
+    let c = world.target().position;
+    let s = world.scenario();
+    let mut half = 2.0 * s.guidance.standoff_radius;
+    for o in &s.obstacles {
+        half = half.max((o.center - c).abs().max_element() + o.radius);
+    }
+    if trajectory {
+        let mut reach = |p: DVec2| half = half.max((p - c).abs().max_element());
+        reach(s.vehicle.start);
+        reach(s.target.start);
+        for f in world.flights() {
+            for x in f.series() {
+                reach(x.position);
+                reach(x.target);
+            }
+        }
+    }
+    let half = half * 1.1;
+    [c.x - half, c.x + half, c.y - half, c.y + half]
+}
+
+/// The paper's Fig. 11: `P(ρ_o/R)` for both activation shapes, the ½
+/// points marked.
+pub fn activation_figure(
+    scenario: &crate::sim::Scenario,
+    size: [u32; 2],
+    title: Option<&str>,
+) -> Figure {
+    let mut scene = Scene::default();
+    let colors = [[0.13, 0.37, 0.70, 1.0], [0.89, 0.10, 0.11, 1.0]];
+    let mut lines = Vec::new();
+    for (shape, color) in Activation::ALL.into_iter().zip(colors) {
+        let pts: Vec<DVec2> = (0..=300)
+            .map(|i| {
+                let s = 1.5 * f64::from(i) / 300.0;
+                DVec2::new(s, shape.eval(s, 1.0))
+            })
+            .collect();
+        scene.polyline(&pts, color, 2.5);
+        let h = shape.half_radius_fraction();
+        scene.segment(
+            DVec2::new(h, 0.0),
+            DVec2::new(h, 0.5),
+            [color[0], color[1], color[2], 0.5],
+            1.0,
+        );
+        scene.marker(DVec2::new(h, 0.5), Marker::Dot, 4.0, color);
+        let used = scenario.obstacles.iter().any(|o| o.activation == shape);
+        lines.push((
+            format!(
+                "{}{}: P(R·{h:.3}) = 1/2",
+                shape.name(),
+                if used { " (this scenario)" } else { "" }
+            ),
+            color,
+        ));
+    }
+    scene.segment(
+        DVec2::new(1.0, 0.0),
+        DVec2::new(1.0, 1.0),
+        [0.0, 0.0, 0.0, 0.6],
+        1.0,
+    );
+    let plot = Figure::plot_rect(size, true, false);
+    let _ = plot;
+    let view = WorldView::from_extent(-0.02, 1.52, -0.03, 1.05);
+    let mut fig = Figure::new(
+        WorldFrame {
+            view,
+            quiver: None,
+            scene,
+        },
+        title.unwrap_or("Obstacle activation P against ρ_o/R (Fig. 11)"),
+    );
+    fig.lines = lines;
+    fig.axis_labels = ["ρ_o / R".to_owned(), "P".to_owned()];
+    fig
+}

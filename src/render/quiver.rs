@@ -222,6 +222,17 @@ fn resolve_range(r: [f32; 2], scale: ColorScale) -> [f32; 2] {
     if !lo.is_finite() || !hi.is_finite() {
         return [1e-3, 1.0];
     }
+    // A constant magnitude (e.g. a normalized part) up to f32 rounding:
+    // centre it on the colormap instead of spreading rounding noise over it.
+    if hi - lo <= 1e-3 * hi.abs() {
+        let v = 0.5 * (lo + hi);
+        return match scale {
+            ColorScale::Log if v > 0.0 => [v / 10.0, v * 10.0],
+            ColorScale::Log => [1e-3, 1.0],
+            ColorScale::Linear if v != 0.0 => [v - 0.5 * v.abs(), v + 0.5 * v.abs()],
+            ColorScale::Linear => [-0.5, 0.5],
+        };
+    }
     if scale == ColorScale::Log {
         if hi <= 0.0 {
             hi = 1.0;
