@@ -7,6 +7,7 @@
 pub mod field;
 pub mod output;
 pub mod presets;
+pub mod record;
 pub mod render;
 pub mod report;
 pub mod sim;

@@ -50,6 +50,9 @@ struct RunArgs {
     /// Fly only this law (repeatable; overrides the scenario's `laws`).
     #[arg(long = "law", value_name = "NAME")]
     laws: Vec<LawArg>,
+    /// Recording for the rerun viewer (`--rrd`, `--connect`, `--spawn`, `--field-*`).
+    #[command(flatten)]
+    record: circumnav::record::RecordArgs,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -143,11 +146,36 @@ fn run(args: RunArgs) -> Result<(), Failure> {
         None => None,
     };
 
+    let recorder = args.record.open(&scenario).map_err(|e| {
+        if e.is_input() {
+            Failure::input(e)
+        } else {
+            Failure::from(e)
+        }
+    })?;
+    for note in recorder.iter().flat_map(|r| r.notes()) {
+        eprintln!("note: {note}");
+    }
+
     let mut world = World::new(&scenario);
     if csv.is_some() {
         world.record_series();
     }
-    world.run_to_end();
+    match recorder {
+        Some(recorder) => {
+            let summary = recorder.fly(&mut world)?;
+            eprintln!("{}", summary.message());
+            if summary.interrupted() {
+                return Err(Failure {
+                    code: 130,
+                    error: anyhow::anyhow!(
+                        "interrupted by Ctrl-C: the recording was finished and saved; exiting with 130"
+                    ),
+                });
+            }
+        }
+        None => world.run_to_end(),
+    }
     let report = RunReport::new(&world);
 
     if let Some(mut file) = csv {
