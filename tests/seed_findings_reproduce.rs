@@ -15,7 +15,7 @@ fn run(name: &str, f: impl FnOnce(&mut circumnav::sim::Scenario)) -> Vec<LawMetr
     w.metrics()
 }
 
-fn law<'a>(m: &'a [LawMetrics], k: LawKind) -> &'a LawMetrics {
+fn law(m: &[LawMetrics], k: LawKind) -> &LawMetrics {
     m.iter()
         .find(|x| x.law == k.name())
         .unwrap_or_else(|| panic!("no {k}"))

@@ -194,11 +194,19 @@ fn dispatch_inline<T: Real>(
     ox: &mut [T],
     oy: &mut [T],
 ) {
+    let n = xs.len();
+    let (ys, ox, oy) = (&ys[..n], &mut ox[..n], &mut oy[..n]);
+    // The loop is written out in each arm (no closure in between, which the
+    // compiler would not inline into the AVX2 copy).
     macro_rules! arms {
         ($obs:expr; $(($l:ident, $p:ident)),* $(,)?) => {
             match (law, part) {
                 $((LawKind::$l, Part::$p) => {
-                    map_points(|p| prep.eval(LawKind::$l, Part::$p, $obs, p), xs, ys, ox, oy)
+                    for i in 0..n {
+                        let v = prep.eval(LawKind::$l, Part::$p, $obs, V2::new(xs[i], ys[i]));
+                        ox[i] = v.x;
+                        oy[i] = v.y;
+                    }
                 })*
             }
         };
@@ -220,22 +228,5 @@ fn dispatch_inline<T: Real>(
         all_arms!(&[])
     } else {
         all_arms!(obstacles)
-    }
-}
-
-#[inline(always)]
-fn map_points<T: Real, F: Fn(V2<T>) -> V2<T>>(
-    f: F,
-    xs: &[T],
-    ys: &[T],
-    ox: &mut [T],
-    oy: &mut [T],
-) {
-    let n = xs.len();
-    let (ys, ox, oy) = (&ys[..n], &mut ox[..n], &mut oy[..n]);
-    for i in 0..n {
-        let v = f(V2::new(xs[i], ys[i]));
-        ox[i] = v.x;
-        oy[i] = v.y;
     }
 }

@@ -55,11 +55,7 @@ pub(crate) fn parts<T: Real>(d: V2<T>, r2: T, dz: T, ccw_sign: T, cdot: V2<T>) -
     // Clockwise: ∇α1 × ∇α2 = (2 d_y, −2 d_x); counter-clockwise its negative.
     let two_s = T::TWO * ccw_sign;
     let circ = V2::new(-(two_s * d.y), two_s * d.x);
-    let tv = if rho2 > T::ZERO {
-        d.scale(d.dot(cdot) / rho2)
-    } else {
-        V2::ZERO
-    };
+    let tv = d.scale(d.dot(cdot) / rho2).keep_if(rho2 > T::ZERO);
     Parts {
         conv_h,
         conv_z: -dz,
@@ -76,11 +72,10 @@ pub(crate) fn weighted<T: Real>(p: &Parts<T>, mode: GvfMode, g: T, h: T, l: T) -
         GvfMode::Normalized => {
             // û of the 3-D convergence vector, horizontal part only.
             let n2 = p.conv_h.length_squared() + p.conv_z * p.conv_z;
-            let conv = if n2 > T::ZERO && n2.is_finite() {
-                p.conv_h.scale(g / n2.sqrt())
-            } else {
-                V2::ZERO
-            };
+            let conv = p
+                .conv_h
+                .scale(g / n2.sqrt())
+                .keep_if((n2 > T::ZERO) & n2.is_finite());
             [
                 conv,
                 p.circ.normalize_or_zero().scale(h),
@@ -88,6 +83,21 @@ pub(crate) fn weighted<T: Real>(p: &Parts<T>, mode: GvfMode, g: T, h: T, l: T) -
             ]
         }
     }
+}
+
+/// The whole `gvf-sum` horizontal vector, fused: `V_conv` and `V_tv` are both
+/// along `d`, so `G V_conv + L V_tv = (−2Gα1 + L(d·ċ)/ρ²) d`, plus
+/// `H V_circ`. The same value as adding [`weighted`]'s parts (up to rounding),
+/// in a third of the operations: this is the hot path of the batch
+/// evaluator and of the simulation.
+///
+/// `k_conv = −2G`, `k_circ = 2H·(+1 ccw, −1 cw)`, `l_cdot = L ċ`.
+#[inline(always)]
+pub(crate) fn sum_fused<T: Real>(d: V2<T>, r2: T, k_conv: T, k_circ: T, l_cdot: V2<T>) -> V2<T> {
+    let rho2 = d.length_squared();
+    // At d = 0 the numerator is 0 too, so the guard changes nothing else.
+    let radial = (rho2 - r2) * k_conv + d.dot(l_cdot) / rho2.max(T::MIN_POSITIVE);
+    V2::new(d.x * radial - k_circ * d.y, d.y * radial + k_circ * d.x).finite_or_zero()
 }
 
 /// `V_conv = −(α1 ∇α1 + α2 ∇α2)` at `d = p − c`, as a 3-D vector.

@@ -344,6 +344,10 @@ pub(crate) struct Prepared<T> {
     pub l: T,
     pub speed: T,
     pub lyapunov_mode: LyapunovMode,
+    /// gvf-sum's folded weights: `−2G`, `2H·(±1)`, `L ċ`.
+    pub k_conv: T,
+    pub k_circ: T,
+    pub l_cdot: V2<T>,
 }
 
 impl<T: Real> Prepared<T> {
@@ -364,6 +368,9 @@ impl<T: Real> Prepared<T> {
             l: f(gp.l),
             speed: f(config.vehicle_speed),
             lyapunov_mode: gp.lyapunov_mode,
+            k_conv: f(-2.0 * gp.g),
+            k_circ: f(2.0 * gp.h * gp.orbit.ccw_sign::<f64>()),
+            l_cdot: V2::new(f(gp.l * target.velocity.x), f(gp.l * target.velocity.y)),
         }
     }
 
@@ -378,13 +385,13 @@ impl<T: Real> Prepared<T> {
     #[inline(always)]
     pub fn law(&self, law: LawKind, p: V2<T>) -> (V2<T>, bool) {
         match law {
-            LawKind::GvfSum | LawKind::GvfNormalized => {
-                let mode = if law == LawKind::GvfSum {
-                    GvfMode::Sum
-                } else {
-                    GvfMode::Normalized
-                };
-                let [a, b, c] = self.gvf_weighted(mode, p);
+            LawKind::GvfSum => {
+                let d = p.sub(self.center);
+                let v = gvf::sum_fused(d, self.r2, self.k_conv, self.k_circ, self.l_cdot);
+                (v, false)
+            }
+            LawKind::GvfNormalized => {
+                let [a, b, c] = self.gvf_weighted(GvfMode::Normalized, p);
                 (a.add(b).add(c).finite_or_zero(), false)
             }
             LawKind::Lyapunov => {

@@ -19,9 +19,6 @@ pub(crate) fn field<T: Real>(d: V2<T>, r: T, v: T, ccw_sign: T) -> V2<T> {
     let rho2 = d.length_squared();
     let rho = rho2.sqrt();
     let denom = rho * (rho2 + r * r);
-    if !(denom > T::ZERO) {
-        return V2::ZERO;
-    }
     let k = -(v / denom);
     let radial = rho2 - r * r;
     let cross = ccw_sign * T::TWO * rho * r;
@@ -29,6 +26,7 @@ pub(crate) fn field<T: Real>(d: V2<T>, r: T, v: T, ccw_sign: T) -> V2<T> {
         k * (d.x * radial + cross * d.y),
         k * (d.y * radial - cross * d.x),
     )
+    .keep_if(denom > T::ZERO)
     .finite_or_zero()
 }
 
@@ -40,18 +38,15 @@ pub(crate) fn moving<T: Real>(vl: V2<T>, c: V2<T>, v: T, mode: LyapunovMode) -> 
         LyapunovMode::Add => (vl.add(c), false),
         LyapunovMode::Exact => {
             let h = vl.normalize_or_zero();
-            if h == V2::ZERO {
-                return (vl.add(c), true);
-            }
             let hc = h.dot(c);
             let disc = hc * hc + v * v - c.length_squared();
-            if disc >= T::ZERO {
-                let alpha = -hc + disc.sqrt();
-                if alpha > T::ZERO {
-                    return (h.scale(alpha).add(c), false);
-                }
-            }
-            (vl.add(c), true)
+            let alpha = -hc + disc.sqrt();
+            // NaN compares false: a negative discriminant falls back too.
+            let solved = (h != V2::ZERO) & (disc >= T::ZERO) & (alpha > T::ZERO);
+            let exact = h.scale(alpha).add(c);
+            let add = vl.add(c);
+            let pick = |a: T, b: T| if solved { a } else { b };
+            (V2::new(pick(exact.x, add.x), pick(exact.y, add.y)), !solved)
         }
     }
 }

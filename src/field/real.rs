@@ -22,6 +22,8 @@ pub trait Real:
     const TWO: Self;
     /// π.
     const PI: Self;
+    /// The smallest positive normal number.
+    const MIN_POSITIVE: Self;
     /// Converts (rounding) from f64.
     fn from_f64(v: f64) -> Self;
     /// Widens to f64.
@@ -32,6 +34,8 @@ pub trait Real:
     fn exp(self) -> Self;
     /// Neither NaN nor infinite.
     fn is_finite(self) -> bool;
+    /// The larger of the two (the other one if either is NaN).
+    fn max(self, other: Self) -> Self;
 }
 
 macro_rules! impl_real {
@@ -41,6 +45,7 @@ macro_rules! impl_real {
             const ONE: Self = 1.0;
             const TWO: Self = 2.0;
             const PI: Self = $pi;
+            const MIN_POSITIVE: Self = <$t>::MIN_POSITIVE;
             #[inline(always)]
             fn from_f64(v: f64) -> Self {
                 v as $t
@@ -60,6 +65,10 @@ macro_rules! impl_real {
             #[inline(always)]
             fn is_finite(self) -> bool {
                 <$t>::is_finite(self)
+            }
+            #[inline(always)]
+            fn max(self, other: Self) -> Self {
+                <$t>::max(self, other)
             }
         }
     };
@@ -115,21 +124,26 @@ impl<T: Real> V2<T> {
     #[inline(always)]
     pub fn normalize_or_zero(self) -> Self {
         let l2 = self.length_squared();
-        if l2 > T::ZERO && l2.is_finite() {
-            self.scale(T::ONE / l2.sqrt())
-        } else {
-            Self::ZERO
-        }
+        let ok = (l2 > T::ZERO) & l2.is_finite();
+        self.scale(T::ONE / l2.sqrt()).keep_if(ok)
     }
 
     /// The vector itself when both components are finite, else zero.
     #[inline(always)]
     pub fn finite_or_zero(self) -> Self {
-        if self.x.is_finite() && self.y.is_finite() {
-            self
-        } else {
-            Self::ZERO
-        }
+        // `0·x` is 0 for a finite x and NaN otherwise: one compare for both.
+        self.keep_if(T::ZERO * self.x + T::ZERO * self.y == T::ZERO)
+    }
+
+    /// `self` if `keep`, else zero. Everything here is written as such
+    /// selects of values computed unconditionally (no early returns, no
+    /// short-circuit `&&`), so the batch loops vectorise.
+    #[inline(always)]
+    pub fn keep_if(self, keep: bool) -> Self {
+        Self::new(
+            if keep { self.x } else { T::ZERO },
+            if keep { self.y } else { T::ZERO },
+        )
     }
 }
 

@@ -81,8 +81,7 @@ impl TargetPath {
         {
             return None;
         }
-        let moving_until = self
-            .legs
+        self.legs
             .iter()
             .scan(0.0, |t, leg| {
                 *t += leg.duration_s;
@@ -90,8 +89,7 @@ impl TargetPath {
             })
             .filter(|&(_, moving)| moving)
             .map(|(end, _)| end)
-            .last();
-        moving_until
+            .last()
     }
 
     /// Every velocity the target takes: each leg's, and zero after the last
