@@ -11,3 +11,4 @@ pub mod record;
 pub mod render;
 pub mod report;
 pub mod sim;
+pub mod ui;

@@ -17,11 +17,15 @@ use circumnav::sim::World;
 #[command(
     name = "circumnav",
     version,
-    about = "Vector-field guidance lab for fixed-wing UAVs circling a moving target"
+    about = "Vector-field guidance lab for fixed-wing UAVs circling a moving target",
+    args_conflicts_with_subcommands = true
 )]
 struct Cli {
+    /// No subcommand: open the interactive app.
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
+    #[command(flatten)]
+    app: circumnav::ui::AppArgs,
 }
 
 #[derive(Subcommand)]
@@ -99,8 +103,12 @@ impl<E: Into<anyhow::Error>> From<E> for Failure {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run(args) => run(args),
-        Command::Field(args) => {
+        None => circumnav::ui::run_app(cli.app).map_err(|e| match e {
+            circumnav::ui::AppError::Window(_) => Failure::from(e),
+            _ => Failure::input(e),
+        }),
+        Some(Command::Run(args)) => run(args),
+        Some(Command::Field(args)) => {
             circumnav::render::cli::run(&args)
                 .map(|_| ())
                 .map_err(|e| Failure {
@@ -108,7 +116,7 @@ fn main() -> ExitCode {
                     error: e.into(),
                 })
         }
-        Command::Presets => {
+        Some(Command::Presets) => {
             for (name, description) in presets::describe_presets() {
                 println!("{name:16} {description}");
             }

@@ -1,0 +1,760 @@
+//! The [`App`]: owns the edited scenario and the flight, runs the fixed
+//! steps each frame, lays out the panels, then applies their commands.
+//!
+//! A parameter change rebuilds the world from the edited scenario (checked
+//! with [`Scenario::validate`]) and re-flies it from `t = 0` up to the
+//! current step, so the clock, the trails, the plot and the metrics all
+//! describe the scenario as it now stands (beyond
+//! [`REPLAY_MAX_STEPS`](super::state::REPLAY_MAX_STEPS) the flight restarts
+//! instead).
+
+use eframe::egui;
+use std::path::PathBuf;
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
+
+use egui::{Color32, RichText};
+use glam::DVec2;
+
+use crate::field::{Obstacle, Part};
+use crate::presets;
+use crate::sim::{Leg, Scenario, World};
+
+use super::bench::{Bench, BenchAction, BenchConfig};
+use super::commands::{Command, OBSTACLE_RADIUS_MAX, OBSTACLE_RADIUS_MIN};
+use super::controls::{self, ControlsInput};
+use super::plots;
+use super::state::{Flying, RunMode, SIM_SPEED_RANGE, Settings};
+use super::world_view::{self, SceneInput, ViewTransform, WorldViewState};
+
+/// The key of the settings in eframe's store.
+pub const SETTINGS_KEY: &str = "circumnav-settings";
+
+/// The most fixed steps one frame may run (a slow frame at ×100 catches up
+/// over several frames instead of freezing).
+pub const MAX_STEPS_PER_FRAME: u64 = 5000;
+
+/// Where settings are read from and written to.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Persistence {
+    /// Neither read nor written (`--no-persist`).
+    Off,
+    /// eframe's own store (the real app).
+    Eframe,
+    /// A JSON file (tests use a temporary one).
+    File(PathBuf),
+}
+
+/// How to start the app.
+#[derive(Clone, Debug)]
+pub struct AppOptions {
+    /// A scenario file or preset name that wins over the saved one.
+    pub scenario: Option<String>,
+    /// Where settings live.
+    pub persistence: Persistence,
+    /// Close after this many seconds of real time.
+    pub exit_after_s: Option<f64>,
+    /// Save a PNG of the window just before closing.
+    pub screenshot: Option<PathBuf>,
+    /// Run the frame benchmark.
+    pub bench: Option<BenchConfig>,
+}
+
+impl Default for AppOptions {
+    fn default() -> Self {
+        Self {
+            scenario: None,
+            persistence: Persistence::Off,
+            exit_after_s: None,
+            screenshot: None,
+            bench: None,
+        }
+    }
+}
+
+type ScreenshotSlot = Arc<Mutex<Option<Arc<egui::ColorImage>>>>;
+
+/// The app.
+pub struct App {
+    settings: Settings,
+    persistence: Persistence,
+    scenario: Scenario,
+    base_legs: Vec<Leg>,
+    source: String,
+    flying: Flying,
+    mode: RunMode,
+    accumulator_s: f64,
+    end_mark: Option<f64>,
+    past_end: bool,
+    selected: Option<usize>,
+    path_text: String,
+    message: Option<(bool, String)>,
+    view_state: WorldViewState,
+    gpu: bool,
+    started: Instant,
+    exit_after_s: Option<f64>,
+    screenshot_path: Option<PathBuf>,
+    screenshot: ScreenshotSlot,
+    screenshot_requested: bool,
+    closing: bool,
+    bench: Option<Bench>,
+}
+
+impl App {
+    /// Builds the app: settings from the store, the scenario (command line,
+    /// else the last one used, else `seed-pulse`), and the GPU renderer when
+    /// the wgpu backend is there.
+    pub fn new(cc: &eframe::CreationContext<'_>, options: AppOptions) -> Self {
+        let settings: Settings = match &options.persistence {
+            Persistence::Off => Settings::default(),
+            Persistence::Eframe => cc
+                .storage
+                .and_then(|s| eframe::get_value(s, SETTINGS_KEY))
+                .unwrap_or_default(),
+            Persistence::File(p) => std::fs::read_to_string(p)
+                .ok()
+                .and_then(|t| serde_json::from_str(&t).ok())
+                .unwrap_or_default(),
+        };
+        let mut message = None;
+        let (scenario, source) = match Self::initial_scenario(&options, &settings) {
+            Ok(x) => x,
+            Err(e) => {
+                message = Some((true, e));
+                Self::fallback_scenario()
+            }
+        };
+        let gpu = match &cc.wgpu_render_state {
+            Some(rs) => {
+                crate::render::app::install(rs);
+                true
+            }
+            None => false,
+        };
+        cc.egui_ctx.set_theme(egui::Theme::Light);
+        let flying = Flying::new(&scenario, 0);
+        let mut view_state = WorldViewState::default();
+        // A scenario from the command line or a fresh start: fit it.
+        view_state.fit_requested = options.scenario.is_some() || settings.last_source.is_none();
+        let path_text = if source.starts_with("preset:") {
+            String::new()
+        } else {
+            source.clone()
+        };
+        let mut settings = settings;
+        settings.view.sim_speed = settings
+            .view
+            .sim_speed
+            .clamp(*SIM_SPEED_RANGE.start(), *SIM_SPEED_RANGE.end());
+        if !settings.view.sim_speed.is_finite() {
+            settings.view.sim_speed = 1.0;
+        }
+        Self {
+            persistence: options.persistence,
+            base_legs: scenario.target.legs.clone(),
+            scenario,
+            source,
+            flying,
+            mode: RunMode::Running,
+            accumulator_s: 0.0,
+            end_mark: None,
+            past_end: false,
+            selected: None,
+            path_text,
+            message,
+            view_state,
+            gpu,
+            started: Instant::now(),
+            exit_after_s: options.exit_after_s,
+            screenshot_path: options.screenshot,
+            screenshot: Arc::new(Mutex::new(None)),
+            screenshot_requested: false,
+            closing: false,
+            bench: options.bench.map(Bench::new),
+            settings,
+        }
+    }
+
+    fn fallback_scenario() -> (Scenario, String) {
+        match presets::preset("seed-pulse") {
+            Some(Ok(s)) => (s, "preset:seed-pulse".to_owned()),
+            // The presets are tested; this is only here to avoid a panic.
+            _ => {
+                let text = presets::SCENARIO_PRESETS[0].1;
+                let s = Scenario::from_toml_str(text, "preset", "seed-pulse")
+                    .unwrap_or_else(|_| unreachable_scenario());
+                (s, "preset:seed-pulse".to_owned())
+            }
+        }
+    }
+
+    fn initial_scenario(
+        options: &AppOptions,
+        settings: &Settings,
+    ) -> Result<(Scenario, String), String> {
+        if let Some(arg) = &options.scenario {
+            return presets::load_scenario(arg)
+                .map(|l| (l.scenario, l.source))
+                .map_err(|e| e.to_string());
+        }
+        if let Some(toml) = &settings.last_scenario_toml {
+            let source = settings
+                .last_source
+                .clone()
+                .unwrap_or_else(|| "saved".to_owned());
+            if let Ok(s) = Scenario::from_toml_str(toml, "saved settings", "saved") {
+                return Ok((s, source));
+            }
+        }
+        if let Some(src) = &settings.last_source
+            && let Ok(l) = presets::load_scenario(src.strip_prefix("preset:").unwrap_or(src))
+        {
+            return Ok((l.scenario, l.source));
+        }
+        Ok(Self::fallback_scenario())
+    }
+
+    // ---- read access (tests and panels) ----
+
+    /// The scenario as edited.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The world in flight.
+    pub fn world(&self) -> &World {
+        &self.flying.world
+    }
+
+    /// The flight with its trails and history.
+    pub fn flying(&self) -> &Flying {
+        &self.flying
+    }
+
+    /// Running or paused.
+    pub fn run_mode(&self) -> RunMode {
+        self.mode
+    }
+
+    /// Paused at the end of the duration: the time of the mark.
+    pub fn end_mark(&self) -> Option<f64> {
+        self.end_mark
+    }
+
+    /// The selected obstacle.
+    pub fn selected_obstacle(&self) -> Option<usize> {
+        self.selected
+    }
+
+    /// The last message shown: `(is_error, text)`.
+    pub fn message(&self) -> Option<&(bool, String)> {
+        self.message.as_ref()
+    }
+
+    /// Where the scenario came from (a path or `preset:NAME`).
+    pub fn source(&self) -> &str {
+        &self.source
+    }
+
+    /// The saved settings as they stand.
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    /// The view settings, editable (tests set zoom and centre).
+    pub fn view_settings_mut(&mut self) -> &mut super::state::ViewSettings {
+        &mut self.settings.view
+    }
+
+    /// The world view's transform in the last frame.
+    pub fn view_transform(&self) -> Option<ViewTransform> {
+        self.view_state.transform
+    }
+
+    /// The quiver of the last frame.
+    pub fn quiver(&self) -> &world_view::QuiverData {
+        &self.view_state.quiver
+    }
+
+    /// Whether the last frame's quiver went through the GPU renderer.
+    pub fn gpu_quiver(&self) -> bool {
+        self.view_state.gpu_quiver
+    }
+
+    /// Applies a command now (what the panels' commands go through).
+    pub fn apply(&mut self, cmd: Command) {
+        match cmd {
+            Command::SetParam(p, v) => {
+                let base = self.base_legs.clone();
+                self.edit(|s| p.set(s, v, &base));
+            }
+            Command::SetOrbit(o) => self.edit(|s| s.guidance.orbit = o),
+            Command::SetHeadingMode(m) => self.edit(|s| s.vehicle.heading_mode = m),
+            Command::SetLyapunovMode(m) => self.edit(|s| s.guidance.lyapunov_mode = m),
+            Command::SetLawFlown(law, on) => self.edit(|s| {
+                let mut laws: Vec<_> = crate::field::LawKind::ALL
+                    .into_iter()
+                    .filter(|l| if *l == law { on } else { s.laws.contains(l) })
+                    .collect();
+                if laws.is_empty() {
+                    laws = s.laws.clone();
+                }
+                s.laws = laws;
+            }),
+            Command::MoveObstacle { index, to } => {
+                if to.is_finite() {
+                    self.edit(|s| {
+                        if let Some(o) = s.obstacles.get_mut(index) {
+                            o.center = to;
+                        }
+                    });
+                }
+            }
+            Command::AddObstacle { at } => {
+                if at.is_finite() {
+                    let r = (self.scenario.guidance.standoff_radius * 0.6)
+                        .clamp(OBSTACLE_RADIUS_MIN * 10.0, OBSTACLE_RADIUS_MAX / 2.0);
+                    let like = self.scenario.obstacles.last().copied();
+                    self.edit(|s| {
+                        s.obstacles.push(Obstacle {
+                            center: at,
+                            radius: like.map_or(r, |o| o.radius),
+                            weight: like.map_or(50.0, |o| o.weight),
+                            inner_radius: Obstacle::DEFAULT_INNER_RADIUS,
+                            activation: like.map_or_else(Default::default, |o| o.activation),
+                        });
+                    });
+                    self.selected = Some(self.scenario.obstacles.len().saturating_sub(1));
+                }
+            }
+            Command::ResizeObstacle { index, radius } => {
+                if radius.is_finite() {
+                    let r = radius.clamp(OBSTACLE_RADIUS_MIN, OBSTACLE_RADIUS_MAX);
+                    self.edit(|s| {
+                        if let Some(o) = s.obstacles.get_mut(index) {
+                            o.radius = r;
+                            o.inner_radius = o.inner_radius.min(r * 0.5);
+                        }
+                    });
+                }
+            }
+            Command::SetObstacleWeight { index, weight } => {
+                if weight.is_finite() {
+                    self.edit(|s| {
+                        if let Some(o) = s.obstacles.get_mut(index) {
+                            o.weight = weight.clamp(0.0, 200.0);
+                        }
+                    });
+                }
+            }
+            Command::SetObstacleActivation { index, activation } => self.edit(|s| {
+                if let Some(o) = s.obstacles.get_mut(index) {
+                    o.activation = activation;
+                }
+            }),
+            Command::DeleteObstacle { index } => {
+                if index < self.scenario.obstacles.len() {
+                    self.edit(|s| {
+                        s.obstacles.remove(index);
+                    });
+                    self.selected = None;
+                }
+            }
+            Command::Select(i) => {
+                self.selected = i.filter(|i| *i < self.scenario.obstacles.len());
+            }
+            Command::LoadPreset(name) => match presets::preset(&name) {
+                Some(Ok(s)) => self.load(s, format!("preset:{name}")),
+                Some(Err(e)) => self.message = Some((true, e.to_string())),
+                None => self.message = Some((true, format!("no preset named `{name}`"))),
+            },
+            Command::LoadFile(path) => {
+                if path.is_empty() {
+                    self.message = Some((true, "type a scenario file's path first".to_owned()));
+                } else {
+                    match presets::load_scenario(&path) {
+                        Ok(l) => self.load(l.scenario, l.source),
+                        Err(e) => {
+                            self.message =
+                                Some((true, format!("{e}\n(the current scenario is unchanged)")));
+                        }
+                    }
+                }
+            }
+            Command::SaveFile(path) => self.save_scenario(&path),
+            Command::Reset => {
+                self.flying = Flying::new(&self.scenario, 0);
+                self.end_mark = None;
+                self.past_end = false;
+                self.accumulator_s = 0.0;
+            }
+            Command::Play => {
+                if self.end_mark.is_some() {
+                    self.past_end = true;
+                    self.end_mark = None;
+                }
+                self.mode = RunMode::Running;
+            }
+            Command::Pause => {
+                self.mode = RunMode::Paused;
+                self.accumulator_s = 0.0;
+            }
+            Command::Step => {
+                self.mode = RunMode::Paused;
+                self.accumulator_s = 0.0;
+                if self.end_mark.is_some() {
+                    self.past_end = true;
+                    self.end_mark = None;
+                }
+                self.flying.step();
+            }
+            Command::Continue => {
+                self.past_end = true;
+                self.end_mark = None;
+                self.mode = RunMode::Running;
+            }
+            Command::SetSimSpeed(x) => {
+                if x.is_finite() {
+                    self.settings.view.sim_speed =
+                        x.clamp(*SIM_SPEED_RANGE.start(), *SIM_SPEED_RANGE.end());
+                }
+            }
+            Command::SetQuiver(law, part) => {
+                self.settings.view.quiver_law = law;
+                self.settings.view.quiver_part = if part.applies_to(law) {
+                    part
+                } else {
+                    Part::Total
+                };
+            }
+            Command::ResetView => self.view_state.fit_requested = true,
+        }
+    }
+
+    /// Edits a copy of the scenario; if it validates it replaces the
+    /// scenario and the world is re-flown to the current step, else the
+    /// error is shown and nothing changes.
+    fn edit(&mut self, f: impl FnOnce(&mut Scenario)) {
+        let mut s = self.scenario.clone();
+        f(&mut s);
+        if s == self.scenario {
+            return;
+        }
+        match s.validate("edited scenario") {
+            Ok(()) => {
+                let k = self.flying.world.step_index();
+                self.scenario = s;
+                self.flying = Flying::new(&self.scenario, k);
+                if self.flying.world.step_index() < k {
+                    // Too long to re-fly: the flight restarted.
+                    self.end_mark = None;
+                    self.past_end = false;
+                }
+            }
+            Err(e) => self.message = Some((true, e.to_string())),
+        }
+    }
+
+    fn load(&mut self, s: Scenario, source: String) {
+        self.message = Some((false, format!("loaded {}", s.name)));
+        self.base_legs = s.target.legs.clone();
+        self.scenario = s;
+        self.source = source;
+        if !self.source.starts_with("preset:") {
+            self.path_text = self.source.clone();
+        }
+        self.selected = None;
+        self.flying = Flying::new(&self.scenario, 0);
+        self.end_mark = None;
+        self.past_end = false;
+        self.accumulator_s = 0.0;
+        self.mode = RunMode::Running;
+        self.view_state.fit_requested = true;
+    }
+
+    fn save_scenario(&mut self, path: &str) {
+        if path.is_empty() {
+            self.message = Some((true, "type a path to save to first".to_owned()));
+            return;
+        }
+        let text = self.scenario.to_toml_string();
+        let result =
+            crate::output::AtomicFile::create(std::path::Path::new(path)).and_then(|mut f| {
+                use std::io::Write as _;
+                f.write_all(text.as_bytes())?;
+                f.commit()
+            });
+        self.message = Some(match result {
+            Ok(()) => {
+                self.source = path.to_owned();
+                (false, format!("saved {path}"))
+            }
+            Err(e) => (true, format!("cannot save {path}: {e}")),
+        });
+    }
+
+    /// The settings as they would be saved now.
+    fn current_settings(&self) -> Settings {
+        let mut s = self.settings.clone();
+        s.last_source = Some(self.source.clone());
+        s.last_scenario_toml = Some(self.scenario.to_toml_string());
+        s
+    }
+
+    /// Writes the settings to the [`Persistence::File`] store (eframe's
+    /// store is written by eframe through [`eframe::App::save`]).
+    pub fn save_settings(&self) -> std::io::Result<()> {
+        if let Persistence::File(p) = &self.persistence {
+            let text = serde_json::to_string_pretty(&self.current_settings())
+                .map_err(std::io::Error::other)?;
+            std::fs::write(p, text)?;
+        }
+        Ok(())
+    }
+
+    /// Runs the fixed steps this frame owes: real time × speed, in whole
+    /// steps of `dt`; pauses with a mark at the end of the duration.
+    fn advance(&mut self, real_dt_s: f64) {
+        if self.mode != RunMode::Running {
+            return;
+        }
+        let dt = self.scenario.dt_s;
+        let speed = self.settings.view.sim_speed;
+        self.accumulator_s += real_dt_s.clamp(0.0, 0.25) * speed;
+        let owed = (self.accumulator_s / dt).floor();
+        let n = if owed.is_finite() && owed > 0.0 {
+            (owed as u64).min(MAX_STEPS_PER_FRAME)
+        } else {
+            0
+        };
+        self.accumulator_s -= owed.max(0.0) * dt;
+        if !(self.accumulator_s.is_finite()) || self.accumulator_s > dt * MAX_STEPS_PER_FRAME as f64
+        {
+            self.accumulator_s = 0.0;
+        }
+        for _ in 0..n {
+            if !self.past_end && self.flying.world.is_finished() {
+                break;
+            }
+            self.flying.step();
+        }
+        if !self.past_end && self.flying.world.is_finished() {
+            self.mode = RunMode::Paused;
+            self.end_mark = Some(self.flying.world.time());
+            self.accumulator_s = 0.0;
+        }
+    }
+
+    fn exit_and_screenshot(&mut self, ctx: &egui::Context) {
+        let Some(after) = self.exit_after_s else {
+            return;
+        };
+        if self.closing {
+            return;
+        }
+        if self.started.elapsed().as_secs_f64() < after {
+            return;
+        }
+        let Some(path) = self.screenshot_path.clone() else {
+            self.closing = true;
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            return;
+        };
+        if !self.screenshot_requested {
+            self.screenshot_requested = true;
+            let slot = self.screenshot.clone();
+            let ctx2 = ctx.clone();
+            ctx.request_screenshot(move |image| {
+                if let Ok(mut s) = slot.lock() {
+                    *s = Some(image);
+                }
+                ctx2.request_repaint();
+            });
+            return;
+        }
+        let image = self.screenshot.lock().ok().and_then(|mut s| s.take());
+        if let Some(image) = image {
+            if let Err(e) = save_png(&path, &image) {
+                eprintln!("error: cannot write the screenshot {}: {e}", path.display());
+            }
+            self.closing = true;
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        } else if self.started.elapsed().as_secs_f64() > after + 20.0 {
+            eprintln!("error: no screenshot arrived within 20 s; closing without one");
+            self.closing = true;
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+    }
+
+    fn bench_frame(&mut self, ctx: &egui::Context, frame: &eframe::Frame) {
+        let Some(bench) = &mut self.bench else {
+            return;
+        };
+        match bench.on_frame(frame.info().cpu_usage) {
+            BenchAction::Continue => {
+                self.settings.view.sim_speed = 1.0;
+                self.mode = RunMode::Running;
+            }
+            BenchAction::Fast => {
+                self.settings.view.sim_speed = 100.0;
+                self.mode = RunMode::Running;
+                // Keep flying past the end, as a user at ×100 would.
+                self.past_end = true;
+                self.end_mark = None;
+            }
+            BenchAction::Finish => {
+                if !self.closing {
+                    println!("circumnav app benchmark: {} ", self.scenario.name);
+                    for line in &bench.report {
+                        println!("{line}");
+                    }
+                    self.closing = true;
+                    ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+                }
+            }
+        }
+    }
+}
+
+/// Only reached if a built-in preset failed to parse (a test catches that).
+fn unreachable_scenario() -> Scenario {
+    let mut s = crate::sim::Scenario {
+        name: "empty".to_owned(),
+        description: String::new(),
+        dt_s: 0.1,
+        duration_s: 100.0,
+        laws: crate::field::LawKind::ALL.to_vec(),
+        epsilon: None,
+        peak_after_s: 0.0,
+        guidance: crate::field::GuidanceParams::default(),
+        vehicle: crate::sim::VehicleConfig {
+            speed: 1.0,
+            turn_rate_max_rad_s: 0.35,
+            start: DVec2::new(-10.0, 0.0),
+            start_heading_rad: 0.0,
+            heading_mode: crate::sim::HeadingMode::BangBang,
+        },
+        wind: crate::sim::Wind::default(),
+        target: crate::sim::TargetPath::still(DVec2::ZERO),
+        obstacles: Vec::new(),
+    };
+    s.guidance.standoff_radius = 4.0;
+    s
+}
+
+/// Writes an egui screenshot as PNG.
+pub fn save_png(path: &std::path::Path, image: &egui::ColorImage) -> Result<(), String> {
+    let [w, h] = image.size;
+    let mut bytes = Vec::with_capacity(w * h * 4);
+    for p in &image.pixels {
+        bytes.extend_from_slice(&p.to_srgba_unmultiplied());
+    }
+    let buf = image::RgbaImage::from_raw(w as u32, h as u32, bytes)
+        .ok_or_else(|| "screenshot buffer has the wrong size".to_owned())?;
+    buf.save(path).map_err(|e| e.to_string())
+}
+
+impl eframe::App for App {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
+        self.bench_frame(&ctx, frame);
+        self.exit_and_screenshot(&ctx);
+        let real_dt = f64::from(ui.input(|i| i.stable_dt));
+        self.advance(real_dt);
+        if self.mode == RunMode::Running || self.exit_after_s.is_some() || self.bench.is_some() {
+            ctx.request_repaint();
+        }
+
+        let mut cmds: Vec<Command> = Vec::new();
+        let controls_input = ControlsInput {
+            scenario: &self.scenario,
+            source: &self.source,
+            mode: self.mode,
+            time_s: self.flying.world.time(),
+            steps: (
+                self.flying.world.step_index(),
+                self.flying.world.total_steps(),
+            ),
+            selected: self.selected,
+            end_mark: self.end_mark,
+            message: self.message.as_ref(),
+            gpu_quiver: self.view_state.gpu_quiver || !self.gpu,
+        };
+        egui::Panel::left("controls")
+            .resizable(true)
+            .default_size(300.0)
+            .min_size(240.0)
+            .show(ui, |ui| {
+                controls::show(
+                    ui,
+                    &controls_input,
+                    &mut self.settings.view,
+                    &mut self.path_text,
+                    &mut cmds,
+                );
+            });
+        egui::Panel::bottom("plots")
+            .resizable(true)
+            .default_size(250.0)
+            .min_size(140.0)
+            .show(ui, |ui| {
+                ui.add_space(4.0);
+                plots::show(ui, &self.scenario, &self.flying, self.end_mark);
+            });
+        egui::CentralPanel::default()
+            .frame(egui::Frame::NONE)
+            .show(ui, |ui| {
+                if plots::warnings(ui, &self.flying) {
+                    ui.add_space(2.0);
+                }
+                if let Some((true, text)) = &self.message {
+                    ui.label(
+                        RichText::new(format!("Error: {text}"))
+                            .color(Color32::from_rgb(180, 20, 20))
+                            .strong(),
+                    );
+                }
+                let input = SceneInput {
+                    scenario: &self.scenario,
+                    flying: &self.flying,
+                    selected: self.selected,
+                    end_mark: self.end_mark,
+                    gpu: self.gpu,
+                };
+                world_view::show(
+                    ui,
+                    &mut self.settings.view,
+                    &mut self.view_state,
+                    &input,
+                    &mut cmds,
+                );
+            });
+
+        // After the layout: apply what the widgets asked for.
+        let had = !cmds.is_empty();
+        for c in cmds {
+            self.apply(c);
+        }
+        if had {
+            ctx.request_repaint();
+        }
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        match &self.persistence {
+            Persistence::Eframe => {
+                eframe::set_value(storage, SETTINGS_KEY, &self.current_settings())
+            }
+            Persistence::File(_) => {
+                if let Err(e) = self.save_settings() {
+                    eprintln!("warning: cannot save the settings: {e}");
+                }
+            }
+            Persistence::Off => {}
+        }
+    }
+
+    fn persist_egui_memory(&self) -> bool {
+        self.persistence != Persistence::Off
+    }
+}

@@ -1,0 +1,358 @@
+//! The side panel: scenario (presets, open, save), simulation (play, pause,
+//! step, reset, speed), the quiver's settings, the scenario's sliders, the
+//! laws flown, and the obstacles (the palette to drag from, the selected
+//! one's radius, weight and activation).
+
+use eframe::egui;
+use egui::{Color32, RichText};
+
+use crate::field::{Activation, LawKind, LyapunovMode, Orbit, Part};
+use crate::presets::SCENARIO_PRESETS;
+use crate::sim::{HeadingMode, Scenario};
+
+use super::commands::{Command, ObstacleParam, Param};
+use super::state::{ColorScale, GRID_DENSITY_RANGE, RunMode, SIM_SPEED_RANGE, ViewSettings};
+use super::world_view::{PaletteObstacle, law_color};
+
+/// What the panel reads (besides the view settings it edits in place).
+pub struct ControlsInput<'a> {
+    /// The edited scenario.
+    pub scenario: &'a Scenario,
+    /// Where it came from.
+    pub source: &'a str,
+    /// Running or paused.
+    pub mode: RunMode,
+    /// Simulation time.
+    pub time_s: f64,
+    /// Steps so far and in the scenario.
+    pub steps: (u64, u64),
+    /// The selected obstacle.
+    pub selected: Option<usize>,
+    /// Paused at the end of the scenario.
+    pub end_mark: Option<f64>,
+    /// The last message: `(is_error, text)`.
+    pub message: Option<&'a (bool, String)>,
+    /// Whether the quiver goes through the GPU renderer.
+    pub gpu_quiver: bool,
+}
+
+/// Shows the panel. `path` is the path field's text; view settings that
+/// touch no scenario are edited in place.
+pub fn show(
+    ui: &mut egui::Ui,
+    input: &ControlsInput<'_>,
+    view: &mut ViewSettings,
+    path: &mut String,
+    cmds: &mut Vec<Command>,
+) {
+    let s = input.scenario;
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        ui.heading("circumnav");
+        ui.label(RichText::new(&s.name).strong());
+        ui.label(RichText::new(input.source).small().weak());
+
+        section(ui, "Scenario", |ui| {
+            let mut picked: Option<&str> = None;
+            egui::ComboBox::from_label("preset")
+                .selected_text(
+                    SCENARIO_PRESETS
+                        .iter()
+                        .find(|(n, _)| input.source == format!("preset:{n}"))
+                        .map_or("(choose)", |(n, _)| *n),
+                )
+                .show_ui(ui, |ui| {
+                    for (name, _) in SCENARIO_PRESETS {
+                        if ui.selectable_label(false, name).clicked() {
+                            picked = Some(name);
+                        }
+                    }
+                });
+            if let Some(name) = picked {
+                cmds.push(Command::LoadPreset(name.to_owned()));
+            }
+            ui.horizontal(|ui| {
+                ui.label("file");
+                ui.add(
+                    egui::TextEdit::singleline(path)
+                        .hint_text("path/to/scenario.toml")
+                        .desired_width(170.0),
+                );
+            });
+            ui.horizontal(|ui| {
+                if ui.button("Open").clicked() {
+                    cmds.push(Command::LoadFile(path.trim().to_owned()));
+                }
+                if ui.button("Save").clicked() {
+                    cmds.push(Command::SaveFile(path.trim().to_owned()));
+                }
+            });
+            if let Some((is_error, text)) = input.message {
+                let col = if *is_error {
+                    Color32::from_rgb(255, 110, 100)
+                } else {
+                    Color32::from_rgb(140, 220, 140)
+                };
+                ui.label(RichText::new(text).color(col));
+            }
+        });
+
+        section(ui, "Simulation", |ui| {
+            ui.horizontal(|ui| {
+                match input.mode {
+                    RunMode::Running => {
+                        if ui.button("Pause").clicked() {
+                            cmds.push(Command::Pause);
+                        }
+                    }
+                    RunMode::Paused => {
+                        if ui.button("Play").clicked() {
+                            cmds.push(Command::Play);
+                        }
+                    }
+                }
+                if ui.button("Step").clicked() {
+                    cmds.push(Command::Step);
+                }
+                if ui.button("Reset").clicked() {
+                    cmds.push(Command::Reset);
+                }
+            });
+            if input.end_mark.is_some() {
+                ui.horizontal(|ui| {
+                    ui.label(RichText::new("end of scenario").color(Color32::YELLOW));
+                    if ui.button("Continue").clicked() {
+                        cmds.push(Command::Continue);
+                    }
+                });
+            }
+            ui.label(format!(
+                "t = {:.1} s   step {} / {}",
+                input.time_s, input.steps.0, input.steps.1
+            ));
+            let mut speed = view.sim_speed;
+            let r = ui.add(
+                egui::Slider::new(&mut speed, SIM_SPEED_RANGE)
+                    .logarithmic(true)
+                    .text("sim speed ×"),
+            );
+            if r.changed() {
+                cmds.push(Command::SetSimSpeed(speed));
+            }
+        });
+
+        section(ui, "Quiver", |ui| {
+            let mut law = view.quiver_law;
+            let mut part = view.quiver_part;
+            egui::ComboBox::from_label("law shown")
+                .selected_text(law.name())
+                .show_ui(ui, |ui| {
+                    for l in LawKind::ALL {
+                        ui.selectable_value(&mut law, l, l.name());
+                    }
+                });
+            egui::ComboBox::from_label("part shown")
+                .selected_text(part.name())
+                .show_ui(ui, |ui| {
+                    for p in Part::ALL {
+                        if p.applies_to(law) {
+                            ui.selectable_value(&mut part, p, p.name());
+                        }
+                    }
+                });
+            if !part.applies_to(law) {
+                part = Part::Total;
+            }
+            if (law, part) != (view.quiver_law, view.quiver_part) {
+                cmds.push(Command::SetQuiver(law, part));
+            }
+            ui.horizontal(|ui| {
+                ui.radio_value(&mut view.unit_arrows, true, "unit arrows");
+                ui.radio_value(&mut view.unit_arrows, false, "scaled");
+            });
+            ui.add(
+                egui::Slider::new(&mut view.grid_density, GRID_DENSITY_RANGE).text("grid density"),
+            );
+            ui.horizontal(|ui| {
+                ui.label("colour");
+                ui.radio_value(&mut view.color_scale, ColorScale::Linear, "linear |v|");
+                ui.radio_value(&mut view.color_scale, ColorScale::Log, "log |v|");
+            });
+            ui.horizontal(|ui| {
+                ui.checkbox(&mut view.follow_target, "follow target");
+                if ui.button("Reset view").clicked() {
+                    cmds.push(Command::ResetView);
+                }
+            });
+            if !input.gpu_quiver {
+                ui.label(
+                    RichText::new("quiver: egui painter (no GPU renderer)")
+                        .small()
+                        .weak(),
+                );
+            }
+        });
+
+        section(ui, "Guidance", |ui| {
+            for p in [
+                Param::G,
+                Param::H,
+                Param::L,
+                Param::StandoffRadius,
+                Param::PlaneOffset,
+            ] {
+                param_slider(ui, s, p, cmds);
+            }
+            let mut orbit = s.guidance.orbit;
+            ui.horizontal(|ui| {
+                ui.label("orbit");
+                ui.radio_value(&mut orbit, Orbit::Cw, "cw");
+                ui.radio_value(&mut orbit, Orbit::Ccw, "ccw");
+            });
+            if orbit != s.guidance.orbit {
+                cmds.push(Command::SetOrbit(orbit));
+            }
+            let mut lm = s.guidance.lyapunov_mode;
+            ui.horizontal(|ui| {
+                ui.label("Lyapunov moving target");
+                ui.radio_value(&mut lm, LyapunovMode::Add, "add");
+                ui.radio_value(&mut lm, LyapunovMode::Exact, "exact");
+            });
+            if lm != s.guidance.lyapunov_mode {
+                cmds.push(Command::SetLyapunovMode(lm));
+            }
+        });
+
+        section(ui, "Vehicle, target, wind", |ui| {
+            for p in [
+                Param::VehicleSpeed,
+                Param::TurnRateDegS,
+                Param::TargetSpeed,
+                Param::WindSpeed,
+                Param::WindDirectionDeg,
+            ] {
+                param_slider(ui, s, p, cmds);
+            }
+            let mut hm = s.vehicle.heading_mode;
+            ui.horizontal(|ui| {
+                ui.label("heading");
+                ui.radio_value(&mut hm, HeadingMode::BangBang, "bang-bang");
+                ui.radio_value(&mut hm, HeadingMode::RateLimited, "rate-limited");
+            });
+            if hm != s.vehicle.heading_mode {
+                cmds.push(Command::SetHeadingMode(hm));
+            }
+            ui.label("laws flown");
+            ui.horizontal_wrapped(|ui| {
+                for law in LawKind::ALL {
+                    let flown = s.laws.contains(&law);
+                    let mut on = flown;
+                    let only = flown && s.laws.len() == 1;
+                    let r = ui.add_enabled(
+                        !only,
+                        egui::Checkbox::new(
+                            &mut on,
+                            RichText::new(law.name()).color(law_color(law)),
+                        ),
+                    );
+                    if r.changed() && on != flown {
+                        cmds.push(Command::SetLawFlown(law, on));
+                    }
+                }
+            });
+        });
+
+        section(ui, "Obstacles", |ui| {
+            ui.horizontal(|ui| {
+                let id = egui::Id::unique("obstacle-palette");
+                ui.dnd_drag_source(id, PaletteObstacle, |ui| {
+                    egui::Frame::new()
+                        .fill(Color32::from_gray(60))
+                        .stroke(egui::Stroke::new(1.5, Color32::from_gray(200)))
+                        .corner_radius(12.0)
+                        .inner_margin(egui::Margin::symmetric(10, 4))
+                        .show(ui, |ui| ui.label("+ new obstacle"));
+                });
+                ui.label(
+                    RichText::new("drag onto the map, or double-click it")
+                        .small()
+                        .weak(),
+                );
+            });
+            if s.obstacles.is_empty() {
+                ui.label(RichText::new("no obstacles").weak());
+            }
+            for (i, o) in s.obstacles.iter().enumerate() {
+                let sel = input.selected == Some(i);
+                let text = format!(
+                    "obstacle {i}: ({:.1}, {:.1})  R {:.2}  W {:.0}",
+                    o.center.x, o.center.y, o.radius, o.weight
+                );
+                if ui.selectable_label(sel, text).clicked() {
+                    cmds.push(Command::Select(if sel { None } else { Some(i) }));
+                }
+            }
+            if let Some(i) = input.selected
+                && let Some(o) = s.obstacles.get(i)
+            {
+                ui.separator();
+                ui.label(RichText::new(format!("obstacle {i}")).strong());
+                let mut radius = o.radius;
+                if ui
+                    .add(
+                        egui::Slider::new(&mut radius, ObstacleParam::Radius.range())
+                            .logarithmic(true)
+                            .text(ObstacleParam::Radius.label()),
+                    )
+                    .changed()
+                {
+                    cmds.push(Command::ResizeObstacle { index: i, radius });
+                }
+                let mut weight = o.weight;
+                if ui
+                    .add(
+                        egui::Slider::new(&mut weight, ObstacleParam::Weight.range())
+                            .text(ObstacleParam::Weight.label()),
+                    )
+                    .changed()
+                {
+                    cmds.push(Command::SetObstacleWeight { index: i, weight });
+                }
+                let mut act = o.activation;
+                ui.horizontal(|ui| {
+                    ui.label("activation");
+                    for a in Activation::ALL {
+                        ui.radio_value(&mut act, a, a.name());
+                    }
+                });
+                if act != o.activation {
+                    cmds.push(Command::SetObstacleActivation {
+                        index: i,
+                        activation: act,
+                    });
+                }
+                if ui.button("Delete obstacle").clicked() {
+                    cmds.push(Command::DeleteObstacle { index: i });
+                }
+            }
+        });
+    });
+}
+
+fn section(ui: &mut egui::Ui, title: &str, body: impl FnOnce(&mut egui::Ui)) {
+    egui::CollapsingHeader::new(title)
+        .default_open(true)
+        .show(ui, body);
+}
+
+fn param_slider(ui: &mut egui::Ui, s: &Scenario, p: Param, cmds: &mut Vec<Command>) {
+    let mut v = p.get(s);
+    let r = ui.add(
+        egui::Slider::new(&mut v, p.range())
+            .logarithmic(p.logarithmic())
+            .clamping(egui::SliderClamping::Always)
+            .text(p.label()),
+    );
+    if r.changed() {
+        cmds.push(Command::SetParam(p, v));
+    }
+}

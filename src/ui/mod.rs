@@ -1,0 +1,121 @@
+//! The interactive app (eframe 0.37, wgpu backend): the live field, the
+//! live flight, sliders, drag-and-drop obstacles and the paper's Fig. 10.
+//!
+//! - [`app`]: the [`App`] (state, the frame loop, applying commands,
+//!   persistence, screenshots, the frame benchmark).
+//! - [`commands`]: what widgets ask for ([`Command`]) and the table of
+//!   scenario sliders with their ranges ([`Param`]).
+//! - [`state`]: saved settings apart from runtime state (world, bounded
+//!   trails and plot history).
+//! - [`controls`], [`world_view`], [`plots`]: the three panels.
+//!
+//! Data flows one way: panels read the state and push commands; the app
+//! applies them after the layout, rebuilding the [`crate::sim::World`] from
+//! the edited, validated scenario.
+
+pub mod app;
+pub mod bench;
+pub mod commands;
+pub mod controls;
+pub mod plots;
+pub mod state;
+pub mod world_view;
+
+use std::path::PathBuf;
+
+pub use app::{App, AppOptions, Persistence};
+pub use commands::{Command, Param};
+
+/// The app's command-line options (no subcommand).
+#[derive(Clone, Debug, Default, clap::Args)]
+pub struct AppArgs {
+    /// A scenario file (TOML) or a preset name; default: the last one used,
+    /// else `seed-pulse`.
+    pub scenario: Option<String>,
+    /// Close the app after this many seconds (after taking the screenshot).
+    #[arg(long, value_name = "S")]
+    pub exit_after: Option<f64>,
+    /// With --exit-after: save a PNG of the window just before closing.
+    #[arg(long, value_name = "FILE")]
+    pub screenshot: Option<PathBuf>,
+    /// Neither read nor write the saved settings.
+    #[arg(long)]
+    pub no_persist: bool,
+    /// Measure this many frames (after a warm-up, vsync off), print the
+    /// median and p95 frame time, then exit.
+    #[arg(long, value_name = "N")]
+    pub bench_frames: Option<u32>,
+    /// With --bench-frames: afterwards fly at ×100 for this many seconds and
+    /// print the resident-memory drift.
+    #[arg(long, value_name = "S")]
+    pub bench_rss: Option<f64>,
+}
+
+/// Why the app could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum AppError {
+    /// The scenario given on the command line could not be loaded.
+    #[error(transparent)]
+    Scenario(#[from] crate::sim::ScenarioError),
+    /// The window or the GPU could not be set up.
+    #[error("the window could not be opened: {0}")]
+    Window(String),
+    /// An option is out of range.
+    #[error("{0}")]
+    Args(String),
+}
+
+/// Opens the app window and runs until it is closed.
+pub fn run_app(args: AppArgs) -> Result<(), AppError> {
+    // A scenario named on the command line must load, or the app does not
+    // start (exit code 2 from main).
+    if let Some(s) = &args.scenario {
+        crate::presets::load_scenario(s)?;
+    }
+    if let Some(s) = args.exit_after
+        && !(s.is_finite() && s >= 0.0)
+    {
+        return Err(AppError::Args(format!(
+            "--exit-after {s}: must be a number of seconds ≥ 0"
+        )));
+    }
+    let bench = args.bench_frames.map(|frames| bench::BenchConfig {
+        warmup_frames: 120,
+        frames,
+        rss_seconds: args.bench_rss.unwrap_or(0.0),
+    });
+    let mut native = eframe::NativeOptions {
+        viewport: eframe::egui::ViewportBuilder::default()
+            .with_title("circumnav")
+            .with_app_id("circumnav")
+            .with_inner_size([1280.0, 800.0]),
+        renderer: eframe::Renderer::Wgpu,
+        persist_window: !args.no_persist && bench.is_none() && args.exit_after.is_none(),
+        ..Default::default()
+    };
+    if bench.is_some() {
+        native.wgpu_options.surface.present_mode = eframe::wgpu::PresentMode::AutoNoVsync;
+    }
+    let persistence = if args.no_persist {
+        // eframe always opens a store; point it somewhere harmless.
+        native.persistence_path = Some(
+            std::env::temp_dir().join(format!("circumnav-no-persist-{}.ron", std::process::id())),
+        );
+        Persistence::Off
+    } else {
+        Persistence::Eframe
+    };
+    let options = AppOptions {
+        scenario: args.scenario.clone(),
+        persistence,
+        exit_after_s: args.exit_after,
+        screenshot: args.screenshot.clone(),
+        bench,
+    };
+    eframe::run_native(
+        "circumnav",
+        native,
+        Box::new(move |cc| Ok(Box::new(App::new(cc, options)))),
+    )
+    .map_err(|e| AppError::Window(e.to_string()))
+}

@@ -1,0 +1,269 @@
+//! The app's state, in two kinds: what is saved between runs
+//! ([`Settings`], serde) and what lives only while the app runs
+//! ([`Flying`]: the world, trails and plot history, all bounded).
+
+use std::collections::VecDeque;
+
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+
+use crate::field::{LawKind, Part};
+use crate::sim::{Scenario, Warning, World, feasibility_warnings};
+
+pub use crate::render::ColorScale;
+
+/// View settings, saved between runs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ViewSettings {
+    /// World point at the view's centre (relative to the target when
+    /// following it).
+    pub center: [f64; 2],
+    /// Zoom, screen points per world unit.
+    pub points_per_unit: f64,
+    /// Keep the target at the same place on screen.
+    pub follow_target: bool,
+    /// Which law the quiver shows.
+    pub quiver_law: LawKind,
+    /// Which part of it.
+    pub quiver_part: Part,
+    /// Unit-length arrows (direction only) or arrows scaled by magnitude.
+    pub unit_arrows: bool,
+    /// Arrows per side of the quiver grid.
+    pub grid_density: u32,
+    /// Colour scale of the quiver.
+    pub color_scale: ColorScale,
+    /// Simulation speed, × real time.
+    pub sim_speed: f64,
+}
+
+impl Default for ViewSettings {
+    fn default() -> Self {
+        Self {
+            center: [0.0, 0.0],
+            points_per_unit: 12.0,
+            follow_target: false,
+            quiver_law: LawKind::GvfNormalized,
+            quiver_part: Part::Total,
+            unit_arrows: true,
+            grid_density: 64,
+            color_scale: ColorScale::Log,
+            sim_speed: 1.0,
+        }
+    }
+}
+
+/// Arrows per side of the quiver: the slider's range.
+pub const GRID_DENSITY_RANGE: std::ops::RangeInclusive<u32> = 8..=128;
+/// Simulation speed: the slider's range (× real time).
+pub const SIM_SPEED_RANGE: std::ops::RangeInclusive<f64> = 0.1..=100.0;
+/// Zoom limits, screen points per world unit.
+pub const ZOOM_RANGE: std::ops::RangeInclusive<f64> = 0.05..=2000.0;
+
+/// Everything saved between runs.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Settings {
+    /// Where the last scenario came from (a path or a preset name).
+    pub last_source: Option<String>,
+    /// The last scenario as edited, in the file format.
+    pub last_scenario_toml: Option<String>,
+    /// The view.
+    pub view: ViewSettings,
+}
+
+/// Running, paused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RunMode {
+    /// Steps as real time passes, × the simulation speed.
+    Running,
+    /// No steps unless asked for one.
+    Paused,
+}
+
+/// A bounded ring buffer of points.
+#[derive(Clone, Debug)]
+pub struct Trail {
+    points: VecDeque<DVec2>,
+    cap: usize,
+}
+
+impl Trail {
+    /// An empty trail holding at most `cap` points.
+    pub fn new(cap: usize) -> Self {
+        Self {
+            points: VecDeque::with_capacity(cap),
+            cap,
+        }
+    }
+
+    /// Appends, dropping the oldest when full.
+    pub fn push(&mut self, p: DVec2) {
+        if self.points.len() == self.cap {
+            self.points.pop_front();
+        }
+        self.points.push_back(p);
+    }
+
+    /// The points, oldest first.
+    pub fn points(&self) -> &VecDeque<DVec2> {
+        &self.points
+    }
+
+    /// The most points kept.
+    pub fn capacity(&self) -> usize {
+        self.cap
+    }
+}
+
+/// A bounded time series for the plot: when full it halves its resolution
+/// (keeps every other point and then records every other step), so it always
+/// covers the whole flight in at most `cap` points.
+#[derive(Clone, Debug)]
+pub struct History {
+    points: Vec<[f64; 2]>,
+    stride: u64,
+    seen: u64,
+    cap: usize,
+}
+
+impl History {
+    /// An empty series of at most `cap` points (`cap ≥ 2`).
+    pub fn new(cap: usize) -> Self {
+        Self {
+            points: Vec::with_capacity(cap),
+            stride: 1,
+            seen: 0,
+            cap: cap.max(2),
+        }
+    }
+
+    /// Offers one sample; it is kept if it falls on the current stride.
+    pub fn push(&mut self, t: f64, y: f64) {
+        let keep = self.seen.is_multiple_of(self.stride);
+        self.seen += 1;
+        if !keep {
+            return;
+        }
+        if self.points.len() == self.cap {
+            let mut i = 0;
+            self.points.retain(|_| {
+                i += 1;
+                i % 2 == 1
+            });
+            self.stride *= 2;
+            if !(self.seen - 1).is_multiple_of(self.stride) {
+                return;
+            }
+        }
+        self.points.push([t, y]);
+    }
+
+    /// The kept points, in time order.
+    pub fn points(&self) -> &[[f64; 2]] {
+        &self.points
+    }
+
+    /// The most points kept.
+    pub fn capacity(&self) -> usize {
+        self.cap
+    }
+}
+
+/// Points kept per trail.
+pub const TRAIL_CAP: usize = 4000;
+/// Points kept per plotted series.
+pub const HISTORY_CAP: usize = 4096;
+/// A parameter change re-flies the edited scenario up to the current step,
+/// but never more than this many steps (beyond it the flight restarts).
+pub const REPLAY_MAX_STEPS: u64 = 20_000;
+
+/// The flight in progress and what is drawn of its past.
+pub struct Flying {
+    /// The world.
+    pub world: World,
+    /// One trail per flown law, in the scenario's order.
+    pub trails: Vec<Trail>,
+    /// The target's trail.
+    pub target_trail: Trail,
+    /// One error history per flown law.
+    pub history: Vec<History>,
+    /// The scenario's feasibility warnings.
+    pub warnings: Vec<Warning>,
+}
+
+impl Flying {
+    /// A fresh flight of `scenario`, re-flown up to `replay_to` steps (capped
+    /// at [`REPLAY_MAX_STEPS`]) so that a parameter change keeps the clock.
+    pub fn new(scenario: &Scenario, replay_to: u64) -> Self {
+        let world = World::new(scenario);
+        let n = world.flights().len();
+        let mut target_trail = Trail::new(TRAIL_CAP);
+        target_trail.push(world.target().position);
+        let mut trails: Vec<Trail> = (0..n).map(|_| Trail::new(TRAIL_CAP)).collect();
+        for (t, f) in trails.iter_mut().zip(world.flights()) {
+            t.push(f.vehicle.position);
+        }
+        let mut me = Self {
+            world,
+            trails,
+            target_trail,
+            history: (0..n).map(|_| History::new(HISTORY_CAP)).collect(),
+            warnings: feasibility_warnings(scenario),
+        };
+        let replay = if replay_to > REPLAY_MAX_STEPS {
+            0
+        } else {
+            replay_to
+        };
+        for _ in 0..replay {
+            me.step();
+        }
+        me
+    }
+
+    /// One fixed step, recorded in the trails and the history.
+    pub fn step(&mut self) {
+        self.world.step();
+        self.target_trail.push(self.world.target().position);
+        for ((f, trail), hist) in self
+            .world
+            .flights()
+            .iter()
+            .zip(&mut self.trails)
+            .zip(&mut self.history)
+        {
+            trail.push(f.vehicle.position);
+            if let Some(s) = f.last {
+                hist.push(s.t, s.radial_error);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn history_stays_bounded_and_ordered() {
+        let mut h = History::new(16);
+        for k in 0..1000 {
+            h.push(k as f64, 0.0);
+        }
+        assert!(h.points().len() <= 16);
+        assert!(h.points().windows(2).all(|w| w[0][0] < w[1][0]));
+        assert_eq!(h.points()[0][0], 0.0);
+        assert!(h.points().last().map_or(0.0, |p| p[0]) > 900.0);
+    }
+
+    #[test]
+    fn trail_drops_oldest() {
+        let mut t = Trail::new(3);
+        for k in 0..5 {
+            t.push(DVec2::splat(k as f64));
+        }
+        assert_eq!(t.points().len(), 3);
+        assert_eq!(t.points()[0], DVec2::splat(2.0));
+    }
+}
