@@ -25,7 +25,7 @@ use super::{ColorScale, RenderError, WorldFrame, WorldView, palette};
 
 /// The largest image side the command accepts before asking the adapter
 /// (which may allow less).
-pub const MAX_SIZE: u32 = 16384;
+pub const MAX_SIZE: u32 = 65536;
 
 /// `circumnav field` arguments.
 #[derive(Clone, Debug, clap::Args)]

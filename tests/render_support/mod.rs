@@ -1,0 +1,62 @@
+//! Shared by the render tests: a software GPU (the tests fail, never skip,
+//! without one), plain figures, pixel probes.
+#![allow(dead_code)]
+
+use circumnav::render::offscreen::{Figure, Gpu, OffscreenRenderer};
+use circumnav::render::{WorldFrame, WorldView, palette};
+use glam::DVec2;
+
+/// An offscreen renderer on the fallback (software) adapter.
+pub fn offscreen(w: u32, h: u32) -> OffscreenRenderer {
+    let gpu = Gpu::fallback().expect(
+        "no software GPU adapter: install lavapipe (apt-get install mesa-vulkan-drivers libvulkan1)",
+    );
+    OffscreenRenderer::new(gpu, w, h).expect("offscreen renderer")
+}
+
+/// A figure whose world view fills the whole image: no axes, no grid,
+/// white background.
+pub fn plain(frame: WorldFrame) -> Figure {
+    let mut f = Figure::new(frame, "");
+    f.decorated = false;
+    f.grid = false;
+    f.background = palette::BACKGROUND;
+    f
+}
+
+/// Screen position (pixels, y down) of a world point in a plain figure.
+pub fn to_px(view: &WorldView, size: [u32; 2], p: DVec2) -> (f32, f32) {
+    let s = view.size();
+    let u = ((p.x - view.x[0]) / s.x) as f32;
+    let v = ((p.y - view.y[0]) / s.y) as f32;
+    (u * size[0] as f32, (1.0 - v) * size[1] as f32)
+}
+
+/// The pixel containing screen point (x, y).
+pub fn pixel(img: &image::RgbaImage, x: f32, y: f32) -> [u8; 4] {
+    let (i, j) = (x.floor() as u32, y.floor() as u32);
+    img.get_pixel(i.min(img.width() - 1), j.min(img.height() - 1))
+        .0
+}
+
+/// Whether a pixel is the white background (within `tol`).
+pub fn is_background(p: [u8; 4], tol: u8) -> bool {
+    p[..3].iter().all(|&c| c >= 255 - tol)
+}
+
+/// The largest channel difference between a pixel and an sRGB colour.
+pub fn color_diff(p: [u8; 4], c: [f32; 3]) -> u8 {
+    (0..3)
+        .map(|k| (i32::from(p[k]) - (c[k] * 255.0).round() as i32).unsigned_abs() as u8)
+        .max()
+        .unwrap_or(0)
+}
+
+/// Saves an image for a person to look at when a test fails.
+pub fn dump(img: &image::RgbaImage, name: &str) {
+    let dir = std::env::temp_dir().join("circumnav-render-tests");
+    let _ = std::fs::create_dir_all(&dir);
+    let path = dir.join(name);
+    let _ = img.save(&path);
+    eprintln!("picture saved to {}", path.display());
+}
