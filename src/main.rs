@@ -49,7 +49,7 @@ struct RunArgs {
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
     /// Override the scenario's duration, in seconds.
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
     duration: Option<f64>,
     /// Fly only this law (repeatable; overrides the scenario's `laws`).
     #[arg(long = "law", value_name = "NAME")]
