@@ -313,7 +313,7 @@ pub fn interrupt_flag() -> Arc<AtomicBool> {
 
 /// An open recording, ready to fly a world.
 pub struct Recorder {
-    rec: Option<RecordingStream>,
+    rec: RecordingStream,
     file: Option<AtomicFile>,
     options: RecordOptions,
     interrupt: Arc<AtomicBool>,
@@ -374,7 +374,7 @@ impl Recorder {
         blueprint::send(&rec, &laws, scenario.dt_s)?;
         log_static(&rec, scenario, &laws)?;
         Ok(Self {
-            rec: Some(rec),
+            rec,
             file,
             options,
             interrupt,
@@ -397,17 +397,23 @@ impl Recorder {
     /// Flies `world` (fresh from [`World::new`]) to the end of its scenario,
     /// or until interrupted, logging every step; then finishes the
     /// recording (and moves the file into place).
-    pub fn fly(mut self, world: &mut World) -> Result<RecordSummary, RecordError> {
-        let rec = self
-            .rec
-            .take()
-            .ok_or_else(|| RecordError::Field("recording already used".to_owned()))?;
-        let outcome = fly_logged(&rec, world, &self.options.field, &self.interrupt)?;
+    pub fn fly(self, world: &mut World) -> Result<RecordSummary, RecordError> {
+        // Bindings drop in reverse order: on an error `rec` goes first
+        // (closing the temporary file), then `file`, whose drop removes it.
+        let Self {
+            file,
+            rec,
+            options,
+            interrupt,
+            started,
+            notes: _,
+        } = self;
+        let outcome = fly_logged(&rec, world, &options.field, &interrupt)?;
         // Dropping the stream flushes it and writes the footer; only then is
         // the file complete and may be moved into place.
         drop(rec);
         let mut bytes = None;
-        if let Some(file) = self.file.take() {
+        if let Some(file) = file {
             let dest = file.dest().to_owned();
             file.commit().map_err(|source| RecordError::Finish {
                 path: dest.clone(),
@@ -417,9 +423,9 @@ impl Recorder {
         }
         Ok(RecordSummary {
             outcome,
-            sink: self.options.sink.clone(),
+            sink: options.sink,
             bytes,
-            elapsed: self.started.elapsed(),
+            elapsed: started.elapsed(),
             steps: world.step_index(),
         })
     }
