@@ -140,6 +140,33 @@ fn obstacles_and_field_options_are_recorded() {
     for p in ["/world/obstacles", "/world/obstacles/centers"] {
         assert!(rec.static_entities.iter().any(|s| s == p), "static {p}");
     }
+    // Entering and leaving an obstacle's radius, as the CLI's clearance
+    // metric counts it (time inside R).
+    let json = circumnav(&["run", "seed-obstacles", "--json"], &[]);
+    assert!(json.status.success());
+    let report: Value = serde_json::from_slice(&json.stdout).expect("report JSON");
+    for law in report["laws"].as_array().expect("laws") {
+        let name = law["law"].as_str().expect("law name");
+        for o in law["obstacles"].as_array().expect("obstacles") {
+            let i = o["index"].as_u64().expect("index");
+            let inside = o["time_inside_s"].as_f64().expect("time inside") > 0.0;
+            let entered = rec
+                .events_with(&format!("{name}: entered obstacle {i}'s"))
+                .len();
+            let left = rec
+                .events_with(&format!("{name}: left obstacle {i}'s"))
+                .len();
+            assert_eq!(
+                inside,
+                entered > 0,
+                "{name}, obstacle {i}: events vs metric"
+            );
+            assert!(
+                entered == left || entered == left + 1,
+                "{name}, obstacle {i}: {entered} entries, {left} exits"
+            );
+        }
+    }
     let (rows, steps, _) = rec.rows("/world/field");
     assert_eq!(*rows, 61, "a quiver every 5 s over 300 s, from t = 0");
     assert!(steps.iter().all(|s| s % 50 == 0));
