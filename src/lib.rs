@@ -11,4 +11,5 @@ pub mod record;
 pub mod render;
 pub mod report;
 pub mod sim;
+pub mod sweep;
 pub mod ui;

@@ -36,6 +36,46 @@ enum Command {
     Presets,
     /// Draw a guidance field (or the activation curves) as a PNG, on the GPU.
     Field(circumnav::render::cli::FieldArgs),
+    /// Sweep one or two scenario parameters (a sweep file or preset); every
+    /// point flown for every law, in parallel.
+    Sweep(SweepArgs),
+    /// Join shard CSVs of one sweep into the file an unsharded run writes.
+    Merge(MergeArgs),
+}
+
+#[derive(clap::Args)]
+struct SweepArgs {
+    /// A sweep file (TOML) or a sweep preset (`loiter-ratio`, `gains-grid`).
+    sweep: String,
+    /// Write one row per point and law, every metric, to this CSV file.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+    /// Plot the metric (line per law for one axis, heatmap per law for two).
+    #[arg(long, value_name = "FILE")]
+    png: Option<PathBuf>,
+    /// Log each point's metrics to a rerun recording, as series over the sweep.
+    #[arg(long, value_name = "FILE")]
+    rrd: Option<PathBuf>,
+    /// Rank and plot by this metric instead of the sweep's own.
+    #[arg(long, value_name = "NAME")]
+    metric: Option<String>,
+    /// Run only the i-th of n interleaved parts of the grid (points with
+    /// index % n == i), e.g. for a job array.
+    #[arg(long, value_name = "i/n")]
+    shard: Option<String>,
+    /// Worker threads (default: all cores). The output does not depend on it.
+    #[arg(long, value_name = "N")]
+    threads: Option<usize>,
+}
+
+#[derive(clap::Args)]
+struct MergeArgs {
+    /// Shard CSVs written by `circumnav sweep --shard i/n --csv`.
+    #[arg(required = true)]
+    inputs: Vec<PathBuf>,
+    /// The merged CSV.
+    #[arg(long, short, value_name = "FILE")]
+    output: PathBuf,
 }
 
 #[derive(clap::Args)]
@@ -116,6 +156,8 @@ fn main() -> ExitCode {
                     error: e.into(),
                 })
         }
+        Some(Command::Sweep(args)) => sweep(args),
+        Some(Command::Merge(args)) => merge(args),
         Some(Command::Presets) => {
             for (name, description) in presets::describe_presets() {
                 println!("{name:16} {description}");
@@ -200,5 +242,96 @@ fn run(args: RunArgs) -> Result<(), Failure> {
             eprintln!("warning: {}", w.message);
         }
     }
+    Ok(())
+}
+
+fn open_output(path: &Option<PathBuf>, what: &str) -> Result<Option<AtomicFile>, Failure> {
+    path.as_ref()
+        .map(|p| {
+            AtomicFile::create(p)
+                .with_context(|| format!("cannot write the {what} file {}", p.display()))
+                .map_err(Failure::input)
+        })
+        .transpose()
+}
+
+fn sweep(args: SweepArgs) -> Result<(), Failure> {
+    use circumnav::sweep;
+    use std::io::Write as _;
+    let s = sweep::load_sweep(&args.sweep).map_err(Failure::input)?;
+    let metric = args.metric.clone().unwrap_or_else(|| s.metric.clone());
+    if !sweep::METRICS.contains(&metric.as_str()) {
+        return Err(Failure::input(anyhow::anyhow!(
+            "--metric {metric}: not a metric (expected one of: {})",
+            sweep::METRICS.join(", ")
+        )));
+    }
+    let shard = match &args.shard {
+        Some(x) => {
+            sweep::Shard::parse(x).map_err(|e| Failure::input(anyhow::anyhow!("--shard {e}")))?
+        }
+        None => sweep::Shard::ALL,
+    };
+    if args.threads == Some(0) {
+        return Err(Failure::input(anyhow::anyhow!(
+            "--threads 0: need at least one"
+        )));
+    }
+    if shard != sweep::Shard::ALL && (args.png.is_some() || args.rrd.is_some()) {
+        return Err(Failure::input(anyhow::anyhow!(
+            "--png and --rrd need the whole sweep: merge the shards' CSVs instead"
+        )));
+    }
+    let csv = open_output(&args.csv, "CSV")?;
+    let png = open_output(&args.png, "PNG")?;
+    let rrd = open_output(&args.rrd, "recording")?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads.unwrap_or(0))
+        .build()?;
+    let started = std::time::Instant::now();
+    let results = pool
+        .install(|| sweep::run_sweep(&s, shard))
+        .map_err(Failure::input)?;
+    let elapsed = started.elapsed();
+    if let Some(mut f) = csv {
+        f.write_all(sweep::to_csv(&s, &results).as_bytes())?;
+        f.commit().context("writing the CSV")?;
+    }
+    if let Some(f) = png {
+        let image = sweep::plot::render(&s, &results, &metric)?;
+        circumnav::render::offscreen::write_png(&image, f).context("writing the PNG")?;
+    }
+    if let Some(f) = rrd {
+        circumnav::record::sweep::log_sweep(&s, &results, f)?;
+    }
+    print!("{}", sweep::summary(&s, &results, &metric));
+    println!(
+        "{} runs ({} points × {} laws) in {:.3} s on {} threads",
+        results.len() * s.base.laws.len(),
+        results.len(),
+        s.base.laws.len(),
+        elapsed.as_secs_f64(),
+        pool.current_num_threads()
+    );
+    Ok(())
+}
+
+fn merge(args: MergeArgs) -> Result<(), Failure> {
+    use std::io::Write as _;
+    let inputs = args
+        .inputs
+        .iter()
+        .map(|p| {
+            std::fs::read_to_string(p)
+                .map(|t| (p.clone(), t))
+                .with_context(|| format!("cannot read {}", p.display()))
+                .map_err(Failure::input)
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let merged = circumnav::sweep::merge_csv(&inputs).map_err(Failure::input)?;
+    let mut out = open_output(&Some(args.output.clone()), "merged CSV")?
+        .ok_or_else(|| Failure::input(anyhow::anyhow!("no output")))?;
+    out.write_all(merged.as_bytes())?;
+    out.commit().context("writing the merged CSV")?;
     Ok(())
 }

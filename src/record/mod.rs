@@ -17,6 +17,7 @@ pub mod blueprint;
 pub mod cli;
 pub mod paths;
 pub mod progress;
+pub mod sweep;
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;

@@ -4,6 +4,7 @@
 //! law side by side and accumulates each one's [`LawMetrics`];
 //! [`feasibility_warnings`] says when the scenario cannot be flown.
 
+pub mod estimate;
 pub mod feasibility;
 pub mod metrics;
 pub mod scenario;
@@ -11,6 +12,7 @@ pub mod target;
 pub mod vehicle;
 pub mod world;
 
+pub use estimate::{EstimateConfig, SplitMix64};
 pub use feasibility::{Warning, WarningKind, feasibility_warnings};
 pub use metrics::{LawMetrics, ObstacleClearance};
 pub use scenario::{Scenario, ScenarioError, VehicleConfig, Wind};

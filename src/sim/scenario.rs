@@ -13,6 +13,7 @@ use crate::field::{
     Activation, FieldConfig, GuidanceParams, LawKind, LyapunovMode, Obstacle, Orbit,
 };
 
+use super::estimate::EstimateConfig;
 use super::target::{AfterLastLeg, Leg, TargetPath};
 use super::vehicle::HeadingMode;
 
@@ -137,6 +138,8 @@ pub struct Scenario {
     pub target: TargetPath,
     /// Obstacles.
     pub obstacles: Vec<Obstacle>,
+    /// A delayed, noisy target estimate for the guidance (`None`: the truth).
+    pub estimate: Option<EstimateConfig>,
 }
 
 impl Scenario {
@@ -298,6 +301,11 @@ impl Scenario {
             positive(&format!("target.legs[{i}].duration_s"), leg.duration_s)?;
         }
 
+        if let Some(e) = &self.estimate {
+            non_negative("estimate.position_noise", e.position_noise)?;
+            non_negative("estimate.velocity_noise", e.velocity_noise)?;
+            non_negative("estimate.delay_s", e.delay_s)?;
+        }
         for (i, o) in self.obstacles.iter().enumerate() {
             finite(&format!("obstacles[{i}].center[0]"), o.center.x)?;
             finite(&format!("obstacles[{i}].center[1]"), o.center.y)?;
@@ -401,6 +409,14 @@ impl Scenario {
         tt.insert("legs".into(), Value::Array(legs));
         root.insert("target".into(), Value::Table(tt));
 
+        if let Some(e) = &self.estimate {
+            let mut et = toml::Table::new();
+            et.insert("position_noise".into(), num(e.position_noise));
+            et.insert("velocity_noise".into(), num(e.velocity_noise));
+            et.insert("delay_s".into(), num(e.delay_s));
+            et.insert("seed".into(), Value::Integer(e.seed as i64));
+            root.insert("estimate".into(), Value::Table(et));
+        }
         if !self.obstacles.is_empty() {
             let obs = self
                 .obstacles
@@ -667,6 +683,7 @@ fn parse(root: &toml::Table, file: &str, default_name: &str) -> Result<Scenario,
             "wind",
             "target",
             "obstacles",
+            "estimate",
         ],
     )?;
     let name = top.opt_str("name")?.unwrap_or(default_name).to_owned();
@@ -836,6 +853,28 @@ fn parse(root: &toml::Table, file: &str, default_name: &str) -> Result<Scenario,
             .collect::<Result<Vec<_>, ScenarioError>>()?,
     };
 
+    let estimate = match top.opt_table("estimate")? {
+        None => None,
+        Some(t) => {
+            let ef = top.sub(
+                "estimate",
+                t,
+                &["position_noise", "velocity_noise", "delay_s", "seed"],
+            )?;
+            let seed = match ef.get("seed") {
+                None => 0,
+                Some(toml::Value::Integer(i)) if *i >= 0 => *i as u64,
+                Some(v) => return Err(ef.err("seed", describe(v), "expected an integer ≥ 0")),
+            };
+            Some(EstimateConfig {
+                position_noise: ef.f64_or("position_noise", 0.0)?,
+                velocity_noise: ef.f64_or("velocity_noise", 0.0)?,
+                delay_s: ef.f64_or("delay_s", 0.0)?,
+                seed,
+            })
+        }
+    };
+
     Ok(Scenario {
         name,
         description,
@@ -849,5 +888,6 @@ fn parse(root: &toml::Table, file: &str, default_name: &str) -> Result<Scenario,
         wind,
         target,
         obstacles,
+        estimate,
     })
 }

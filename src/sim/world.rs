@@ -5,6 +5,7 @@ use glam::DVec2;
 
 use crate::field::{BuiltinLaw, FieldConfig, GuidanceLaw, TargetState};
 
+use super::estimate::Estimator;
 use super::metrics::{LawMetrics, MetricsAccumulator, MetricsSetup, StepSample};
 use super::scenario::Scenario;
 use super::target::TargetTrack;
@@ -72,6 +73,7 @@ pub struct World {
     target: TargetState,
     wind: DVec2,
     flights: Vec<Flight>,
+    estimator: Option<Estimator>,
     k: u64,
     n: u64,
 }
@@ -136,6 +138,7 @@ impl World {
             wind: scenario.wind.vector(),
             scenario: scenario.clone(),
             flights,
+            estimator: scenario.estimate.map(Estimator::new),
             k: 0,
             n,
         }
@@ -194,7 +197,11 @@ impl World {
     pub fn step(&mut self) {
         let dt = self.scenario.dt_s;
         let v = self.scenario.vehicle;
-        let target_before = self.target;
+        // What the guidance sees: the truth, or the sensor's estimate of it.
+        let target_before = match &mut self.estimator {
+            Some(e) => e.estimate(&self.track, self.k as f64 * dt),
+            None => self.target,
+        };
         self.k += 1;
         let t = self.k as f64 * dt;
         self.target = self.track.state_at(t);

@@ -1,0 +1,62 @@
+//! A sweep as a recording: each point's metrics as series over the sweep
+//! (timeline `point`, the grid index; the swept values are logged beside them
+//! as series of their own, so the viewer can show metric against value).
+
+use rerun::RecordingStreamBuilder;
+
+use crate::output::AtomicFile;
+use crate::sweep::{METRICS, PointResult, Sweep, metric_value};
+
+/// Logs `results` to a recording written to `file` (moved into place only
+/// when complete).
+pub fn log_sweep(sweep: &Sweep, results: &[PointResult], file: AtomicFile) -> anyhow::Result<()> {
+    let rec = RecordingStreamBuilder::new("circumnav-sweep")
+        .enabled(true)
+        .recording_name(sweep.name.as_str())
+        .save(file.temp_path())?;
+    rec.log_static(
+        "sweep/description",
+        &rerun::TextDocument::new(format!(
+            "{}\n\n{}\naxes: {}",
+            sweep.name,
+            sweep.description,
+            sweep
+                .axes
+                .iter()
+                .map(|a| a.param.to_string())
+                .collect::<Vec<_>>()
+                .join(" × ")
+        )),
+    )?;
+    for r in results {
+        rec.set_time_sequence("point", r.index as i64);
+        for (a, v) in sweep.axes.iter().zip(&r.values) {
+            rec.log(
+                format!("sweep/axes/{}", a.param),
+                &rerun::Scalars::single(*v),
+            )?;
+        }
+        for m in &r.laws {
+            for name in METRICS {
+                if let Some(v) = metric_value(m, name) {
+                    rec.log(
+                        format!("sweep/metrics/{name}/{}", m.law),
+                        &rerun::Scalars::single(v),
+                    )?;
+                }
+            }
+        }
+        if !r.warnings.is_empty() {
+            rec.log(
+                "sweep/warnings",
+                &rerun::TextLog::new(format!("point {}: {}", r.index, r.warnings.join(", ")))
+                    .with_level(rerun::TextLogLevel::WARN),
+            )?;
+        }
+    }
+    rec.flush_blocking()?;
+    // The footer is written when the stream is dropped.
+    drop(rec);
+    file.commit()?;
+    Ok(())
+}

@@ -1,0 +1,1146 @@
+//! Parameter sweeps: one or two axes over any numeric scenario parameter,
+//! every grid point flown for every law, in parallel and deterministically.
+//!
+//! A sweep file (TOML, documented in the README) names a base scenario (a
+//! preset, a path, or an inline `[base]` table), its axes, optional links
+//! (a parameter set from another, e.g. the vehicle's start from the swept
+//! radius), an optional random target for a `seed` axis and the metric the
+//! summary ranks by. Points are numbered row-major (the first axis outer);
+//! the CSV has one row per point and law, in that order, whatever the
+//! thread count or shard.
+
+mod params;
+pub mod plot;
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use rayon::prelude::*;
+use sha2::{Digest, Sha256};
+
+use crate::field::LawKind;
+use crate::presets;
+use crate::sim::{AfterLastLeg, LawMetrics, Leg, Scenario, SplitMix64, TargetPath, World};
+
+pub use params::{Param, describe_params};
+
+/// A sweep that cannot be run, named by file, axis and value.
+#[derive(Debug, thiserror::Error)]
+pub enum SweepError {
+    /// The file could not be read.
+    #[error("{file}: cannot read the file: {message}")]
+    Io {
+        /// The file.
+        file: String,
+        /// Why.
+        message: String,
+    },
+    /// The sweep file is malformed.
+    #[error("{file}: {field}: {message}")]
+    Invalid {
+        /// The file.
+        file: String,
+        /// Where in it (`axes[0].values`, `metric`, …).
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// The base scenario is bad.
+    #[error("{file}: base scenario: {source}")]
+    Base {
+        /// The sweep file.
+        file: String,
+        /// The scenario's error.
+        source: crate::sim::ScenarioError,
+    },
+    /// A grid point gives an invalid scenario.
+    #[error("{file}: axis {axis} (`{param}`) value {value}: {source}")]
+    Point {
+        /// The sweep file.
+        file: String,
+        /// The axis index (or `links[i]`).
+        axis: String,
+        /// The parameter.
+        param: String,
+        /// The value.
+        value: String,
+        /// The scenario's complaint.
+        source: crate::sim::ScenarioError,
+    },
+    /// Shard CSVs that do not belong together or do not cover the sweep.
+    #[error("merge: {0}")]
+    Merge(String),
+}
+
+fn invalid(file: &str, field: impl Into<String>, message: impl Into<String>) -> SweepError {
+    SweepError::Invalid {
+        file: file.to_owned(),
+        field: field.into(),
+        message: message.into(),
+    }
+}
+
+/// One swept parameter and its values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Axis {
+    /// What is swept.
+    pub param: Param,
+    /// The values, in order.
+    pub values: Vec<f64>,
+}
+
+/// `param = offset + scale · from`, applied after the axes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Link {
+    /// The parameter set.
+    pub param: Param,
+    /// The parameter read.
+    pub from: Param,
+    /// Factor.
+    pub scale: f64,
+    /// Offset.
+    pub offset: f64,
+}
+
+/// Random target paths for a `seed` axis: each seed draws its legs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RandomTarget {
+    /// Number of legs.
+    pub legs: usize,
+    /// Speed range `[lo, hi]`.
+    pub speed: [f64; 2],
+    /// Heading range in radians.
+    pub heading_rad: [f64; 2],
+    /// Leg duration range in seconds.
+    pub duration_s: [f64; 2],
+    /// After the last leg.
+    pub after_last_leg: AfterLastLeg,
+}
+
+impl RandomTarget {
+    /// The path drawn from `seed` (starting where the base target starts).
+    pub fn path(&self, seed: u64, start: glam::DVec2) -> TargetPath {
+        let mut rng = SplitMix64::new(seed ^ 0x5EED_0F_7A26E7);
+        let legs = (0..self.legs)
+            .map(|_| Leg {
+                heading_rad: rng.uniform(self.heading_rad[0], self.heading_rad[1]),
+                speed: rng.uniform(self.speed[0], self.speed[1]),
+                duration_s: rng.uniform(self.duration_s[0], self.duration_s[1]),
+            })
+            .collect();
+        TargetPath {
+            start,
+            legs,
+            after_last_leg: self.after_last_leg,
+        }
+    }
+}
+
+/// A parsed sweep.
+#[derive(Clone, Debug)]
+pub struct Sweep {
+    /// Name (the file stem when the file has none).
+    pub name: String,
+    /// One line on what it studies.
+    pub description: String,
+    /// The scenario every point starts from.
+    pub base: Scenario,
+    /// One or two axes.
+    pub axes: Vec<Axis>,
+    /// Derived parameters.
+    pub links: Vec<Link>,
+    /// For a `seed` axis.
+    pub random_target: Option<RandomTarget>,
+    /// The metric the summary ranks by (lower is better).
+    pub metric: String,
+    /// SHA-256 of the sweep file's text (provenance).
+    pub source_sha256: String,
+    /// Where it came from.
+    pub source: String,
+}
+
+/// `(name, TOML text)` of the sweep presets (`assets/sweeps/`).
+pub const SWEEP_PRESETS: [(&str, &str); 2] = [
+    (
+        "loiter-ratio",
+        include_str!("../../assets/sweeps/loiter-ratio.toml"),
+    ),
+    (
+        "gains-grid",
+        include_str!("../../assets/sweeps/gains-grid.toml"),
+    ),
+];
+
+/// The metrics a sweep can rank by, in CSV order.
+pub const METRICS: [&str; 15] = [
+    "first_entry_time_s",
+    "convergence_time_s",
+    "rms_error_after_convergence",
+    "max_error_after_convergence",
+    "steady_rms_error",
+    "steady_max_error",
+    "turn_rate_total_variation_per_s",
+    "turn_rate_sign_flips_per_s",
+    "saturated_fraction",
+    "steady_turn_rate_sign_flips_per_s",
+    "steady_turn_rate_total_variation_per_s",
+    "steady_saturated_fraction",
+    "peak_abs_error",
+    "path_length",
+    "exact_fallback_fraction",
+];
+
+/// A metric's value (`None`: null).
+pub fn metric_value(m: &LawMetrics, name: &str) -> Option<f64> {
+    match name {
+        "first_entry_time_s" => m.first_entry_time_s,
+        "convergence_time_s" => m.convergence_time_s,
+        "rms_error_after_convergence" => m.rms_error_after_convergence,
+        "max_error_after_convergence" => m.max_error_after_convergence,
+        "steady_rms_error" => Some(m.steady_rms_error),
+        "steady_max_error" => Some(m.steady_max_error),
+        "turn_rate_total_variation_per_s" => Some(m.turn_rate_total_variation_per_s),
+        "turn_rate_sign_flips_per_s" => Some(m.turn_rate_sign_flips_per_s),
+        "saturated_fraction" => Some(m.saturated_fraction),
+        "steady_turn_rate_sign_flips_per_s" => Some(m.steady_turn_rate_sign_flips_per_s),
+        "steady_turn_rate_total_variation_per_s" => Some(m.steady_turn_rate_total_variation_per_s),
+        "steady_saturated_fraction" => Some(m.steady_saturated_fraction),
+        "peak_abs_error" => Some(m.peak_abs_error),
+        "path_length" => Some(m.path_length),
+        "exact_fallback_fraction" => m.exact_fallback_fraction,
+        _ => None,
+    }
+}
+
+/// Reads a sweep file or a sweep preset's name.
+pub fn load_sweep(arg: &str) -> Result<Sweep, SweepError> {
+    let path = Path::new(arg);
+    if path.exists() {
+        let text = std::fs::read_to_string(path).map_err(|e| SweepError::Io {
+            file: arg.to_owned(),
+            message: e.to_string(),
+        })?;
+        let stem = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        return Sweep::from_toml_str(&text, arg, &stem, path.parent());
+    }
+    if let Some((name, text)) = SWEEP_PRESETS.iter().find(|(n, _)| *n == arg) {
+        return Sweep::from_toml_str(text, &format!("preset:{name}"), name, None);
+    }
+    Err(SweepError::Io {
+        file: arg.to_owned(),
+        message: format!(
+            "no such sweep file, and not a sweep preset (presets: {})",
+            SWEEP_PRESETS.map(|(n, _)| n).join(", ")
+        ),
+    })
+}
+
+fn num(v: &toml::Value) -> Option<f64> {
+    match v {
+        toml::Value::Float(f) => Some(*f),
+        toml::Value::Integer(i) => Some(*i as f64),
+        _ => None,
+    }
+}
+
+fn check_keys(file: &str, at: &str, t: &toml::Table, allowed: &[&str]) -> Result<(), SweepError> {
+    let mut keys: Vec<&String> = t.keys().collect();
+    keys.sort();
+    for k in keys {
+        if !allowed.contains(&k.as_str()) {
+            return Err(invalid(
+                file,
+                if at.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{at}.{k}")
+                },
+                format!("unknown field (expected one of: {})", allowed.join(", ")),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Values of an axis: a list, or `{start, stop, count, scale}` with both ends
+/// included (a `seed` axis may give `{start, count}`: consecutive integers).
+fn axis_values(
+    file: &str,
+    at: &str,
+    v: &toml::Value,
+    param: &Param,
+) -> Result<Vec<f64>, SweepError> {
+    let field = format!("{at}.values");
+    let values = match v {
+        toml::Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .map(|(i, x)| {
+                num(x).ok_or_else(|| {
+                    invalid(
+                        file,
+                        format!("{field}[{i}]"),
+                        format!("expected a number, found {x}"),
+                    )
+                })
+            })
+            .collect::<Result<Vec<f64>, _>>()?,
+        toml::Value::Table(t) => {
+            check_keys(file, &field, t, &["start", "stop", "count", "scale"])?;
+            let get = |k: &str| -> Result<Option<f64>, SweepError> {
+                t.get(k)
+                    .map(|x| {
+                        num(x).ok_or_else(|| {
+                            invalid(
+                                file,
+                                format!("{field}.{k}"),
+                                format!("expected a number, found {x}"),
+                            )
+                        })
+                    })
+                    .transpose()
+            };
+            let count =
+                get("count")?.ok_or_else(|| invalid(file, format!("{field}.count"), "required"))?;
+            if !(count >= 1.0 && count.fract() == 0.0 && count <= 1e6) {
+                return Err(invalid(
+                    file,
+                    format!("{field}.count"),
+                    format!("{count}: must be a whole number from 1 to 1e6"),
+                ));
+            }
+            let count = count as usize;
+            let start =
+                get("start")?.ok_or_else(|| invalid(file, format!("{field}.start"), "required"))?;
+            let scale = match t.get("scale") {
+                None => "linear",
+                Some(toml::Value::String(s)) if s == "linear" || s == "log" => s.as_str(),
+                Some(x) => {
+                    return Err(invalid(
+                        file,
+                        format!("{field}.scale"),
+                        format!("{x}: expected \"linear\" or \"log\""),
+                    ));
+                }
+            };
+            match get("stop")? {
+                None if *param == Param::Seed => (0..count).map(|i| start + i as f64).collect(),
+                None => return Err(invalid(file, format!("{field}.stop"), "required")),
+                Some(stop) => {
+                    if scale == "log" && !(start > 0.0 && stop > 0.0) {
+                        return Err(invalid(
+                            file,
+                            format!("{field}"),
+                            format!(
+                                "a log scale needs start and stop > 0 (start {start}, stop {stop})"
+                            ),
+                        ));
+                    }
+                    (0..count)
+                        .map(|i| {
+                            if count == 1 {
+                                return start;
+                            }
+                            let f = i as f64 / (count - 1) as f64;
+                            if i == count - 1 {
+                                stop
+                            } else if scale == "log" {
+                                (start.ln() + f * (stop.ln() - start.ln())).exp()
+                            } else {
+                                start + f * (stop - start)
+                            }
+                        })
+                        .collect()
+                }
+            }
+        }
+        other => {
+            return Err(invalid(
+                file,
+                field,
+                format!(
+                    "expected a list of numbers or {{start, stop, count, scale}}, found {other}"
+                ),
+            ));
+        }
+    };
+    if values.is_empty() {
+        return Err(invalid(
+            file,
+            field,
+            "is empty: an axis needs at least one value",
+        ));
+    }
+    if let Some((i, v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        return Err(invalid(
+            file,
+            format!("{field}[{i}]"),
+            format!("{v}: must be finite"),
+        ));
+    }
+    if *param == Param::Seed {
+        if let Some(v) = values
+            .iter()
+            .find(|v| !(v.fract() == 0.0 && **v >= 0.0 && **v < 9.0e15))
+        {
+            return Err(invalid(
+                file,
+                field,
+                format!("{v}: a seed is a whole number ≥ 0"),
+            ));
+        }
+    }
+    Ok(values)
+}
+
+impl Sweep {
+    /// Parses sweep TOML; `dir` resolves a relative `base` path.
+    pub fn from_toml_str(
+        text: &str,
+        file: &str,
+        default_name: &str,
+        dir: Option<&Path>,
+    ) -> Result<Self, SweepError> {
+        let root: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+            invalid(
+                file,
+                "(file)",
+                format!("not valid TOML: {}", e.to_string().trim_end()),
+            )
+        })?;
+        check_keys(
+            file,
+            "",
+            &root,
+            &[
+                "name",
+                "description",
+                "base",
+                "laws",
+                "metric",
+                "axes",
+                "links",
+                "random_target",
+            ],
+        )?;
+        let string = |k: &str| -> Result<Option<String>, SweepError> {
+            match root.get(k) {
+                None => Ok(None),
+                Some(toml::Value::String(s)) => Ok(Some(s.clone())),
+                Some(v) => Err(invalid(file, k, format!("expected a string, found {v}"))),
+            }
+        };
+        let name = string("name")?.unwrap_or_else(|| default_name.to_owned());
+        let description = string("description")?.unwrap_or_default();
+        let mut base = match root.get("base") {
+            None => {
+                return Err(invalid(
+                    file,
+                    "base",
+                    "required: a preset name, a scenario path, or an inline [base] table",
+                ));
+            }
+            Some(toml::Value::String(s)) => {
+                let candidate = dir.map(|d| d.join(s)).filter(|p| p.exists());
+                let arg = candidate
+                    .as_deref()
+                    .map(|p| p.display().to_string())
+                    .unwrap_or_else(|| s.clone());
+                presets::load_scenario(&arg)
+                    .map_err(|source| SweepError::Base {
+                        file: file.to_owned(),
+                        source,
+                    })?
+                    .scenario
+            }
+            Some(toml::Value::Table(t)) => {
+                let text = toml::to_string(t).unwrap_or_default();
+                Scenario::from_toml_str(&text, &format!("{file} [base]"), &name).map_err(
+                    |source| SweepError::Base {
+                        file: file.to_owned(),
+                        source,
+                    },
+                )?
+            }
+            Some(v) => {
+                return Err(invalid(
+                    file,
+                    "base",
+                    format!("expected a string or a table, found {v}"),
+                ));
+            }
+        };
+        if let Some(v) = root.get("laws") {
+            let toml::Value::Array(a) = v else {
+                return Err(invalid(
+                    file,
+                    "laws",
+                    format!("expected a list of law names, found {v}"),
+                ));
+            };
+            base.laws = a
+                .iter()
+                .enumerate()
+                .map(|(i, x)| {
+                    x.as_str().and_then(LawKind::from_name).ok_or_else(|| {
+                        invalid(
+                            file,
+                            format!("laws[{i}]"),
+                            format!("{x}: expected one of gvf-sum, gvf-normalized, lyapunov"),
+                        )
+                    })
+                })
+                .collect::<Result<_, _>>()?;
+            base.validate(file).map_err(|source| SweepError::Base {
+                file: file.to_owned(),
+                source,
+            })?;
+        }
+        let metric = string("metric")?.unwrap_or_else(|| "steady_rms_error".to_owned());
+        if !METRICS.contains(&metric.as_str()) {
+            return Err(invalid(
+                file,
+                "metric",
+                format!(
+                    "`{metric}` is not a metric (expected one of: {})",
+                    METRICS.join(", ")
+                ),
+            ));
+        }
+
+        let axes_v = match root.get("axes") {
+            Some(toml::Value::Array(a)) => a,
+            Some(v) => {
+                return Err(invalid(
+                    file,
+                    "axes",
+                    format!("expected [[axes]] tables, found {v}"),
+                ));
+            }
+            None => return Err(invalid(file, "axes", "required: one or two [[axes]]")),
+        };
+        if axes_v.is_empty() || axes_v.len() > 2 {
+            return Err(invalid(
+                file,
+                "axes",
+                format!("has {} axes: a sweep has one or two", axes_v.len()),
+            ));
+        }
+        let mut axes = Vec::new();
+        for (i, a) in axes_v.iter().enumerate() {
+            let at = format!("axes[{i}]");
+            let toml::Value::Table(t) = a else {
+                return Err(invalid(file, at, "expected a table"));
+            };
+            check_keys(file, &at, t, &["param", "values"])?;
+            let pname = t.get("param").and_then(|v| v.as_str()).ok_or_else(|| {
+                invalid(
+                    file,
+                    format!("{at}.param"),
+                    "required: the parameter's path",
+                )
+            })?;
+            let param = Param::parse(pname).map_err(|m| invalid(file, format!("{at}.param"), m))?;
+            param
+                .check(&base)
+                .map_err(|m| invalid(file, format!("{at}.param"), m))?;
+            let values = axis_values(
+                file,
+                &at,
+                t.get("values")
+                    .ok_or_else(|| invalid(file, format!("{at}.values"), "required"))?,
+                &param,
+            )?;
+            axes.push(Axis { param, values });
+        }
+        if axes.len() == 2 && axes[0].param == axes[1].param {
+            return Err(invalid(
+                file,
+                "axes[1].param",
+                "sweeps the same parameter as axes[0]",
+            ));
+        }
+
+        let mut links = Vec::new();
+        if let Some(v) = root.get("links") {
+            let toml::Value::Array(a) = v else {
+                return Err(invalid(file, "links", "expected [[links]] tables"));
+            };
+            for (i, l) in a.iter().enumerate() {
+                let at = format!("links[{i}]");
+                let toml::Value::Table(t) = l else {
+                    return Err(invalid(file, at, "expected a table"));
+                };
+                check_keys(file, &at, t, &["param", "from", "scale", "offset"])?;
+                let p = |k: &str| -> Result<Param, SweepError> {
+                    let s = t.get(k).and_then(|v| v.as_str()).ok_or_else(|| {
+                        invalid(file, format!("{at}.{k}"), "required: a parameter path")
+                    })?;
+                    let p = Param::parse(s).map_err(|m| invalid(file, format!("{at}.{k}"), m))?;
+                    p.check(&base)
+                        .map_err(|m| invalid(file, format!("{at}.{k}"), m))?;
+                    Ok(p)
+                };
+                let f = |k: &str, d: f64| -> Result<f64, SweepError> {
+                    t.get(k).map_or(Ok(d), |v| {
+                        num(v).filter(|x| x.is_finite()).ok_or_else(|| {
+                            invalid(
+                                file,
+                                format!("{at}.{k}"),
+                                format!("{v}: expected a finite number"),
+                            )
+                        })
+                    })
+                };
+                links.push(Link {
+                    param: p("param")?,
+                    from: p("from")?,
+                    scale: f("scale", 1.0)?,
+                    offset: f("offset", 0.0)?,
+                });
+            }
+        }
+
+        let random_target = match root.get("random_target") {
+            None => None,
+            Some(toml::Value::Table(t)) => {
+                let at = "random_target";
+                check_keys(
+                    file,
+                    at,
+                    t,
+                    &[
+                        "legs",
+                        "speed",
+                        "heading_deg",
+                        "duration_s",
+                        "after_last_leg",
+                    ],
+                )?;
+                let range = |k: &str, d: [f64; 2]| -> Result<[f64; 2], SweepError> {
+                    match t.get(k) {
+                        None => Ok(d),
+                        Some(v) => {
+                            if let Some(x) = num(v) {
+                                return Ok([x, x]);
+                            }
+                            match v
+                                .as_array()
+                                .map(|a| a.iter().filter_map(num).collect::<Vec<_>>())
+                            {
+                                Some(r)
+                                    if r.len() == 2
+                                        && r[0] <= r[1]
+                                        && r.iter().all(|x| x.is_finite()) =>
+                                {
+                                    Ok([r[0], r[1]])
+                                }
+                                _ => Err(invalid(
+                                    file,
+                                    format!("{at}.{k}"),
+                                    format!("{v}: expected a number or [lo, hi] with lo ≤ hi"),
+                                )),
+                            }
+                        }
+                    }
+                };
+                let legs = match t.get("legs") {
+                    None => 4,
+                    Some(toml::Value::Integer(n)) if (1..=1000).contains(n) => *n as usize,
+                    Some(v) => {
+                        return Err(invalid(
+                            file,
+                            format!("{at}.legs"),
+                            format!("{v}: expected a whole number from 1 to 1000"),
+                        ));
+                    }
+                };
+                let heading = range("heading_deg", [-180.0, 180.0])?;
+                let after_last_leg = match t.get("after_last_leg").and_then(|v| v.as_str()) {
+                    None => AfterLastLeg::Stop,
+                    Some(s) => AfterLastLeg::from_name(s).ok_or_else(|| {
+                        invalid(
+                            file,
+                            format!("{at}.after_last_leg"),
+                            format!("\"{s}\": expected stop or hold"),
+                        )
+                    })?,
+                };
+                let rt = RandomTarget {
+                    legs,
+                    speed: range("speed", [0.2, 0.2])?,
+                    heading_rad: [heading[0].to_radians(), heading[1].to_radians()],
+                    duration_s: range("duration_s", [20.0, 80.0])?,
+                    after_last_leg,
+                };
+                if rt.speed[0] < 0.0 || rt.duration_s[0] <= 0.0 {
+                    return Err(invalid(file, at, "speeds must be ≥ 0 and durations > 0"));
+                }
+                Some(rt)
+            }
+            Some(v) => {
+                return Err(invalid(
+                    file,
+                    "random_target",
+                    format!("expected a table, found {v}"),
+                ));
+            }
+        };
+        if axes.iter().any(|a| a.param == Param::Seed)
+            && random_target.is_none()
+            && base.estimate.is_none()
+        {
+            return Err(invalid(
+                file,
+                "axes",
+                "a `seed` axis needs a [random_target] table or a base scenario with an [estimate]",
+            ));
+        }
+
+        let sweep = Self {
+            name,
+            description,
+            base,
+            axes,
+            links,
+            random_target,
+            metric,
+            source_sha256: hex(&Sha256::digest(text.as_bytes())),
+            source: file.to_owned(),
+        };
+        // Every point must give a valid scenario: fail before any run.
+        for i in 0..sweep.len() {
+            sweep.scenario(i)?;
+        }
+        Ok(sweep)
+    }
+
+    /// Number of grid points.
+    pub fn len(&self) -> usize {
+        self.axes.iter().map(|a| a.values.len()).product()
+    }
+
+    /// Whether the grid is empty (never, once parsed).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The axis values of point `i` (row-major, first axis outer).
+    pub fn point(&self, i: usize) -> Vec<f64> {
+        let mut rest = i;
+        let mut out = vec![0.0; self.axes.len()];
+        for (k, a) in self.axes.iter().enumerate().rev() {
+            out[k] = a.values[rest % a.values.len()];
+            rest /= a.values.len();
+        }
+        out
+    }
+
+    /// The scenario flown at point `i`, validated.
+    pub fn scenario(&self, i: usize) -> Result<Scenario, SweepError> {
+        let values = self.point(i);
+        let mut s = self.base.clone();
+        // Seeds first (they replace the target), the standoff ratio last of
+        // the axes (it reads the vehicle's speed and turn rate), then links.
+        let mut order: Vec<usize> = (0..self.axes.len()).collect();
+        order.sort_by_key(|&k| match self.axes[k].param {
+            Param::Seed => 0,
+            Param::StandoffRatio => 2,
+            _ => 1,
+        });
+        for k in order {
+            let (param, v) = (&self.axes[k].param, values[k]);
+            if *param == Param::Seed {
+                let seed = v as u64;
+                if let Some(rt) = &self.random_target {
+                    s.target = rt.path(seed, s.target.start);
+                }
+                if let Some(e) = &mut s.estimate {
+                    e.seed = e
+                        .seed
+                        .wrapping_add(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+                }
+            } else {
+                param.set(&mut s, v);
+            }
+            s.validate(&self.source)
+                .map_err(|source| SweepError::Point {
+                    file: self.source.clone(),
+                    axis: k.to_string(),
+                    param: param.to_string(),
+                    value: format!("{v}"),
+                    source,
+                })?;
+        }
+        for (k, l) in self.links.iter().enumerate() {
+            let v = l.offset + l.scale * l.from.get(&s);
+            l.param.set(&mut s, v);
+            s.validate(&self.source)
+                .map_err(|source| SweepError::Point {
+                    file: self.source.clone(),
+                    axis: format!("links[{k}]"),
+                    param: l.param.to_string(),
+                    value: format!("{v}"),
+                    source,
+                })?;
+        }
+        Ok(s)
+    }
+
+    /// The CSV's provenance comment line (identical for every shard).
+    pub fn comment_line(&self) -> String {
+        format!(
+            "# circumnav {} commit {} sweep {} sweep_sha256 {} points {} laws {}",
+            env!("CARGO_PKG_VERSION"),
+            env!("CIRCUMNAV_COMMIT"),
+            self.name,
+            self.source_sha256,
+            self.len(),
+            self.base
+                .laws
+                .iter()
+                .map(|l| l.name())
+                .collect::<Vec<_>>()
+                .join(";")
+        )
+    }
+
+    /// The CSV header.
+    pub fn header(&self) -> String {
+        let mut h = String::from("point");
+        for a in &self.axes {
+            let _ = write!(h, ",{}", a.param);
+        }
+        h.push_str(",law");
+        for m in METRICS {
+            let _ = write!(h, ",{m}");
+        }
+        for i in 0..self.base.obstacles.len() {
+            let _ = write!(
+                h,
+                ",obstacle{i}_min_distance,obstacle{i}_min_distance_over_radius,obstacle{i}_time_inside_s"
+            );
+        }
+        h.push_str(",warnings");
+        h
+    }
+}
+
+fn hex(bytes: &[u8]) -> String {
+    bytes.iter().fold(String::new(), |mut s, b| {
+        let _ = write!(s, "{b:02x}");
+        s
+    })
+}
+
+/// The results of one grid point.
+#[derive(Clone, Debug)]
+pub struct PointResult {
+    /// Point index.
+    pub index: usize,
+    /// Axis values.
+    pub values: Vec<f64>,
+    /// Metrics per law, in the scenario's order.
+    pub laws: Vec<LawMetrics>,
+    /// Feasibility warning codes.
+    pub warnings: Vec<String>,
+}
+
+/// Which points this process runs: `index % count == shard`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shard {
+    /// This shard, `0..count`.
+    pub index: usize,
+    /// How many shards.
+    pub count: usize,
+}
+
+impl Shard {
+    /// All points.
+    pub const ALL: Self = Self { index: 0, count: 1 };
+
+    /// Parses `i/n`.
+    pub fn parse(s: &str) -> Result<Self, String> {
+        let (i, n) = s
+            .split_once('/')
+            .ok_or_else(|| format!("`{s}`: expected i/n, e.g. 0/4"))?;
+        let (i, n): (usize, usize) = (
+            i.trim()
+                .parse()
+                .map_err(|_| format!("`{s}`: i is not a number"))?,
+            n.trim()
+                .parse()
+                .map_err(|_| format!("`{s}`: n is not a number"))?,
+        );
+        if n == 0 || i >= n {
+            return Err(format!("`{s}`: need 0 ≤ i < n"));
+        }
+        Ok(Self { index: i, count: n })
+    }
+}
+
+/// Flies the points of `shard` on rayon's pool; results in point order.
+pub fn run_sweep(sweep: &Sweep, shard: Shard) -> Result<Vec<PointResult>, SweepError> {
+    let indices: Vec<usize> = (0..sweep.len())
+        .filter(|i| i % shard.count == shard.index)
+        .collect();
+    indices
+        .par_iter()
+        .map(|&i| {
+            let s = sweep.scenario(i)?;
+            let mut w = World::new(&s);
+            w.run_to_end();
+            Ok(PointResult {
+                index: i,
+                values: sweep.point(i),
+                laws: w.metrics(),
+                warnings: crate::sim::feasibility_warnings(&s)
+                    .iter()
+                    .map(|w| {
+                        serde_json::to_value(w.code)
+                            .ok()
+                            .and_then(|v| v.as_str().map(str::to_owned))
+                            .unwrap_or_default()
+                    })
+                    .collect(),
+            })
+        })
+        .collect()
+}
+
+fn cell(v: Option<f64>) -> String {
+    v.map_or(String::new(), |x| format!("{x:?}"))
+}
+
+/// The CSV text: comment, header, one row per point and law.
+pub fn to_csv(sweep: &Sweep, results: &[PointResult]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "{}", sweep.comment_line());
+    let _ = writeln!(out, "{}", sweep.header());
+    for r in results {
+        for m in &r.laws {
+            let _ = write!(out, "{}", r.index);
+            for v in &r.values {
+                let _ = write!(out, ",{v:?}");
+            }
+            let _ = write!(out, ",{}", m.law);
+            for name in METRICS {
+                let _ = write!(out, ",{}", cell(metric_value(m, name)));
+            }
+            for o in &m.obstacles {
+                let _ = write!(
+                    out,
+                    ",{:?},{:?},{:?}",
+                    o.min_distance, o.min_distance_over_radius, o.time_inside_s
+                );
+            }
+            let _ = writeln!(out, ",{}", r.warnings.join(";"));
+        }
+    }
+    out
+}
+
+/// Joins shard CSVs into the file one unsharded run writes: same comment and
+/// header, every point exactly once, rows in point order.
+pub fn merge_csv(inputs: &[(PathBuf, String)]) -> Result<String, SweepError> {
+    let Some((first_path, first)) = inputs.first() else {
+        return Err(SweepError::Merge("no input files".to_owned()));
+    };
+    let mut lines = first.lines();
+    let comment = lines.next().unwrap_or_default().to_owned();
+    let header = lines.next().unwrap_or_default().to_owned();
+    let total: usize = comment
+        .split_whitespace()
+        .skip_while(|w| *w != "points")
+        .nth(1)
+        .and_then(|n| n.parse().ok())
+        .ok_or_else(|| {
+            SweepError::Merge(format!(
+                "{}: no `points N` in its first line: not a sweep CSV",
+                first_path.display()
+            ))
+        })?;
+    let mut rows: Vec<(usize, usize, &str)> = Vec::new();
+    for (file_no, (path, text)) in inputs.iter().enumerate() {
+        let mut l = text.lines();
+        if l.next() != Some(comment.as_str()) || l.next() != Some(header.as_str()) {
+            return Err(SweepError::Merge(format!(
+                "{}: its first two lines differ from {}'s: not a shard of the same sweep and build",
+                path.display(),
+                first_path.display()
+            )));
+        }
+        for (n, line) in l.enumerate() {
+            let idx: usize = line
+                .split(',')
+                .next()
+                .and_then(|x| x.parse().ok())
+                .ok_or_else(|| {
+                    SweepError::Merge(format!("{} line {}: no point index", path.display(), n + 3))
+                })?;
+            rows.push((idx, file_no, line));
+        }
+    }
+    // Stable: the laws of one point stay in their order.
+    rows.sort_by_key(|&(i, _, _)| i);
+    let mut seen = vec![None::<usize>; total];
+    for &(i, f, _) in &rows {
+        match seen.get_mut(i) {
+            None => {
+                return Err(SweepError::Merge(format!(
+                    "point {i} is beyond the sweep's {total} points"
+                )));
+            }
+            Some(Some(g)) if *g != f => {
+                return Err(SweepError::Merge(format!(
+                    "point {i} appears in {} and {}",
+                    inputs[*g].0.display(),
+                    inputs[f].0.display()
+                )));
+            }
+            Some(slot) => *slot = Some(f),
+        }
+    }
+    if let Some(missing) = seen.iter().position(Option::is_none) {
+        return Err(SweepError::Merge(format!(
+            "point {missing} is in none of the inputs (a shard is missing)"
+        )));
+    }
+    let mut out = format!("{comment}\n{header}\n");
+    for (_, _, line) in rows {
+        out.push_str(line);
+        out.push('\n');
+    }
+    Ok(out)
+}
+
+/// Percentile `q` (0–100) of sorted values, by linear interpolation.
+pub fn percentile(sorted: &[f64], q: f64) -> f64 {
+    if sorted.is_empty() {
+        return f64::NAN;
+    }
+    let pos = q / 100.0 * (sorted.len() - 1) as f64;
+    let (lo, hi) = (pos.floor() as usize, pos.ceil() as usize);
+    sorted[lo] + (sorted[hi] - sorted[lo]) * (pos - lo as f64)
+}
+
+/// The terminal summary: the best point per law for `metric` (lower is
+/// better, null worst); with a `seed` axis, p5/p50/p95 of every metric over
+/// the seeds per law (and per value of the other axis).
+pub fn summary(sweep: &Sweep, results: &[PointResult], metric: &str) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "sweep {}: {} points × {} laws, metric {metric} (lower is better)",
+        sweep.name,
+        results.len(),
+        sweep.base.laws.len()
+    );
+    let seed_axis = sweep.axes.iter().position(|a| a.param == Param::Seed);
+    let fmt_point = |r: &PointResult| {
+        sweep
+            .axes
+            .iter()
+            .zip(&r.values)
+            .map(|(a, v)| format!("{} = {}", a.param, trim(*v)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    for (li, law) in sweep.base.laws.iter().enumerate() {
+        let best = results
+            .iter()
+            .filter_map(|r| r.laws.get(li).map(|m| (r, metric_value(m, metric))))
+            .min_by(|a, b| match (a.1, b.1) {
+                (Some(x), Some(y)) => x.total_cmp(&y),
+                (Some(_), None) => std::cmp::Ordering::Less,
+                (None, Some(_)) => std::cmp::Ordering::Greater,
+                (None, None) => std::cmp::Ordering::Equal,
+            });
+        match best {
+            Some((r, Some(v))) => {
+                let warn = if r.warnings.is_empty() {
+                    String::new()
+                } else {
+                    format!("  [warnings: {}]", r.warnings.join(", "))
+                };
+                let _ = writeln!(
+                    out,
+                    "  {:15} best {metric} = {:.5} at {}{warn}",
+                    law.name(),
+                    v,
+                    fmt_point(r)
+                );
+            }
+            _ => {
+                let _ = writeln!(out, "  {:15} {metric} is null at every point", law.name());
+            }
+        }
+    }
+    if let Some(sa) = seed_axis {
+        let _ = writeln!(
+            out,
+            "over {} seeds: p5 / p50 / p95 (null runs counted apart)",
+            sweep.axes[sa].values.len()
+        );
+        let other = (sweep.axes.len() == 2).then_some(1 - sa);
+        let groups: Vec<Option<f64>> = match other {
+            Some(o) => sweep.axes[o].values.iter().map(|&v| Some(v)).collect(),
+            None => vec![None],
+        };
+        for g in groups {
+            if let (Some(v), Some(o)) = (g, other) {
+                let _ = writeln!(out, " {} = {}", sweep.axes[o].param, trim(v));
+            }
+            for (li, law) in sweep.base.laws.iter().enumerate() {
+                let _ = writeln!(out, "  {}", law.name());
+                for name in METRICS {
+                    let mut vals = Vec::new();
+                    let mut nulls = 0;
+                    for r in results.iter().filter(|r| match (g, other) {
+                        (Some(v), Some(o)) => r.values[o] == v,
+                        _ => true,
+                    }) {
+                        match r.laws.get(li).and_then(|m| metric_value(m, name)) {
+                            Some(x) => vals.push(x),
+                            None => nulls += 1,
+                        }
+                    }
+                    if vals.is_empty() {
+                        continue;
+                    }
+                    vals.sort_by(f64::total_cmp);
+                    let nulls = if nulls > 0 {
+                        format!("  ({nulls} null)")
+                    } else {
+                        String::new()
+                    };
+                    let _ = writeln!(
+                        out,
+                        "    {name:40} {:>11.5} {:>11.5} {:>11.5}{nulls}",
+                        percentile(&vals, 5.0),
+                        percentile(&vals, 50.0),
+                        percentile(&vals, 95.0)
+                    );
+                }
+            }
+        }
+    }
+    let infeasible = results.iter().filter(|r| !r.warnings.is_empty()).count();
+    if infeasible > 0 {
+        let _ = writeln!(
+            out,
+            "{infeasible} of {} points carry feasibility warnings (see the CSV's warnings column)",
+            results.len()
+        );
+    }
+    out
+}
+
+fn trim(v: f64) -> String {
+    let s = format!("{v:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    s.to_owned()
+}
