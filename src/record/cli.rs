@@ -80,3 +80,72 @@ impl RecordArgs {
             .transpose()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use clap::Parser;
+
+    use super::*;
+
+    #[derive(Parser)]
+    struct Cli {
+        #[command(flatten)]
+        record: RecordArgs,
+    }
+
+    fn options(args: &[&str]) -> Result<Option<RecordOptions>, RecordError> {
+        let mut all = vec!["test"];
+        all.extend_from_slice(args);
+        Cli::try_parse_from(all)
+            .map_err(|e| RecordError::Field(e.to_string()))?
+            .record
+            .options()
+    }
+
+    #[test]
+    fn no_sink_no_recording() {
+        assert!(matches!(options(&[]), Ok(None)));
+    }
+
+    #[test]
+    fn sinks_and_defaults() {
+        let o = options(&["--rrd", "x.rrd"]).ok().flatten();
+        let o = o.expect("a file recording");
+        assert_eq!(o.sink, Sink::File(PathBuf::from("x.rrd")));
+        assert_eq!(o.field, FieldOptions::default());
+        let c = options(&["--connect"]).ok().flatten().expect("connect");
+        assert_eq!(c.sink, Sink::Connect(rerun::DEFAULT_CONNECT_URL.to_owned()));
+        let s = options(&["--spawn"]).ok().flatten().expect("spawn");
+        assert_eq!(s.sink, Sink::Spawn);
+        assert!(options(&["--rrd", "x.rrd", "--spawn"]).is_err(), "one sink");
+    }
+
+    #[test]
+    fn field_names_are_parsed() {
+        let o = options(&[
+            "--rrd",
+            "x.rrd",
+            "--field-law",
+            "gvf-sum",
+            "--field-part",
+            "time-varying",
+            "--field-grid",
+            "8",
+            "--field-every",
+            "2.5",
+        ])
+        .ok()
+        .flatten()
+        .expect("options");
+        assert_eq!(
+            o.field,
+            FieldOptions {
+                law: LawKind::GvfSum,
+                part: Part::TimeVarying,
+                grid: 8,
+                every_s: 2.5,
+            }
+        );
+        assert!(options(&["--rrd", "x.rrd", "--field-part", "nope"]).is_err());
+    }
+}

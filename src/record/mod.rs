@@ -779,3 +779,94 @@ fn fly_logged(
     )?;
     Ok(outcome)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn field_options_are_checked() {
+        assert!(FieldOptions::default().validate().is_ok());
+        let bad_part = FieldOptions {
+            law: LawKind::Lyapunov,
+            part: Part::Circulation,
+            ..FieldOptions::default()
+        };
+        assert!(matches!(bad_part.validate(), Err(RecordError::Field(_))));
+        for grid in [0, MAX_FIELD_GRID + 1] {
+            let o = FieldOptions {
+                grid,
+                ..FieldOptions::default()
+            };
+            assert!(o.validate().is_err(), "grid {grid}");
+        }
+        for every_s in [-1.0, f64::NAN, f64::INFINITY] {
+            let o = FieldOptions {
+                every_s,
+                ..FieldOptions::default()
+            };
+            assert!(o.validate().is_err(), "every {every_s}");
+        }
+    }
+
+    #[test]
+    fn quiver_cadence_in_steps() {
+        let every = |s: f64, dt: f64| {
+            FieldOptions {
+                every_s: s,
+                ..FieldOptions::default()
+            }
+            .every_steps(dt)
+        };
+        assert_eq!(every(1.0, 0.1), Some(10));
+        assert_eq!(every(0.01, 0.1), Some(1), "at least every step");
+        assert_eq!(every(0.0, 0.1), None, "0: no quiver");
+    }
+
+    #[test]
+    fn input_errors_map_to_exit_2() {
+        assert!(RecordError::NoViewer.is_input());
+        assert!(RecordError::Field(String::new()).is_input());
+        let finish = RecordError::Finish {
+            path: PathBuf::from("x"),
+            source: std::io::Error::other("disk full"),
+        };
+        assert!(!finish.is_input());
+    }
+
+    #[test]
+    fn sizes_read_well() {
+        assert_eq!(human_bytes(512), "512 B");
+        assert_eq!(human_bytes(2 * 1024 * 1024 + 512 * 1024), "2.50 MiB");
+    }
+
+    #[test]
+    fn closed_port_is_no_viewer() {
+        // Port 1 on loopback: nothing listens there.
+        let err = viewer_listening("rerun+http://127.0.0.1:1/proxy");
+        assert!(err.is_err(), "{err:?}");
+        assert!(viewer_listening("rerun+http://no such host:9876/proxy").is_err());
+    }
+
+    #[test]
+    fn summary_says_where_how_big_how_long() {
+        let s = RecordSummary {
+            outcome: Outcome::Interrupted {
+                step: 12,
+                total: 3000,
+                t_s: 1.2,
+            },
+            sink: Sink::File(PathBuf::from("a.rrd")),
+            bytes: Some(2048),
+            elapsed: Duration::from_millis(250),
+            steps: 12,
+        };
+        assert!(s.interrupted());
+        let m = s.message();
+        assert!(m.contains("a.rrd") && m.contains("2048 bytes"), "{m}");
+        assert!(
+            m.contains("12 of 3000 steps, interrupted") && m.contains("0.25 s"),
+            "{m}"
+        );
+    }
+}
