@@ -219,7 +219,7 @@ fn run(args: RunArgs) -> Result<(), Failure> {
                 return Err(Failure {
                     code: 130,
                     error: anyhow::anyhow!(
-                        "interrupted by Ctrl-C: the recording was finished and saved; exiting with 130"
+                        "interrupted by Ctrl-C; the recording is complete (exit code 130)"
                     ),
                 });
             }
