@@ -51,7 +51,7 @@ pub enum SweepError {
         /// The sweep file.
         file: String,
         /// The scenario's error.
-        source: crate::sim::ScenarioError,
+        source: Box<crate::sim::ScenarioError>,
     },
     /// A grid point gives an invalid scenario.
     #[error("{file}: axis {axis} (`{param}`) value {value}: {source}")]
@@ -65,7 +65,7 @@ pub enum SweepError {
         /// The value.
         value: String,
         /// The scenario's complaint.
-        source: crate::sim::ScenarioError,
+        source: Box<crate::sim::ScenarioError>,
     },
     /// Shard CSVs that do not belong together or do not cover the sweep.
     #[error("merge: {0}")]
@@ -120,7 +120,7 @@ pub struct RandomTarget {
 impl RandomTarget {
     /// The path drawn from `seed` (starting where the base target starts).
     pub fn path(&self, seed: u64, start: glam::DVec2) -> TargetPath {
-        let mut rng = SplitMix64::new(seed ^ 0x5EED_0F_7A26E7);
+        let mut rng = SplitMix64::new(seed ^ 0x5EED_0F7A_26E7);
         let legs = (0..self.legs)
             .map(|_| Leg {
                 heading_rad: rng.uniform(self.heading_rad[0], self.heading_rad[1]),
@@ -333,7 +333,7 @@ fn axis_values(
                     if scale == "log" && !(start > 0.0 && stop > 0.0) {
                         return Err(invalid(
                             file,
-                            format!("{field}"),
+                            field.clone(),
                             format!(
                                 "a log scale needs start and stop > 0 (start {start}, stop {stop})"
                             ),
@@ -381,17 +381,16 @@ fn axis_values(
             format!("{v}: must be finite"),
         ));
     }
-    if *param == Param::Seed {
-        if let Some(v) = values
+    if *param == Param::Seed
+        && let Some(v) = values
             .iter()
             .find(|v| !(v.fract() == 0.0 && **v >= 0.0 && **v < 9.0e15))
-        {
-            return Err(invalid(
-                file,
-                field,
-                format!("{v}: a seed is a whole number ≥ 0"),
-            ));
-        }
+    {
+        return Err(invalid(
+            file,
+            field,
+            format!("{v}: a seed is a whole number ≥ 0"),
+        ));
     }
     Ok(values)
 }
@@ -452,7 +451,7 @@ impl Sweep {
                 presets::load_scenario(&arg)
                     .map_err(|source| SweepError::Base {
                         file: file.to_owned(),
-                        source,
+                        source: Box::new(source),
                     })?
                     .scenario
             }
@@ -461,7 +460,7 @@ impl Sweep {
                 Scenario::from_toml_str(&text, &format!("{file} [base]"), &name).map_err(
                     |source| SweepError::Base {
                         file: file.to_owned(),
-                        source,
+                        source: Box::new(source),
                     },
                 )?
             }
@@ -496,7 +495,7 @@ impl Sweep {
                 .collect::<Result<_, _>>()?;
             base.validate(file).map_err(|source| SweepError::Base {
                 file: file.to_owned(),
-                source,
+                source: Box::new(source),
             })?;
         }
         let metric = string("metric")?.unwrap_or_else(|| "steady_rms_error".to_owned());
@@ -772,7 +771,7 @@ impl Sweep {
                     axis: k.to_string(),
                     param: param.to_string(),
                     value: format!("{v}"),
-                    source,
+                    source: Box::new(source),
                 })?;
         }
         for (k, l) in self.links.iter().enumerate() {
@@ -784,7 +783,7 @@ impl Sweep {
                     axis: format!("links[{k}]"),
                     param: l.param.to_string(),
                     value: format!("{v}"),
-                    source,
+                    source: Box::new(source),
                 })?;
         }
         Ok(s)
