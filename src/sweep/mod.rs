@@ -345,7 +345,9 @@ fn axis_values(
                                 return start;
                             }
                             let f = i as f64 / (count - 1) as f64;
-                            if i == count - 1 {
+                            if i == 0 {
+                                start
+                            } else if i == count - 1 {
                                 stop
                             } else if scale == "log" {
                                 (start.ln() + f * (stop.ln() - start.ln())).exp()
