@@ -14,7 +14,6 @@ use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 use egui::{Color32, RichText};
-use glam::DVec2;
 
 use crate::field::{Obstacle, Part};
 use crate::presets;
@@ -176,16 +175,13 @@ impl App {
     }
 
     fn fallback_scenario() -> (Scenario, String) {
-        match presets::preset("seed-pulse") {
-            Some(Ok(s)) => (s, "preset:seed-pulse".to_owned()),
-            // The presets are tested; this is only here to avoid a panic.
-            _ => {
-                let text = presets::SCENARIO_PRESETS[0].1;
-                let s = Scenario::from_toml_str(text, "preset", "seed-pulse")
-                    .unwrap_or_else(|_| unreachable_scenario());
-                (s, "preset:seed-pulse".to_owned())
-            }
-        }
+        // The built-in presets are parsed by the core's tests; one that did
+        // not parse would be a build defect, not a user error.
+        #[allow(clippy::expect_used)]
+        let s = presets::preset("seed-pulse")
+            .and_then(Result::ok)
+            .expect("the built-in preset seed-pulse parses");
+        (s, "preset:seed-pulse".to_owned())
     }
 
     fn initial_scenario(
@@ -614,32 +610,6 @@ impl App {
             }
         }
     }
-}
-
-/// Only reached if a built-in preset failed to parse (a test catches that).
-fn unreachable_scenario() -> Scenario {
-    let mut s = crate::sim::Scenario {
-        name: "empty".to_owned(),
-        description: String::new(),
-        dt_s: 0.1,
-        duration_s: 100.0,
-        laws: crate::field::LawKind::ALL.to_vec(),
-        epsilon: None,
-        peak_after_s: 0.0,
-        guidance: crate::field::GuidanceParams::default(),
-        vehicle: crate::sim::VehicleConfig {
-            speed: 1.0,
-            turn_rate_max_rad_s: 0.35,
-            start: DVec2::new(-10.0, 0.0),
-            start_heading_rad: 0.0,
-            heading_mode: crate::sim::HeadingMode::BangBang,
-        },
-        wind: crate::sim::Wind::default(),
-        target: crate::sim::TargetPath::still(DVec2::ZERO),
-        obstacles: Vec::new(),
-    };
-    s.guidance.standoff_radius = 4.0;
-    s
 }
 
 /// Writes an egui screenshot as PNG.

@@ -140,6 +140,80 @@ pub fn show(
             }
         });
 
+        section(ui, "Obstacles", |ui| {
+            ui.horizontal(|ui| {
+                let id = egui::Id::unique("obstacle-palette");
+                ui.dnd_drag_source(id, PaletteObstacle, |ui| {
+                    egui::Frame::new()
+                        .fill(Color32::from_gray(60))
+                        .stroke(egui::Stroke::new(1.5, Color32::from_gray(200)))
+                        .corner_radius(12.0)
+                        .inner_margin(egui::Margin::symmetric(10, 4))
+                        .show(ui, |ui| ui.label("+ new obstacle"));
+                });
+                ui.label(
+                    RichText::new("drag onto the map, or double-click it")
+                        .small()
+                        .weak(),
+                );
+            });
+            if s.obstacles.is_empty() {
+                ui.label(RichText::new("no obstacles").weak());
+            }
+            for (i, o) in s.obstacles.iter().enumerate() {
+                let sel = input.selected == Some(i);
+                let text = format!(
+                    "obstacle {i}: ({:.1}, {:.1})  R {:.2}  W {:.0}",
+                    o.center.x, o.center.y, o.radius, o.weight
+                );
+                if ui.selectable_label(sel, text).clicked() {
+                    cmds.push(Command::Select(if sel { None } else { Some(i) }));
+                }
+            }
+            if let Some(i) = input.selected
+                && let Some(o) = s.obstacles.get(i)
+            {
+                ui.separator();
+                ui.label(RichText::new(format!("obstacle {i}")).strong());
+                let mut radius = o.radius;
+                if ui
+                    .add(
+                        egui::Slider::new(&mut radius, ObstacleParam::Radius.range())
+                            .logarithmic(true)
+                            .text(ObstacleParam::Radius.label()),
+                    )
+                    .changed()
+                {
+                    cmds.push(Command::ResizeObstacle { index: i, radius });
+                }
+                let mut weight = o.weight;
+                if ui
+                    .add(
+                        egui::Slider::new(&mut weight, ObstacleParam::Weight.range())
+                            .text(ObstacleParam::Weight.label()),
+                    )
+                    .changed()
+                {
+                    cmds.push(Command::SetObstacleWeight { index: i, weight });
+                }
+                let mut act = o.activation;
+                ui.horizontal(|ui| {
+                    ui.label("activation");
+                    for a in Activation::ALL {
+                        ui.radio_value(&mut act, a, a.name());
+                    }
+                });
+                if act != o.activation {
+                    cmds.push(Command::SetObstacleActivation {
+                        index: i,
+                        activation: act,
+                    });
+                }
+                if ui.button("Delete obstacle").clicked() {
+                    cmds.push(Command::DeleteObstacle { index: i });
+                }
+            }
+        });
         section(ui, "Quiver", |ui| {
             let mut law = view.quiver_law;
             let mut part = view.quiver_part;
@@ -259,81 +333,6 @@ pub fn show(
                     }
                 }
             });
-        });
-
-        section(ui, "Obstacles", |ui| {
-            ui.horizontal(|ui| {
-                let id = egui::Id::unique("obstacle-palette");
-                ui.dnd_drag_source(id, PaletteObstacle, |ui| {
-                    egui::Frame::new()
-                        .fill(Color32::from_gray(60))
-                        .stroke(egui::Stroke::new(1.5, Color32::from_gray(200)))
-                        .corner_radius(12.0)
-                        .inner_margin(egui::Margin::symmetric(10, 4))
-                        .show(ui, |ui| ui.label("+ new obstacle"));
-                });
-                ui.label(
-                    RichText::new("drag onto the map, or double-click it")
-                        .small()
-                        .weak(),
-                );
-            });
-            if s.obstacles.is_empty() {
-                ui.label(RichText::new("no obstacles").weak());
-            }
-            for (i, o) in s.obstacles.iter().enumerate() {
-                let sel = input.selected == Some(i);
-                let text = format!(
-                    "obstacle {i}: ({:.1}, {:.1})  R {:.2}  W {:.0}",
-                    o.center.x, o.center.y, o.radius, o.weight
-                );
-                if ui.selectable_label(sel, text).clicked() {
-                    cmds.push(Command::Select(if sel { None } else { Some(i) }));
-                }
-            }
-            if let Some(i) = input.selected
-                && let Some(o) = s.obstacles.get(i)
-            {
-                ui.separator();
-                ui.label(RichText::new(format!("obstacle {i}")).strong());
-                let mut radius = o.radius;
-                if ui
-                    .add(
-                        egui::Slider::new(&mut radius, ObstacleParam::Radius.range())
-                            .logarithmic(true)
-                            .text(ObstacleParam::Radius.label()),
-                    )
-                    .changed()
-                {
-                    cmds.push(Command::ResizeObstacle { index: i, radius });
-                }
-                let mut weight = o.weight;
-                if ui
-                    .add(
-                        egui::Slider::new(&mut weight, ObstacleParam::Weight.range())
-                            .text(ObstacleParam::Weight.label()),
-                    )
-                    .changed()
-                {
-                    cmds.push(Command::SetObstacleWeight { index: i, weight });
-                }
-                let mut act = o.activation;
-                ui.horizontal(|ui| {
-                    ui.label("activation");
-                    for a in Activation::ALL {
-                        ui.radio_value(&mut act, a, a.name());
-                    }
-                });
-                if act != o.activation {
-                    cmds.push(Command::SetObstacleActivation {
-                        index: i,
-                        activation: act,
-                    });
-                }
-                if ui.button("Delete obstacle").clicked() {
-                    cmds.push(Command::DeleteObstacle { index: i });
-                }
-            }
         });
     });
 }

@@ -46,7 +46,7 @@ impl Default for ViewSettings {
             quiver_law: LawKind::GvfNormalized,
             quiver_part: Part::Total,
             unit_arrows: true,
-            grid_density: 64,
+            grid_density: 40,
             color_scale: ColorScale::Log,
             sim_speed: 1.0,
         }

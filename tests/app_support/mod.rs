@@ -13,6 +13,9 @@ use egui_kittest::kittest::Queryable;
 /// Window size of every app test.
 pub const SIZE: egui::Vec2 = egui::Vec2::new(1280.0, 800.0);
 
+/// Seconds per harness frame (a 60 Hz display).
+pub const STEP_DT: f32 = 1.0 / 60.0;
+
 /// A fresh temporary settings path for `name`.
 pub fn temp_store(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("circumnav-app-tests-{}", std::process::id()));
@@ -28,6 +31,8 @@ pub fn app(name: &str, scenario: &str) -> Harness<'static, App> {
     let scenario = scenario.to_owned();
     let mut h = Harness::builder()
         .with_size(SIZE)
+        .with_step_dt(STEP_DT)
+        .with_theme(egui::Theme::Light)
         .wgpu()
         .build_eframe(move |cc| {
             App::new(
@@ -64,6 +69,63 @@ pub fn drag(h: &mut Harness<'static, App>, a: egui::Pos2, b: egui::Pos2) {
     h.step();
     h.hover_at(b);
     h.step();
-    h.drop_at(b);
-    h.run_steps(3);
+    // Release where the pointer is (kittest's `drop_at` also removes the
+    // pointer in the same frame, which hides the drop position).
+    h.event(egui::Event::PointerButton {
+        pos: b,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    h.step();
+    h.remove_cursor();
+    h.run_steps(2);
+}
+
+/// The app on a scenario written to a temporary TOML file (returns the
+/// harness and the file's path).
+pub fn app_with_toml(name: &str, toml: &str) -> (Harness<'static, App>, PathBuf) {
+    let path = temp_store(name).with_extension("toml");
+    std::fs::write(&path, toml).expect("write scenario");
+    let h = app(name, path.to_str().expect("utf-8 path"));
+    (h, path)
+}
+
+/// A short scenario: a still target, one law, `duration_s` seconds.
+pub fn short_scenario(duration_s: f64) -> String {
+    format!(
+        r#"name = "short"
+dt_s = 0.1
+duration_s = {duration_s}
+laws = ["lyapunov"]
+
+[guidance]
+standoff_radius = 4.0
+
+[vehicle]
+speed = 1.0
+turn_rate_max_deg_s = 20.0
+start = [-10.0, 0.0]
+heading_deg = 0.0
+
+[target]
+start = [0.0, 0.0]
+
+[[target.legs]]
+heading_deg = 0
+speed = 0.0
+duration_s = 10.0
+"#
+    )
+}
+
+/// Every vehicle position and the target are finite.
+pub fn all_finite(app: &App) -> bool {
+    let w = app.world();
+    w.target().position.is_finite()
+        && w.flights().iter().all(|f| {
+            f.vehicle.position.is_finite()
+                && f.vehicle.heading.is_finite()
+                && f.last.is_none_or(|s| s.radial_error.is_finite())
+        })
 }

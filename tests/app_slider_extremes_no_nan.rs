@@ -1,0 +1,97 @@
+//! Every scenario slider at either end of its range (alone and all at once),
+//! and obstacles dropped onto the target and onto the vehicles, give a valid
+//! scenario and a flight with no NaN and no panic.
+
+mod app_support;
+
+use circumnav::ui::{Command, Param};
+use glam::DVec2;
+
+fn fly_some(h: &mut egui_kittest::Harness<'static, circumnav::ui::App>) {
+    for _ in 0..150 {
+        h.state_mut().apply(Command::Step);
+    }
+    h.run_steps(2);
+    assert!(app_support::all_finite(h.state()), "NaN in the flight");
+    let q = h.state().quiver();
+    assert!(
+        q.vx.iter().chain(&q.vy).all(|v| v.is_finite()),
+        "NaN in the quiver"
+    );
+}
+
+#[test]
+fn each_slider_at_each_end() {
+    let mut h = app_support::app("extremes", "seed-obstacles");
+    app_support::pause(&mut h);
+    for p in Param::ALL {
+        for end in [*p.range().start(), *p.range().end()] {
+            h.state_mut().apply(Command::Reset);
+            h.state_mut().apply(Command::SetParam(p, end));
+            let s = h.state().scenario().clone();
+            assert!(s.validate("test").is_ok(), "{p:?} = {end}");
+            assert!(
+                (p.get(&s) - end).abs() <= 1e-9 * end.abs().max(1.0),
+                "{p:?} = {end} took {}",
+                p.get(&s)
+            );
+            fly_some(&mut h);
+            // Back to the preset for the next one.
+            h.state_mut()
+                .apply(Command::LoadPreset("seed-obstacles".to_owned()));
+            h.state_mut().apply(Command::Pause);
+        }
+    }
+}
+
+#[test]
+fn all_sliders_at_once_at_each_end() {
+    let mut h = app_support::app("extremes_all", "seed-pulse");
+    app_support::pause(&mut h);
+    for lo in [true, false] {
+        for p in Param::ALL {
+            let r = p.range();
+            h.state_mut()
+                .apply(Command::SetParam(p, if lo { *r.start() } else { *r.end() }));
+        }
+        fly_some(&mut h);
+    }
+}
+
+#[test]
+fn obstacle_onto_target_and_vehicles() {
+    let mut h = app_support::app("onto_target", "seed-obstacles");
+    app_support::pause(&mut h);
+    // Drag obstacle 0 with the pointer so its centre sits on the target.
+    let o = h.state().scenario().obstacles[0].center;
+    let target = h.state().world().target().position;
+    let a = app_support::screen(&h, o);
+    let b = app_support::screen(&h, target);
+    app_support::drag(&mut h, a, b);
+    let moved = h.state().scenario().obstacles[0].center;
+    assert!((moved - target).length() < 0.5, "on the target: {moved}");
+    // Exactly on the target, and the other one exactly on a vehicle.
+    h.state_mut().apply(Command::MoveObstacle {
+        index: 0,
+        to: target,
+    });
+    let v = h.state().world().flights()[0].vehicle.position;
+    h.state_mut()
+        .apply(Command::MoveObstacle { index: 1, to: v });
+    fly_some(&mut h);
+    // Smallest and largest obstacles, zero and full weight.
+    for (radius, weight) in [(0.0, 0.0), (1e9, 1e9), (f64::NAN, f64::NAN)] {
+        h.state_mut()
+            .apply(Command::ResizeObstacle { index: 0, radius });
+        h.state_mut()
+            .apply(Command::SetObstacleWeight { index: 0, weight });
+        assert!(h.state().scenario().validate("test").is_ok());
+        fly_some(&mut h);
+    }
+    // A new obstacle exactly on the start point of the vehicles.
+    h.state_mut().apply(Command::Reset);
+    h.state_mut().apply(Command::AddObstacle {
+        at: DVec2::new(-10.0, 0.0),
+    });
+    fly_some(&mut h);
+}
