@@ -14,6 +14,9 @@ pub fn log_sweep(sweep: &Sweep, results: &[PointResult], file: AtomicFile) -> an
         .enabled(true)
         .recording_name(sweep.name.as_str())
         .save(file.temp_path())?;
+    // Only the sweep's own index as a time line: the wall clock says nothing.
+    rec.set_log_time_enabled(false);
+    rec.set_log_tick_enabled(false);
     rec.log_static(
         "sweep/description",
         &rerun::TextDocument::new(format!(
