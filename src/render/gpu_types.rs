@@ -72,8 +72,9 @@ pub struct Globals {
     pub min_length_fraction: f32,
     /// 0: linear colour scale; 1: log10.
     pub color_scale: u32,
-    /// Padding.
-    pub _pad0: u32,
+    /// Level of detail: 0 full arrows (9 vertices), 1 needles (one
+    /// triangle), 2 pixel splats (see [`super::renderer::lod_for_length`]).
+    pub arrow_lod: u32,
     /// The magnitudes at the two ends of the colormap.
     pub color_range: [f32; 2],
     /// Shaft half-width as a fraction of the arrow's length.
@@ -86,8 +87,8 @@ pub struct Globals {
     pub head_half_width: f32,
     /// 1 when the target format is `*Srgb` (colours are then linearised).
     pub srgb_target: u32,
-    /// Padding.
-    pub _pad1: u32,
+    /// Arrows in the frame (the splat pass's bound).
+    pub arrow_count: u32,
     /// The colormap's control points, sRGB, alpha 1.
     pub lut: [[f32; 4]; LUT_LEN],
 }

@@ -64,7 +64,7 @@ pub mod offscreen;
 pub mod overlay;
 pub mod palette;
 pub mod quiver;
-mod renderer;
+pub mod renderer;
 pub mod scene;
 
 use eframe::egui;

@@ -4,6 +4,7 @@
 
 use std::io::Write as _;
 use std::path::Path;
+use std::sync::Arc;
 
 use eframe::egui::{self, Rect, pos2, vec2};
 use eframe::egui_wgpu::{self, wgpu};
@@ -18,6 +19,7 @@ use crate::output::AtomicFile;
 pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 /// A wgpu device for offscreen work.
+#[derive(Clone)]
 pub struct Gpu {
     /// The adapter.
     pub adapter: wgpu::Adapter,
@@ -85,7 +87,7 @@ impl Gpu {
 pub struct Figure {
     /// The world view's data; its view should fill [`Figure::plot_rect`]
     /// (use [`super::WorldView::fit_extent`] with that rectangle's size).
-    pub frame: WorldFrame,
+    pub frame: Arc<WorldFrame>,
     /// The title above the plot (empty: none).
     pub title: String,
     /// The colour legend right of the plot.
@@ -105,9 +107,9 @@ pub struct Figure {
 
 impl Figure {
     /// A decorated figure of `frame` with this title and no legends yet.
-    pub fn new(frame: WorldFrame, title: impl Into<String>) -> Self {
+    pub fn new(frame: impl Into<Arc<WorldFrame>>, title: impl Into<String>) -> Self {
         Self {
-            frame,
+            frame: frame.into(),
             title: title.into(),
             legend: None,
             lines: Vec::new(),
@@ -134,14 +136,14 @@ impl Figure {
     /// Draws everything but the world view's GPU part with `painter`,
     /// adding the world view's callback in between.
     fn paint(&self, painter: &egui::Painter, size: [u32; 2]) {
-        let screen = Rect::from_min_size(pos2(0.0, 0.0), vec2(size[0] as f32, size[1] as f32));
         let plot = Self::plot_rect(size, self.decorated, self.legend.is_some());
-        painter.rect_filled(screen, 0.0, palette::to_color32(self.background));
+        // The background is the render pass's clear colour: an egui rectangle
+        // over the whole image cost lavapipe ~100 ms a frame.
         let view = &self.frame.view;
         if self.grid {
             overlay::grid(painter, plot, view, palette::to_color32(palette::GRID));
         }
-        painter.add(WorldCallback::new(plot, self.frame.clone()).into_shape());
+        painter.add(WorldCallback::new(plot, Arc::clone(&self.frame)).into_shape());
         if !self.decorated {
             return;
         }
@@ -185,6 +187,18 @@ impl OffscreenRenderer {
     /// A renderer for `width × height` images (each side 1 to the adapter's
     /// `max_texture_dimension_2d`).
     pub fn new(gpu: Gpu, width: u32, height: u32) -> Result<Self, RenderError> {
+        Self::with_samples(gpu, width, height, MSAA_SAMPLES)
+    }
+
+    /// [`Self::new`] with `samples` samples per pixel (1: no multisampling;
+    /// 4: [`MSAA_SAMPLES`]).
+    pub fn with_samples(
+        gpu: Gpu,
+        width: u32,
+        height: u32,
+        samples: u32,
+    ) -> Result<Self, RenderError> {
+        let samples = if samples > 1 { samples } else { 1 };
         let max = gpu.max_texture_side();
         if width == 0 || height == 0 || width > max || height > max {
             return Err(RenderError::BadSize { width, height, max });
@@ -205,12 +219,12 @@ impl OffscreenRenderer {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
             view_formats: &[],
         });
-        let msaa = (MSAA_SAMPLES > 1).then(|| {
+        let msaa = (samples > 1).then(|| {
             device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("circumnav offscreen msaa"),
                 size: extent,
                 mip_level_count: 1,
-                sample_count: MSAA_SAMPLES,
+                sample_count: samples,
                 dimension: wgpu::TextureDimension::D2,
                 format: FORMAT,
                 usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
@@ -229,14 +243,14 @@ impl OffscreenRenderer {
             device,
             FORMAT,
             egui_wgpu::RendererOptions {
-                msaa_samples: MSAA_SAMPLES,
+                msaa_samples: samples,
                 dithering: false,
                 predictable_texture_filtering: true,
                 depth_stencil_format: None,
             },
         );
         egui.callback_resources
-            .insert(WorldRenderer::new(device, FORMAT, MSAA_SAMPLES));
+            .insert(WorldRenderer::new(device, FORMAT, samples));
         Ok(Self {
             gpu,
             size: [width, height],

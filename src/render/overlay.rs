@@ -271,6 +271,20 @@ pub fn line_legend(painter: &egui::Painter, top_left: Pos2, entries: &[(String, 
     }
 }
 
+/// Grid lines at the axes' ticks inside `rect` (draw before the world view
+/// so they lie under the arrows).
+pub fn grid(painter: &egui::Painter, rect: Rect, view: &WorldView, color: Color32) {
+    let stroke = Stroke::new(1.0, color);
+    for x in nice_ticks(view.x[0], view.x[1], 8) {
+        let p = view.to_screen(rect, glam::DVec2::new(x, view.y[0]));
+        painter.line_segment([pos2(p.x, rect.top()), pos2(p.x, rect.bottom())], stroke);
+    }
+    for y in nice_ticks(view.y[0], view.y[1], 8) {
+        let p = view.to_screen(rect, glam::DVec2::new(view.x[0], y));
+        painter.line_segment([pos2(rect.left(), p.y), pos2(rect.right(), p.y)], stroke);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -283,19 +297,5 @@ mod tests {
         );
         assert_eq!(nice_ticks(0.0, 1.0, 5).len(), 6);
         assert!(nice_ticks(1.0, 1.0, 5).is_empty());
-    }
-}
-
-/// Grid lines at the axes' ticks inside `rect` (draw before the world view
-/// so they lie under the arrows).
-pub fn grid(painter: &egui::Painter, rect: Rect, view: &WorldView, color: Color32) {
-    let stroke = Stroke::new(1.0, color);
-    for x in nice_ticks(view.x[0], view.x[1], 8) {
-        let p = view.to_screen(rect, glam::DVec2::new(x, view.y[0]));
-        painter.line_segment([pos2(p.x, rect.top()), pos2(p.x, rect.bottom())], stroke);
-    }
-    for y in nice_ticks(view.y[0], view.y[1], 8) {
-        let p = view.to_screen(rect, glam::DVec2::new(view.x[0], y));
-        painter.line_segment([pos2(rect.left(), p.y), pos2(rect.right(), p.y)], stroke);
     }
 }

@@ -1,11 +1,14 @@
-//! The long-lived GPU side: pipelines, the uniform, and instance/vertex
-//! buffers that grow by capacity (doubling, never shrinking), so a frame
-//! only writes data.
+//! The long-lived GPU side: pipelines, the uniform, and the instance
+//! (storage) and vertex buffers, which grow by capacity (to the next power
+//! of two, never shrinking), so a frame only writes data. Arrow and line
+//! records are pulled by the vertex shaders from storage buffers in one
+//! non-instanced draw each: llvmpipe (lavapipe) runs an instanced draw one
+//! instance at a time, which made a 1024² quiver ~25× slower.
 
 use eframe::wgpu;
 
 use super::colormap::{self, ColorScale};
-use super::gpu_types::{ArrowInstance, Globals, LineInstance, MarkerVertex};
+use super::gpu_types::{ArrowInstance, Globals, MarkerVertex};
 use super::quiver::ArrowMode;
 use super::{WorldFrame, WorldView};
 
@@ -14,37 +17,53 @@ struct GrowBuffer {
     buffer: wgpu::Buffer,
     capacity_bytes: u64,
     label: &'static str,
+    usage: wgpu::BufferUsages,
 }
 
 impl GrowBuffer {
-    fn new(device: &wgpu::Device, label: &'static str, capacity_bytes: u64) -> Self {
+    fn new(
+        device: &wgpu::Device,
+        label: &'static str,
+        usage: wgpu::BufferUsages,
+        capacity_bytes: u64,
+    ) -> Self {
+        let usage = usage | wgpu::BufferUsages::COPY_DST;
         Self {
-            buffer: Self::alloc(device, label, capacity_bytes),
+            buffer: Self::alloc(device, label, usage, capacity_bytes),
             capacity_bytes,
             label,
+            usage,
         }
     }
 
-    fn alloc(device: &wgpu::Device, label: &'static str, size: u64) -> wgpu::Buffer {
+    fn alloc(
+        device: &wgpu::Device,
+        label: &'static str,
+        usage: wgpu::BufferUsages,
+        size: u64,
+    ) -> wgpu::Buffer {
         device.create_buffer(&wgpu::BufferDescriptor {
             label: Some(label),
             size,
-            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            usage,
             mapped_at_creation: false,
         })
     }
 
-    /// Writes `bytes`, first growing the buffer if it is too small.
-    fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) {
+    /// Writes `bytes`, first growing the buffer if it is too small; true
+    /// when it grew (a new buffer: bind groups must be remade).
+    fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) -> bool {
         let need = bytes.len() as u64;
-        if need > self.capacity_bytes {
+        let grew = need > self.capacity_bytes;
+        if grew {
             let cap = need.next_power_of_two().max(1024);
-            self.buffer = Self::alloc(device, self.label, cap);
+            self.buffer = Self::alloc(device, self.label, self.usage, cap);
             self.capacity_bytes = cap;
         }
         if !bytes.is_empty() {
             queue.write_buffer(&self.buffer, 0, bytes);
         }
+        grew
     }
 }
 
@@ -52,14 +71,21 @@ impl GrowBuffer {
 /// then [`Self::prepare`] and [`Self::paint`] each frame.
 pub struct WorldRenderer {
     quiver_pipeline: wgpu::RenderPipeline,
+    splat_compute: wgpu::ComputePipeline,
+    splat_pipeline: wgpu::RenderPipeline,
+    splat_layout: wgpu::BindGroupLayout,
+    splat: GrowBuffer,
+    splat_bind_group: wgpu::BindGroup,
     line_pipeline: wgpu::RenderPipeline,
     marker_pipeline: wgpu::RenderPipeline,
     globals: wgpu::Buffer,
+    bind_group_layout: wgpu::BindGroupLayout,
     bind_group: wgpu::BindGroup,
     arrows: GrowBuffer,
     lines: GrowBuffer,
     markers: GrowBuffer,
     arrow_count: u32,
+    arrow_lod: u32,
     line_count: u32,
     marker_count: u32,
     srgb_target: bool,
@@ -69,6 +95,91 @@ pub struct WorldRenderer {
 
 /// Vertices per arrow (shaft: two triangles; head: one).
 pub const ARROW_VERTICES: u32 = 9;
+
+/// Arrows at least this many pixels long are drawn in full (shaft and
+/// head).
+pub const FULL_ARROW_MIN_PX: f32 = 6.0;
+/// Arrows at least this long (and shorter than [`FULL_ARROW_MIN_PX`]) are
+/// drawn as needles (one triangle, tail to tip); shorter ones are splatted
+/// into pixels (each pixel shows the colour of an arrow standing in it).
+pub const NEEDLE_MIN_PX: f32 = 2.0;
+
+/// The level of detail for arrows `len_px` pixels long at full length: 0
+/// full arrows, 1 needles, 2 pixel splats. A head a few pixels long cannot be
+/// drawn; a 1024² grid in 800 pixels has arrows under one pixel long.
+pub fn lod_for_length(len_px: f32) -> u32 {
+    if len_px.is_nan() || len_px < NEEDLE_MIN_PX {
+        2
+    } else if len_px < FULL_ARROW_MIN_PX {
+        1
+    } else {
+        0
+    }
+}
+
+/// How many vertices a frame's arrows take at a level of detail.
+pub fn arrow_vertices(lod: u32, arrows: u32) -> u32 {
+    match lod {
+        0 => ARROW_VERTICES * arrows,
+        1 => 3 * arrows,
+        _ => 6,
+    }
+}
+
+fn make_splat_bind_group(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    splat: &GrowBuffer,
+) -> wgpu::BindGroup {
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("circumnav splat"),
+        layout,
+        entries: &[wgpu::BindGroupEntry {
+            binding: 0,
+            resource: splat.buffer.as_entire_binding(),
+        }],
+    })
+}
+
+fn storage_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only: true },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+fn make_bind_group(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    globals: &wgpu::Buffer,
+    arrows: &GrowBuffer,
+    lines: &GrowBuffer,
+) -> wgpu::BindGroup {
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("circumnav world"),
+        layout,
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: globals.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: arrows.buffer.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 2,
+                resource: lines.buffer.as_entire_binding(),
+            },
+        ],
+    })
+}
 
 impl WorldRenderer {
     /// Pipelines for colour target `format` with `sample_count` samples
@@ -84,16 +195,22 @@ impl WorldRenderer {
         });
         let bgl = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("circumnav globals"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<Globals>() as u64),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::all(),
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: wgpu::BufferSize::new(
+                            std::mem::size_of::<Globals>() as u64
+                        ),
+                    },
+                    count: None,
                 },
-                count: None,
-            }],
+                storage_entry(1, wgpu::ShaderStages::all()),
+                storage_entry(2, wgpu::ShaderStages::VERTEX),
+            ],
         });
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("circumnav world"),
@@ -106,23 +223,16 @@ impl WorldRenderer {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("circumnav globals"),
-            layout: &bgl,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: globals.as_entire_binding(),
-            }],
-        });
-        let arrow_attrs = wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Float32];
-        let line_attrs = wgpu::vertex_attr_array![
-            0 => Float32x2, 1 => Float32x2, 2 => Float32x4, 3 => Float32
-        ];
+        let storage = wgpu::BufferUsages::STORAGE;
+        let arrows = GrowBuffer::new(device, "circumnav arrows", storage, 64 * 64 * 24);
+        let lines = GrowBuffer::new(device, "circumnav lines", storage, 4096 * 48);
+        let bind_group = make_bind_group(device, &bgl, &globals, &arrows, &lines);
         let marker_attrs = wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Float32x4];
         let make = |label: &str,
                     module: &wgpu::ShaderModule,
                     vs: &str,
-                    layout_v: wgpu::VertexBufferLayout<'_>| {
+                    topology: wgpu::PrimitiveTopology,
+                    layout_v: Option<wgpu::VertexBufferLayout<'_>>| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&layout),
@@ -130,7 +240,7 @@ impl WorldRenderer {
                     module,
                     entry_point: Some(vs),
                     compilation_options: Default::default(),
-                    buffers: &[Some(layout_v)],
+                    buffers: &[layout_v],
                 },
                 fragment: Some(wgpu::FragmentState {
                     module,
@@ -143,7 +253,7 @@ impl WorldRenderer {
                     })],
                 }),
                 primitive: wgpu::PrimitiveState {
-                    topology: wgpu::PrimitiveTopology::TriangleList,
+                    topology,
                     cull_mode: None,
                     ..Default::default()
                 },
@@ -160,41 +270,105 @@ impl WorldRenderer {
             "circumnav quiver",
             &quiver_module,
             "vs_main",
-            wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<ArrowInstance>() as u64,
-                step_mode: wgpu::VertexStepMode::Instance,
-                attributes: &arrow_attrs,
-            },
+            wgpu::PrimitiveTopology::TriangleList,
+            None,
         );
+        let splat_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("circumnav splat"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::COMPUTE | wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Storage { read_only: false },
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let splat_pipeline_layout =
+            device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("circumnav splat"),
+                bind_group_layouts: &[Some(&bgl), Some(&splat_layout)],
+                immediate_size: 0,
+            });
+        let splat_compute = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some("circumnav splat"),
+            layout: Some(&splat_pipeline_layout),
+            module: &quiver_module,
+            entry_point: Some("cs_splat"),
+            compilation_options: Default::default(),
+            cache: None,
+        });
+        let splat_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("circumnav splat draw"),
+            layout: Some(&splat_pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &quiver_module,
+                entry_point: Some("vs_splat"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            fragment: Some(wgpu::FragmentState {
+                module: &quiver_module,
+                entry_point: Some("fs_splat"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format,
+                    blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState {
+                count: sample_count.max(1),
+                ..Default::default()
+            },
+            multiview_mask: None,
+            cache: None,
+        });
+        let splat = GrowBuffer::new(device, "circumnav splat", wgpu::BufferUsages::STORAGE, 4096);
+        let splat_bind_group = make_splat_bind_group(device, &splat_layout, &splat);
         let line_pipeline = make(
             "circumnav lines",
             &scene_module,
             "vs_line",
-            wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<LineInstance>() as u64,
-                step_mode: wgpu::VertexStepMode::Instance,
-                attributes: &line_attrs,
-            },
+            wgpu::PrimitiveTopology::TriangleList,
+            None,
         );
         let marker_pipeline = make(
             "circumnav markers",
             &scene_module,
             "vs_marker",
-            wgpu::VertexBufferLayout {
+            wgpu::PrimitiveTopology::TriangleList,
+            Some(wgpu::VertexBufferLayout {
                 array_stride: std::mem::size_of::<MarkerVertex>() as u64,
                 step_mode: wgpu::VertexStepMode::Vertex,
                 attributes: &marker_attrs,
-            },
+            }),
         );
         Self {
             quiver_pipeline,
+            splat_compute,
+            splat_pipeline,
+            splat_layout,
+            splat,
+            splat_bind_group,
+            arrow_lod: 0,
             line_pipeline,
             marker_pipeline,
             globals,
+            bind_group_layout: bgl,
             bind_group,
-            arrows: GrowBuffer::new(device, "circumnav arrows", 64 * 64 * 24),
-            lines: GrowBuffer::new(device, "circumnav lines", 4096 * 48),
-            markers: GrowBuffer::new(device, "circumnav markers", 4096 * 32),
+            arrows,
+            lines,
+            markers: GrowBuffer::new(
+                device,
+                "circumnav markers",
+                wgpu::BufferUsages::VERTEX,
+                4096 * 32,
+            ),
             arrow_count: 0,
             line_count: 0,
             marker_count: 0,
@@ -229,14 +403,14 @@ impl WorldRenderer {
             scale_ref,
             min_length_fraction: min_frac,
             color_scale,
-            _pad0: 0,
+            arrow_lod: lod_for_length(arrow_length * viewport_px[0] / (size.x as f32)),
             color_range,
             shaft_half_width: 0.06,
             min_half_width_px: 0.5,
             head_length: 0.35,
             head_half_width: 0.18,
             srgb_target: u32::from(srgb_target),
-            _pad1: 0,
+            arrow_count: frame.quiver.as_ref().map_or(0, |q| q.arrows.len() as u32),
             lut: colormap::lut(),
         }
     }
@@ -259,21 +433,73 @@ impl WorldRenderer {
             self.markers.capacity_bytes,
         ];
         let arrows: &[ArrowInstance] = frame.quiver.as_ref().map_or(&[], |q| &q.arrows);
-        self.arrows
+        let grew_a = self
+            .arrows
             .write(device, queue, bytemuck::cast_slice(arrows));
-        self.lines
+        let grew_l = self
+            .lines
             .write(device, queue, bytemuck::cast_slice(&frame.scene.lines));
+        if grew_a || grew_l {
+            self.bind_group = make_bind_group(
+                device,
+                &self.bind_group_layout,
+                &self.globals,
+                &self.arrows,
+                &self.lines,
+            );
+        }
         self.markers
             .write(device, queue, bytemuck::cast_slice(&frame.scene.markers));
+        if g.arrow_lod == 2 && !arrows.is_empty() {
+            self.splat_arrows(device, queue, viewport_px, arrows.len() as u32);
+        }
         let after = [
             self.arrows.capacity_bytes,
             self.lines.capacity_bytes,
             self.markers.capacity_bytes,
         ];
+        let _ = &caps;
         self.reallocations += caps.iter().zip(&after).filter(|(a, b)| a != b).count() as u64;
         self.arrow_count = arrows.len() as u32;
+        self.arrow_lod = g.arrow_lod;
         self.line_count = frame.scene.lines.len() as u32;
         self.marker_count = frame.scene.markers.len() as u32;
+    }
+
+    /// lod 2: clears the per-pixel buffer and splats every arrow into it.
+    fn splat_arrows(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        viewport_px: [f32; 2],
+        count: u32,
+    ) {
+        let pixels = (viewport_px[0].max(1.0) as u64) * (viewport_px[1].max(1.0) as u64);
+        let bytes = pixels * 4;
+        if bytes > self.splat.capacity_bytes {
+            let cap = bytes.next_power_of_two();
+            self.splat.buffer = GrowBuffer::alloc(device, self.splat.label, self.splat.usage, cap);
+            self.splat.capacity_bytes = cap;
+            self.splat_bind_group = make_splat_bind_group(device, &self.splat_layout, &self.splat);
+            self.reallocations += 1;
+        }
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("circumnav splat"),
+        });
+        encoder.clear_buffer(&self.splat.buffer, 0, Some(bytes));
+        {
+            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                label: Some("circumnav splat"),
+                timestamp_writes: None,
+            });
+            pass.set_pipeline(&self.splat_compute);
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            pass.set_bind_group(1, &self.splat_bind_group, &[]);
+            let groups = count.div_ceil(64);
+            let x = groups.min(65535);
+            pass.dispatch_workgroups(x, groups.div_ceil(x), 1);
+        }
+        queue.submit([encoder.finish()]);
     }
 
     /// Draws the last prepared frame: arrows, then lines, then markers. The
@@ -281,14 +507,25 @@ impl WorldRenderer {
     pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>) {
         pass.set_bind_group(0, &self.bind_group, &[]);
         if self.arrow_count > 0 {
-            pass.set_pipeline(&self.quiver_pipeline);
-            pass.set_vertex_buffer(0, self.arrows.buffer.slice(..));
-            pass.draw(0..ARROW_VERTICES, 0..self.arrow_count);
+            match self.arrow_lod {
+                0 => {
+                    pass.set_pipeline(&self.quiver_pipeline);
+                    pass.draw(0..ARROW_VERTICES * self.arrow_count, 0..1);
+                }
+                1 => {
+                    pass.set_pipeline(&self.quiver_pipeline);
+                    pass.draw(0..3 * self.arrow_count, 0..1);
+                }
+                _ => {
+                    pass.set_pipeline(&self.splat_pipeline);
+                    pass.set_bind_group(1, &self.splat_bind_group, &[]);
+                    pass.draw(0..6, 0..1);
+                }
+            }
         }
         if self.line_count > 0 {
             pass.set_pipeline(&self.line_pipeline);
-            pass.set_vertex_buffer(0, self.lines.buffer.slice(..));
-            pass.draw(0..6, 0..self.line_count);
+            pass.draw(0..6 * self.line_count, 0..1);
         }
         if self.marker_count > 0 {
             pass.set_pipeline(&self.marker_pipeline);
@@ -300,6 +537,12 @@ impl WorldRenderer {
     /// How many arrows the last prepared frame draws (one instance each).
     pub fn arrow_count(&self) -> u32 {
         self.arrow_count
+    }
+
+    /// The last prepared frame's arrow level of detail (see
+    /// [`lod_for_length`]).
+    pub fn arrow_lod(&self) -> u32 {
+        self.arrow_lod
     }
 
     /// How many times a buffer has grown since creation.

@@ -1,6 +1,7 @@
-// The quiver: one instance per grid point; the arrow's nine vertices (a
-// two-triangle shaft and a triangle head) are made here from the vertex
-// index. Colour: viridis at the magnitude's position on a linear or log
+// The quiver: one instance record per grid point, pulled from a storage
+// buffer by the vertex index; each arrow's vertices (nine: a two-triangle
+// shaft and a triangle head; fewer at a coarser level of detail) are made
+// here from the vertex index. Colour: viridis at the magnitude's position on a linear or log
 // scale, interpolated exactly as `colormap::viridis` does on the CPU.
 
 struct Globals {
@@ -12,24 +13,27 @@ struct Globals {
     scale_ref: f32,
     min_length_fraction: f32,
     color_scale: u32,
-    _pad0: u32,
+    arrow_lod: u32,
     color_range: vec2<f32>,
     shaft_half_width: f32,
     min_half_width_px: f32,
     head_length: f32,
     head_half_width: f32,
     srgb_target: u32,
-    _pad1: u32,
+    arrow_count: u32,
     lut: array<vec4<f32>, 33>,
 };
 
 @group(0) @binding(0) var<uniform> g: Globals;
 
-struct ArrowIn {
-    @location(0) position: vec2<f32>,
-    @location(1) vector: vec2<f32>,
-    @location(2) magnitude: f32,
+struct ArrowInstance {
+    position: vec2<f32>,
+    vector: vec2<f32>,
+    magnitude: f32,
+    _pad: f32,
 };
+
+@group(0) @binding(1) var<storage, read> arrows: array<ArrowInstance>;
 
 struct VsOut {
     @builtin(position) clip: vec4<f32>,
@@ -78,51 +82,144 @@ fn viridis(t: f32) -> vec3<f32> {
     return mix(g.lut[i].rgb, g.lut[i + 1u].rgb, f);
 }
 
-// Arrow outline in its own frame, in pixels: x along the arrow (0 at the
-// tail, `len` at the tip), y across.
-@vertex
-fn vs_main(@builtin(vertex_index) vi: u32, a: ArrowIn) -> VsOut {
-    var out: VsOut;
-    let tail = world_to_px(a.position);
+struct Arrow {
+    ok: bool,
+    mid: vec2<f32>,
+    dir: vec2<f32>,
+    len: f32,
+    color: vec4<f32>,
+};
+
+// The arrow's middle (pixels), unit direction (pixels, y up), drawn length
+// and colour; `ok` is false where the vector has no direction.
+fn arrow(a: ArrowInstance) -> Arrow {
+    var r: Arrow;
     let v_px = a.vector / g.world_size * g.viewport_px;
     let len_v = length(v_px);
-    if (a.magnitude <= 0.0 || len_v <= 0.0) {
-        // No direction: no arrow (a degenerate triangle off screen).
-        out.clip = vec4<f32>(2.0, 2.0, 2.0, 1.0);
-        out.color = vec4<f32>(0.0);
-        return out;
-    }
-    let dir = v_px / len_v;
-    let nrm = vec2<f32>(-dir.y, dir.x);
+    r.ok = a.magnitude > 0.0 && len_v > 0.0;
+    // The arrow's middle stands on the grid point (matplotlib's
+    // `pivot='middle'`), so it stays inside its cell.
+    r.mid = world_to_px(a.position);
+    r.dir = v_px / max(len_v, 1e-30);
     var frac = 1.0;
     if (g.arrow_mode == 1u) {
         frac = clamp(a.magnitude / g.scale_ref, g.min_length_fraction, 1.0);
     }
     let px_per_world = g.viewport_px.x / g.world_size.x;
-    let len = g.arrow_length * px_per_world * frac;
+    r.len = g.arrow_length * px_per_world * frac;
+    r.color = vec4<f32>(viridis(color_t(a.magnitude)), 1.0);
+    return r;
+}
+
+fn hidden() -> VsOut {
+    var out: VsOut;
+    out.clip = vec4<f32>(2.0, 2.0, 2.0, 1.0);
+    out.color = vec4<f32>(0.0);
+    return out;
+}
+
+// Full arrows (lod 0: nine vertices each) or needles (lod 1: one triangle
+// from a wide tail to the tip, for arrows a few pixels long). The outline is
+// made in the arrow's own frame, in pixels: x along the arrow (0 at the
+// tail, `len` at the tip), y across.
+@vertex
+fn vs_main(@builtin(vertex_index) vid: u32) -> VsOut {
+    let per = select(9u, 3u, g.arrow_lod == 1u);
+    let r = arrow(arrows[vid / per]);
+    let vi = vid % per;
+    if (!r.ok) {
+        return hidden();
+    }
+    let len = r.len;
+    let nrm = vec2<f32>(-r.dir.y, r.dir.x);
     let shaft_w = max(g.shaft_half_width * len, g.min_half_width_px);
     let head_w = max(g.head_half_width * len, 2.0 * shaft_w);
     let head_l = g.head_length * len;
     let shaft_l = len - head_l;
-    // Shaft: (0,-w) (L,-w) (L,w) / (0,-w) (L,w) (0,w); head: (L,-hw) (len,0) (L,hw).
     var local: vec2<f32>;
-    switch vi {
-        case 0u: { local = vec2<f32>(0.0, -shaft_w); }
-        case 1u: { local = vec2<f32>(shaft_l, -shaft_w); }
-        case 2u: { local = vec2<f32>(shaft_l, shaft_w); }
-        case 3u: { local = vec2<f32>(0.0, -shaft_w); }
-        case 4u: { local = vec2<f32>(shaft_l, shaft_w); }
-        case 5u: { local = vec2<f32>(0.0, shaft_w); }
-        case 6u: { local = vec2<f32>(shaft_l, -head_w); }
-        case 7u: { local = vec2<f32>(len, 0.0); }
-        default: { local = vec2<f32>(shaft_l, head_w); }
+    if (per == 3u) {
+        switch vi {
+            case 0u: { local = vec2<f32>(0.0, -head_w); }
+            case 1u: { local = vec2<f32>(len, 0.0); }
+            default: { local = vec2<f32>(0.0, head_w); }
+        }
+    } else {
+        // Shaft: (0,-w) (L,-w) (L,w) / (0,-w) (L,w) (0,w); head: (L,-hw) (len,0) (L,hw).
+        switch vi {
+            case 0u: { local = vec2<f32>(0.0, -shaft_w); }
+            case 1u: { local = vec2<f32>(shaft_l, -shaft_w); }
+            case 2u: { local = vec2<f32>(shaft_l, shaft_w); }
+            case 3u: { local = vec2<f32>(0.0, -shaft_w); }
+            case 4u: { local = vec2<f32>(shaft_l, shaft_w); }
+            case 5u: { local = vec2<f32>(0.0, shaft_w); }
+            case 6u: { local = vec2<f32>(shaft_l, -head_w); }
+            case 7u: { local = vec2<f32>(len, 0.0); }
+            default: { local = vec2<f32>(shaft_l, head_w); }
+        }
     }
-    // The arrow's middle stands on the grid point (matplotlib's
-    // `pivot='middle'`), so it stays inside its cell.
-    let px = tail + dir * (local.x - 0.5 * len) + nrm * local.y;
+    let px = r.mid + r.dir * (local.x - 0.5 * len) + nrm * local.y;
+    var out: VsOut;
     out.clip = px_to_clip(px);
-    out.color = vec4<f32>(viridis(color_t(a.magnitude)), 1.0);
+    out.color = r.color;
     return out;
+}
+
+// lod 2: arrows under ~2 pixels long, whose direction no pixel can show.
+// A compute pass splats each arrow into the pixel under its middle (the
+// highest arrow index wins, so the picture is deterministic); one quad over
+// the viewport then shows each pixel's arrow in its colour. This costs one
+// invocation per arrow instead of a primitive per arrow, which llvmpipe
+// cannot set up fast enough at 1024².
+@group(1) @binding(0) var<storage, read_write> splat: array<atomic<u32>>;
+
+@compute @workgroup_size(64)
+fn cs_splat(@builtin(global_invocation_id) id: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = id.x + id.y * nwg.x * 64u;
+    if (i >= g.arrow_count) {
+        return;
+    }
+    // Only the pixel is needed here; the colour is made once per pixel.
+    let a = arrows[i];
+    if (!(a.magnitude > 0.0)) {
+        return;
+    }
+    let p = floor(world_to_px(a.position));
+    if (p.x < 0.0 || p.y < 0.0 || p.x >= g.viewport_px.x || p.y >= g.viewport_px.y) {
+        return;
+    }
+    let k = u32(p.y) * u32(g.viewport_px.x) + u32(p.x);
+    atomicMax(&splat[k], i + 1u);
+}
+
+struct SplatOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) px: vec2<f32>,
+};
+
+@vertex
+fn vs_splat(@builtin(vertex_index) vi: u32) -> SplatOut {
+    var c: vec2<f32>;
+    switch vi {
+        case 0u, 3u: { c = vec2<f32>(-1.0, -1.0); }
+        case 1u: { c = vec2<f32>(1.0, -1.0); }
+        case 2u, 4u: { c = vec2<f32>(1.0, 1.0); }
+        default: { c = vec2<f32>(-1.0, 1.0); }
+    }
+    var out: SplatOut;
+    out.clip = vec4<f32>(c, 0.0, 1.0);
+    out.px = (c * 0.5 + vec2<f32>(0.5, 0.5)) * g.viewport_px;
+    return out;
+}
+
+@fragment
+fn fs_splat(in: SplatOut) -> @location(0) vec4<f32> {
+    let p = floor(in.px);
+    let k = u32(p.y) * u32(g.viewport_px.x) + u32(p.x);
+    let v = atomicLoad(&splat[k]);
+    if (v == 0u) {
+        discard;
+    }
+    return output_color(arrow(arrows[v - 1u]).color);
 }
 
 @fragment

@@ -1,5 +1,6 @@
-// The scene: line segments as instanced quads with pixel widths (square
-// caps, so polylines join without gaps) and filled marker triangles whose
+// The scene: line segments as quads with pixel widths (square caps, so
+// polylines join without gaps), one record per segment pulled from a storage
+// buffer by `vertex_index / 6`, and filled marker triangles whose
 // vertices are a world anchor plus a pixel offset. Colours are sRGB with
 // straight alpha.
 
@@ -12,14 +13,14 @@ struct Globals {
     scale_ref: f32,
     min_length_fraction: f32,
     color_scale: u32,
-    _pad0: u32,
+    arrow_lod: u32,
     color_range: vec2<f32>,
     shaft_half_width: f32,
     min_half_width_px: f32,
     head_length: f32,
     head_half_width: f32,
     srgb_target: u32,
-    _pad1: u32,
+    arrow_count: u32,
     lut: array<vec4<f32>, 33>,
 };
 
@@ -52,16 +53,23 @@ fn output_color(c: vec4<f32>) -> vec4<f32> {
     return c;
 }
 
-struct LineIn {
-    @location(0) a: vec2<f32>,
-    @location(1) b: vec2<f32>,
-    @location(2) color: vec4<f32>,
-    @location(3) width_px: f32,
+struct LineInstance {
+    a: vec2<f32>,
+    b: vec2<f32>,
+    color: vec4<f32>,
+    width_px: f32,
+    _pad0: f32,
+    _pad1: f32,
+    _pad2: f32,
 };
 
+@group(0) @binding(2) var<storage, read> lines: array<LineInstance>;
+
 @vertex
-fn vs_line(@builtin(vertex_index) vi: u32, l: LineIn) -> VsOut {
+fn vs_line(@builtin(vertex_index) vid: u32) -> VsOut {
     var out: VsOut;
+    let l = lines[vid / 6u];
+    let vi = vid % 6u;
     let pa = world_to_px(l.a);
     let pb = world_to_px(l.b);
     let d = pb - pa;
