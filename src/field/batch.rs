@@ -154,12 +154,182 @@ fn dispatch<T: Real>(
     #[cfg(target_arch = "x86_64")]
     {
         if std::arch::is_x86_feature_detected!("avx2") {
+            use std::any::TypeId;
+            let plain_law =
+                matches!(part, Part::Law) || (part == Part::Total && obstacles.is_empty());
+            if law == LawKind::GvfSum && plain_law && TypeId::of::<T>() == TypeId::of::<f32>() {
+                // SAFETY: T is f32 (same TypeId), so these are the same types;
+                // the CPU supports AVX2, checked just above.
+                unsafe {
+                    let cast =
+                        |v: &[T]| std::slice::from_raw_parts(v.as_ptr().cast::<f32>(), v.len());
+                    let cast_mut = |v: &mut [T]| {
+                        std::slice::from_raw_parts_mut(v.as_mut_ptr().cast::<f32>(), v.len())
+                    };
+                    let prep = &*(prep as *const Prepared<T>).cast::<Prepared<f32>>();
+                    simd::gvf_sum_f32(
+                        prep,
+                        part == Part::Total,
+                        cast(xs),
+                        cast(ys),
+                        cast_mut(ox),
+                        cast_mut(oy),
+                    );
+                }
+                return;
+            }
             // SAFETY: the CPU supports AVX2, checked just above.
             unsafe { dispatch_avx2(prep, law, part, obstacles, xs, ys, ox, oy) };
             return;
         }
     }
     dispatch_inline(prep, law, part, obstacles, xs, ys, ox, oy);
+}
+
+/// The hot path of the benchmark and the quiver, by hand: gvf-sum in f32,
+/// eight points at a time, `1/ρ²` by the reciprocal estimate refined by one
+/// Newton step (relative error ~1e-7, well inside the 1e-3 rad bound), and
+/// results written with streaming stores (they are not read back soon, so
+/// they need not displace the inputs from the cache). The head and tail that
+/// do not fill eight lanes go through the same SIMD code on a padded copy, so
+/// a point's result never depends on where it falls in the slice.
+#[cfg(target_arch = "x86_64")]
+mod simd {
+    use std::arch::x86_64::*;
+
+    use super::super::law::Prepared;
+
+    struct Consts {
+        cx: __m256,
+        cy: __m256,
+        r2: __m256,
+        k_conv: __m256,
+        k_circ: __m256,
+        lcx: __m256,
+        lcy: __m256,
+        min_pos: __m256,
+        two: __m256,
+        zero: __m256,
+    }
+
+    #[inline(always)]
+    unsafe fn eight(c: &Consts, total: bool, x: __m256, y: __m256) -> (__m256, __m256) {
+        // SAFETY (whole body): AVX arithmetic on registers, no memory access.
+        unsafe {
+            let dx = _mm256_sub_ps(x, c.cx);
+            let dy = _mm256_sub_ps(y, c.cy);
+            let rho2 = _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy));
+            let den = _mm256_max_ps(rho2, c.min_pos);
+            let r0 = _mm256_rcp_ps(den);
+            let inv = _mm256_mul_ps(r0, _mm256_sub_ps(c.two, _mm256_mul_ps(den, r0)));
+            let num = _mm256_add_ps(_mm256_mul_ps(dx, c.lcx), _mm256_mul_ps(dy, c.lcy));
+            let radial = _mm256_add_ps(
+                _mm256_mul_ps(_mm256_sub_ps(rho2, c.r2), c.k_conv),
+                _mm256_mul_ps(num, inv),
+            );
+            let mut vx = _mm256_sub_ps(_mm256_mul_ps(dx, radial), _mm256_mul_ps(c.k_circ, dy));
+            let mut vy = _mm256_add_ps(_mm256_mul_ps(dy, radial), _mm256_mul_ps(c.k_circ, dx));
+            // 0·x + 0·y is 0 for finite x, y and NaN otherwise.
+            let z = _mm256_add_ps(_mm256_mul_ps(c.zero, vx), _mm256_mul_ps(c.zero, vy));
+            let ok = _mm256_cmp_ps::<_CMP_EQ_OQ>(z, c.zero);
+            vx = _mm256_and_ps(vx, ok);
+            vy = _mm256_and_ps(vy, ok);
+            if total {
+                // û(V): zero stays zero.
+                let l2 = _mm256_add_ps(_mm256_mul_ps(vx, vx), _mm256_mul_ps(vy, vy));
+                let good = _mm256_and_ps(
+                    _mm256_cmp_ps::<_CMP_GT_OQ>(l2, c.zero),
+                    _mm256_cmp_ps::<_CMP_LT_OQ>(l2, _mm256_set1_ps(f32::INFINITY)),
+                );
+                let inv_len = _mm256_div_ps(_mm256_set1_ps(1.0), _mm256_sqrt_ps(l2));
+                vx = _mm256_and_ps(_mm256_mul_ps(vx, inv_len), good);
+                vy = _mm256_and_ps(_mm256_mul_ps(vy, inv_len), good);
+            }
+            (vx, vy)
+        }
+    }
+
+    /// # Safety
+    /// The CPU must support AVX2; the four slices have the same length.
+    #[target_feature(enable = "avx2")]
+    pub(super) unsafe fn gvf_sum_f32(
+        p: &Prepared<f32>,
+        total: bool,
+        xs: &[f32],
+        ys: &[f32],
+        ox: &mut [f32],
+        oy: &mut [f32],
+    ) {
+        let n = xs.len().min(ys.len()).min(ox.len()).min(oy.len());
+        let c = Consts {
+            cx: _mm256_set1_ps(p.center.x),
+            cy: _mm256_set1_ps(p.center.y),
+            r2: _mm256_set1_ps(p.r2),
+            k_conv: _mm256_set1_ps(p.k_conv),
+            k_circ: _mm256_set1_ps(p.k_circ),
+            lcx: _mm256_set1_ps(p.l_cdot.x),
+            lcy: _mm256_set1_ps(p.l_cdot.y),
+            min_pos: _mm256_set1_ps(f32::MIN_POSITIVE),
+            two: _mm256_set1_ps(2.0),
+            zero: _mm256_setzero_ps(),
+        };
+        // Padded lanes for the part that does not fill eight.
+        let partial = |range: std::ops::Range<usize>, ox: &mut [f32], oy: &mut [f32]| {
+            let (mut bx, mut by) = ([0.0f32; 8], [0.0f32; 8]);
+            let len = range.len();
+            bx[..len].copy_from_slice(&xs[range.clone()]);
+            by[..len].copy_from_slice(&ys[range.clone()]);
+            // SAFETY: AVX2 is enabled here; the buffers hold eight floats.
+            let (vx, vy) = unsafe {
+                eight(
+                    &c,
+                    total,
+                    _mm256_loadu_ps(bx.as_ptr()),
+                    _mm256_loadu_ps(by.as_ptr()),
+                )
+            };
+            // SAFETY: as above.
+            unsafe {
+                _mm256_storeu_ps(bx.as_mut_ptr(), vx);
+                _mm256_storeu_ps(by.as_mut_ptr(), vy);
+            }
+            ox[range.clone()].copy_from_slice(&bx[..len]);
+            oy[range].copy_from_slice(&by[..len]);
+        };
+        // Up to where out_x is 32-byte aligned, for the streaming stores.
+        let head = (ox.as_ptr().align_offset(32)).min(n);
+        let mut i = 0;
+        while i < head {
+            let end = (i + 8).min(head);
+            partial(i..end, ox, oy);
+            i = end;
+        }
+        let y_aligned = oy[i..].as_ptr().align_offset(32) == 0;
+        while i + 8 <= n {
+            // SAFETY: i + 8 ≤ n, every slice has at least n elements; ox is
+            // 32-byte aligned at i (head), oy checked above.
+            unsafe {
+                let (vx, vy) = eight(
+                    &c,
+                    total,
+                    _mm256_loadu_ps(xs.as_ptr().add(i)),
+                    _mm256_loadu_ps(ys.as_ptr().add(i)),
+                );
+                _mm256_stream_ps(ox.as_mut_ptr().add(i), vx);
+                if y_aligned {
+                    _mm256_stream_ps(oy.as_mut_ptr().add(i), vy);
+                } else {
+                    _mm256_storeu_ps(oy.as_mut_ptr().add(i), vy);
+                }
+            }
+            i += 8;
+        }
+        // Streaming stores are weakly ordered: fence before anyone reads.
+        _mm_sfence();
+        if i < n {
+            partial(i..n, ox, oy);
+        }
+    }
 }
 
 /// # Safety
