@@ -57,6 +57,8 @@ pub struct AppOptions {
     pub screenshot: Option<PathBuf>,
     /// Run the frame benchmark.
     pub bench: Option<BenchConfig>,
+    /// Simulation speed at start (overrides the saved one).
+    pub sim_speed: Option<f64>,
 }
 
 impl Default for AppOptions {
@@ -67,6 +69,7 @@ impl Default for AppOptions {
             exit_after_s: None,
             screenshot: None,
             bench: None,
+            sim_speed: None,
         }
     }
 }
@@ -123,7 +126,11 @@ impl App {
                 Self::fallback_scenario()
             }
         };
+        // CIRCUMNAV_NO_GPU_RENDERER=1 draws the quiver and scene with egui's
+        // painter instead (for comparing frame times).
+        let painter_only = std::env::var_os("CIRCUMNAV_NO_GPU_RENDERER").is_some();
         let gpu = match &cc.wgpu_render_state {
+            Some(_) if painter_only => false,
             Some(rs) => {
                 crate::render::app::install(rs);
                 true
@@ -141,6 +148,9 @@ impl App {
             source.clone()
         };
         let mut settings = settings;
+        if let Some(x) = options.sim_speed {
+            settings.view.sim_speed = x;
+        }
         settings.view.sim_speed = settings
             .view
             .sim_speed
@@ -439,6 +449,9 @@ impl App {
         match s.validate("edited scenario") {
             Ok(()) => {
                 let k = self.flying.world.step_index();
+                if matches!(self.message, Some((true, _))) {
+                    self.message = None;
+                }
                 self.scenario = s;
                 self.flying = Flying::new(&self.scenario, k);
                 if self.flying.world.step_index() < k {
@@ -588,6 +601,8 @@ impl App {
         };
         match bench.on_frame(frame.info().cpu_usage) {
             BenchAction::Continue => {
+                // The measured set-up: the 64 × 64 quiver, ×1.
+                self.settings.view.grid_density = 64;
                 self.settings.view.sim_speed = 1.0;
                 self.mode = RunMode::Running;
             }

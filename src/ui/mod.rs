@@ -23,6 +23,8 @@ pub mod world_view;
 
 use std::path::PathBuf;
 
+use state::SIM_SPEED_RANGE;
+
 pub use app::{App, AppOptions, Persistence};
 pub use commands::{Command, Param};
 
@@ -38,6 +40,9 @@ pub struct AppArgs {
     /// With --exit-after: save a PNG of the window just before closing.
     #[arg(long, value_name = "FILE")]
     pub screenshot: Option<PathBuf>,
+    /// Simulation speed at start, × real time (0.1 to 100).
+    #[arg(long, value_name = "X")]
+    pub speed: Option<f64>,
     /// Neither read nor write the saved settings.
     #[arg(long)]
     pub no_persist: bool,
@@ -79,6 +84,15 @@ pub fn run_app(args: AppArgs) -> Result<(), AppError> {
             "--exit-after {s}: must be a number of seconds ≥ 0"
         )));
     }
+    if let Some(x) = args.speed
+        && !(x.is_finite() && SIM_SPEED_RANGE.contains(&x))
+    {
+        return Err(AppError::Args(format!(
+            "--speed {x}: must be between {} and {}",
+            SIM_SPEED_RANGE.start(),
+            SIM_SPEED_RANGE.end()
+        )));
+    }
     let bench = args.bench_frames.map(|frames| bench::BenchConfig {
         warmup_frames: 120,
         frames,
@@ -111,6 +125,7 @@ pub fn run_app(args: AppArgs) -> Result<(), AppError> {
         exit_after_s: args.exit_after,
         screenshot: args.screenshot.clone(),
         bench,
+        sim_speed: args.speed,
     };
     eframe::run_native(
         "circumnav",

@@ -302,11 +302,8 @@ pub fn show(
                 Drag::Pan
             }
         });
-        match state.drag {
-            Some(Drag::Move { index, .. } | Drag::Resize { index }) => {
-                cmds.push(Command::Select(Some(index)));
-            }
-            _ => {}
+        if let Some(Drag::Move { index, .. } | Drag::Resize { index }) = state.drag {
+            cmds.push(Command::Select(Some(index)));
         }
     }
     if response.dragged() || response.drag_stopped() {
@@ -364,11 +361,11 @@ pub fn show(
     }
     let menu_at = response.interact_pointer_pos().map(|p| t.to_world(p));
     response.context_menu(|ui| {
-        if let Some(i) = input.selected {
-            if ui.button(format!("Delete obstacle {i}")).clicked() {
-                cmds.push(Command::DeleteObstacle { index: i });
-                ui.close();
-            }
+        if let Some(i) = input.selected
+            && ui.button(format!("Delete obstacle {i}")).clicked()
+        {
+            cmds.push(Command::DeleteObstacle { index: i });
+            ui.close();
         }
         if let Some(at) = menu_at
             && ui.button("Add obstacle here").clicked()
