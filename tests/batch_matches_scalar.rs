@@ -22,7 +22,7 @@ fn setup() -> (FieldConfig, TargetState, Vec<f64>, Vec<f64>) {
         position: DVec2::new(3.0, 1.0),
         velocity: DVec2::new(0.2, 0.1),
     };
-    let mut rng = Rng(7);
+    let mut rng = Rng::new(7);
     let n = 50_000;
     let xs = (0..n).map(|_| rng.uniform(-30.0, 30.0)).collect();
     let ys = (0..n).map(|_| rng.uniform(-30.0, 30.0)).collect();

@@ -123,7 +123,7 @@ fn dense_grid_through_every_singular_place() {
 
 #[test]
 fn random_points_and_parameters() {
-    let mut rng = Rng(99);
+    let mut rng = Rng::new(99);
     for _ in 0..300 {
         let scale = 10f64.powf(rng.uniform(-3.0, 3.0));
         let cfg = FieldConfig {

@@ -37,7 +37,7 @@ fn target(rng: &mut Rng) -> TargetState {
 #[test]
 fn time_varying_part_cancels_the_moving_surface() {
     // ∇α1·V_tv = −∂α1/∂t for any point and target velocity.
-    let mut rng = Rng(1);
+    let mut rng = Rng::new(1);
     for _ in 0..10_000 {
         let d = DVec2::new(rng.uniform(-50.0, 50.0), rng.uniform(-50.0, 50.0));
         let v = DVec2::new(rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0));
@@ -51,7 +51,7 @@ fn time_varying_part_cancels_the_moving_surface() {
 #[test]
 fn gvf_sum_decays_alpha1_at_the_designed_rate() {
     // ∇α1·V_h + ∂α1/∂t = −4Gρ²α1 for gvf-sum with L = 1.
-    let mut rng = Rng(2);
+    let mut rng = Rng::new(2);
     for i in 0..10_000 {
         let orbit = if i % 2 == 0 { Orbit::Cw } else { Orbit::Ccw };
         let cfg = config(&mut rng, orbit);
@@ -77,7 +77,7 @@ fn gvf_sum_decays_alpha1_at_the_designed_rate() {
 fn gvf_normalized_does_not_keep_the_designed_rate() {
     // The property is specific to the sum: check it fails for the normalized
     // mode somewhere (so the test above is not vacuous).
-    let mut rng = Rng(3);
+    let mut rng = Rng::new(3);
     let mut violations = 0;
     for _ in 0..1000 {
         let cfg = config(&mut rng, Orbit::Cw);
@@ -100,7 +100,7 @@ fn gvf_normalized_does_not_keep_the_designed_rate() {
 
 #[test]
 fn lyapunov_speed_is_the_airspeed_everywhere() {
-    let mut rng = Rng(4);
+    let mut rng = Rng::new(4);
     for i in 0..10_000 {
         let orbit = if i % 2 == 0 { Orbit::Cw } else { Orbit::Ccw };
         let r = rng.uniform(0.1, 50.0);
@@ -140,7 +140,7 @@ fn lyapunov_is_tangent_on_the_circle_inward_far_outward_near() {
 
 #[test]
 fn every_law_circulates_the_chosen_way_around_a_still_target() {
-    let mut rng = Rng(5);
+    let mut rng = Rng::new(5);
     for orbit in [Orbit::Cw, Orbit::Ccw] {
         for _ in 0..200 {
             let cfg = config(&mut rng, orbit);
