@@ -143,10 +143,12 @@ pub fn show(
         section(ui, "Obstacles", |ui| {
             ui.horizontal(|ui| {
                 let id = egui::Id::unique("obstacle-palette");
+                let fill = ui.visuals().widgets.inactive.bg_fill;
+                let stroke = ui.visuals().widgets.active.fg_stroke;
                 ui.dnd_drag_source(id, PaletteObstacle, |ui| {
                     egui::Frame::new()
-                        .fill(Color32::from_gray(60))
-                        .stroke(egui::Stroke::new(1.5, Color32::from_gray(200)))
+                        .fill(fill)
+                        .stroke(egui::Stroke::new(1.5, stroke.color))
                         .corner_radius(12.0)
                         .inner_margin(egui::Margin::symmetric(10, 4))
                         .show(ui, |ui| ui.label("+ new obstacle"));

@@ -516,7 +516,7 @@ fn draw(
     if let Some(q) = &state.quiver.quiver {
         let legend = crate::render::overlay::ColorLegend::of(q);
         let lr = Rect::from_min_size(
-            pos2(t.rect.right() - 62.0, t.rect.top() + 32.0),
+            pos2(t.rect.right() - 78.0, t.rect.top() + 32.0),
             vec2(16.0, (t.rect.height() * 0.4).clamp(60.0, 240.0)),
         );
         crate::render::overlay::color_legend(&painter, lr, &legend);
