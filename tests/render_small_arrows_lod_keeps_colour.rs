@@ -35,7 +35,7 @@ fn lod_levels_and_splat_colours() {
         law: LawKind::GvfSum,
         part: Part::Circulation,
     };
-    for (n, lod) in [(64u32, 0u32), (200, 1), (1024, 2)] {
+    for (n, lod) in [(64u32, 0u32), (128, 1), (1024, 2)] {
         let quiver =
             Quiver::compute(&spec, &QuiverGrid::covering(&view, n), &style).expect("quiver");
         let range = quiver.color_range;

@@ -13,13 +13,32 @@ use super::{WorldFrame, WorldRenderer};
 /// (single-sampled, eframe's default) and stores it in the egui renderer's
 /// callback resources. Call once, from the app's constructor
 /// (`cc.wgpu_render_state`). Calling it again replaces the renderer.
-pub fn install(render_state: &egui_wgpu::RenderState) {
-    install_with_samples(render_state, 1);
+///
+/// Returns false, installing nothing, where the device cannot run it (see
+/// [`supports`]); every [`WorldCallback`] then draws nothing.
+pub fn install(render_state: &egui_wgpu::RenderState) -> bool {
+    install_with_samples(render_state, 1)
+}
+
+/// Whether the device can run the renderer: its vertex shaders read storage
+/// buffers, which a WebGL2-level device (eframe's limits on the GL backend)
+/// lacks. Vulkan, Metal, DX12 and lavapipe have them.
+pub fn supports(adapter: &wgpu::Adapter, device: &wgpu::Device) -> bool {
+    let caps = adapter.get_downlevel_capabilities();
+    caps.flags.contains(wgpu::DownlevelFlags::VERTEX_STORAGE)
+        && caps
+            .flags
+            .contains(wgpu::DownlevelFlags::FRAGMENT_WRITABLE_STORAGE)
+        && caps.flags.contains(wgpu::DownlevelFlags::COMPUTE_SHADERS)
+        && device.limits().max_storage_buffers_per_shader_stage >= 2
 }
 
 /// [`install`] for a multisampled egui pass (eframe's
 /// `NativeOptions::multisampling`; pass the same count).
-pub fn install_with_samples(render_state: &egui_wgpu::RenderState, sample_count: u32) {
+pub fn install_with_samples(render_state: &egui_wgpu::RenderState, sample_count: u32) -> bool {
+    if !supports(&render_state.adapter, &render_state.device) {
+        return false;
+    }
     let renderer = WorldRenderer::new(
         &render_state.device,
         render_state.target_format,
@@ -30,6 +49,7 @@ pub fn install_with_samples(render_state: &egui_wgpu::RenderState, sample_count:
         .write()
         .callback_resources
         .insert(renderer);
+    true
 }
 
 /// Whether [`install`] has run for this render state.

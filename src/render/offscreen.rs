@@ -63,6 +63,13 @@ impl Gpu {
             ..Default::default()
         }))
         .map_err(|e| RenderError::Device(e.to_string()))?;
+        if !super::app::supports(&adapter, &device) {
+            return Err(RenderError::Device(format!(
+                "{} cannot run the renderer (no storage buffers in vertex shaders or no \
+                 compute shaders); use Vulkan, e.g. Mesa's lavapipe",
+                adapter.get_info().name
+            )));
+        }
         Ok(Self {
             adapter,
             device,

@@ -102,7 +102,7 @@ pub const FULL_ARROW_MIN_PX: f32 = 6.0;
 /// Arrows at least this long (and shorter than [`FULL_ARROW_MIN_PX`]) are
 /// drawn as needles (one triangle, tail to tip); shorter ones are splatted
 /// into pixels (each pixel shows the colour of an arrow standing in it).
-pub const NEEDLE_MIN_PX: f32 = 2.0;
+pub const NEEDLE_MIN_PX: f32 = 3.0;
 
 /// The level of detail for arrows `len_px` pixels long at full length: 0
 /// full arrows, 1 needles, 2 pixel splats. A head a few pixels long cannot be

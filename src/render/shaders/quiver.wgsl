@@ -164,7 +164,7 @@ fn vs_main(@builtin(vertex_index) vid: u32) -> VsOut {
     return out;
 }
 
-// lod 2: arrows under ~2 pixels long, whose direction no pixel can show.
+// lod 2: arrows under 3 pixels long, too short for a head to show.
 // A compute pass splats each arrow into the pixel under its middle (the
 // highest arrow index wins, so the picture is deterministic); one quad over
 // the viewport then shows each pixel's arrow in its colour. This costs one
