@@ -5,6 +5,7 @@ use circumnav::presets;
 use circumnav::sim::Scenario;
 
 /// A deterministic generator for property tests.
+#[allow(unused_imports)]
 pub use circumnav::sim::SplitMix64 as Rng;
 
 pub fn preset(name: &str) -> Scenario {
