@@ -345,7 +345,13 @@ impl OffscreenRenderer {
                                 b: f64::from(bg[2]),
                                 a: f64::from(bg[3]),
                             }),
-                            store: wgpu::StoreOp::Store,
+                            // Only the resolved picture is read: the samples
+                            // need not be kept.
+                            store: if resolve.is_some() {
+                                wgpu::StoreOp::Discard
+                            } else {
+                                wgpu::StoreOp::Store
+                            },
                         },
                     })],
                     depth_stencil_attachment: None,
