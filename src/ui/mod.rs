@@ -38,7 +38,7 @@ pub struct AppArgs {
     #[arg(long, value_name = "S")]
     pub exit_after: Option<f64>,
     /// With --exit-after: save a PNG of the window just before closing.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", requires = "exit_after")]
     pub screenshot: Option<PathBuf>,
     /// Simulation speed at start, × real time (0.1 to 100).
     #[arg(long, value_name = "X")]
