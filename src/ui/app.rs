@@ -651,6 +651,7 @@ impl eframe::App for App {
         }
 
         let mut cmds: Vec<Command> = Vec::new();
+        let follow_before = self.settings.view.follow_target;
         let controls_input = ControlsInput {
             scenario: &self.scenario,
             source: &self.source,
@@ -714,6 +715,19 @@ impl eframe::App for App {
                     &mut cmds,
                 );
             });
+
+        // "follow target" stores the centre relative to the target: convert
+        // it when the box is toggled, so the view does not jump.
+        if self.settings.view.follow_target != follow_before {
+            let t = self.flying.world.target().position;
+            let sign = if self.settings.view.follow_target {
+                -1.0
+            } else {
+                1.0
+            };
+            let c = &mut self.settings.view.center;
+            *c = [c[0] + sign * t.x, c[1] + sign * t.y];
+        }
 
         // After the layout: apply what the widgets asked for.
         let had = !cmds.is_empty();
