@@ -26,10 +26,6 @@ pub fn install(render_state: &egui_wgpu::RenderState) -> bool {
 pub fn supports(adapter: &wgpu::Adapter, device: &wgpu::Device) -> bool {
     let caps = adapter.get_downlevel_capabilities();
     caps.flags.contains(wgpu::DownlevelFlags::VERTEX_STORAGE)
-        && caps
-            .flags
-            .contains(wgpu::DownlevelFlags::FRAGMENT_WRITABLE_STORAGE)
-        && caps.flags.contains(wgpu::DownlevelFlags::COMPUTE_SHADERS)
         && device.limits().max_storage_buffers_per_shader_stage >= 2
 }
 

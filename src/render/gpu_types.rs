@@ -73,7 +73,7 @@ pub struct Globals {
     /// 0: linear colour scale; 1: log10.
     pub color_scale: u32,
     /// Level of detail: 0 full arrows (9 vertices), 1 needles (one
-    /// triangle), 2 pixel splats (see [`super::renderer::lod_for_length`]).
+    /// triangle), 2 pixel fills (see [`super::renderer::lod_for_length`]).
     pub arrow_lod: u32,
     /// The magnitudes at the two ends of the colormap.
     pub color_range: [f32; 2],
@@ -87,8 +87,16 @@ pub struct Globals {
     pub head_half_width: f32,
     /// 1 when the target format is `*Srgb` (colours are then linearised).
     pub srgb_target: u32,
-    /// Arrows in the frame (the splat pass's bound).
+    /// Arrows in the frame.
     pub arrow_count: u32,
+    /// The quiver grid's lower-left corner (world), for pixel fills.
+    pub grid_origin: [f32; 2],
+    /// The quiver grid's cell size (world).
+    pub grid_cell: [f32; 2],
+    /// Grid points along x and y.
+    pub grid_n: [u32; 2],
+    /// Padding to 16 bytes before the table.
+    pub _pad2: [u32; 2],
     /// The colormap's control points, sRGB, alpha 1.
     pub lut: [[f32; 4]; LUT_LEN],
 }
@@ -96,4 +104,4 @@ pub struct Globals {
 const _: () = assert!(std::mem::size_of::<ArrowInstance>() == 24);
 const _: () = assert!(std::mem::size_of::<LineInstance>() == 48);
 const _: () = assert!(std::mem::size_of::<MarkerVertex>() == 32);
-const _: () = assert!(std::mem::size_of::<Globals>() == 80 + 16 * LUT_LEN);
+const _: () = assert!(std::mem::size_of::<Globals>() == 112 + 16 * LUT_LEN);

@@ -1,5 +1,7 @@
 //! The GPU renderer (wgpu, the version eframe re-exports): the quiver of a
-//! guidance field as instanced arrows, the scene around it (standoff circle,
+//! guidance field as arrows — one instance record per grid point (position,
+//! vector, magnitude), the arrow's shape made in the vertex shader — the
+//! scene around it (standoff circle,
 //! target, vehicles, obstacles, grid), and the text around that (axes, colour
 //! legend, title) through egui's painter. It draws inside the app through an
 //! egui-wgpu paint callback, and offscreen to a PNG (`circumnav field`).
@@ -15,6 +17,15 @@
 //!   coordinates). Data only; no GPU handles.
 //! - [`WorldRenderer::prepare`] uploads a frame, [`WorldRenderer::paint`]
 //!   draws it into a render pass whose viewport is the paint rectangle.
+//! - Arrows pick a level of detail from their length in pixels
+//!   ([`renderer::lod_for_length`]): full arrows (shaft and head) from 6 px,
+//!   one-triangle needles from 3 px, and below that one quad whose every
+//!   pixel shows the colour of the arrow whose grid cell holds it (the
+//!   magnitude, as a colour field). This keeps a 1024² grid within ~3× the
+//!   cost of a 64² one on lavapipe, whose cost is per primitive.
+//! - Arrow and line records live in storage buffers read by the vertex
+//!   shaders; [`app::supports`] tells whether a device can do that (not a
+//!   WebGL2-level GL device).
 //!
 //! # Using it from an eframe app
 //! ```ignore

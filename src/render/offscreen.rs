@@ -65,8 +65,8 @@ impl Gpu {
         .map_err(|e| RenderError::Device(e.to_string()))?;
         if !super::app::supports(&adapter, &device) {
             return Err(RenderError::Device(format!(
-                "{} cannot run the renderer (no storage buffers in vertex shaders or no \
-                 compute shaders); use Vulkan, e.g. Mesa's lavapipe",
+                "{} cannot run the renderer (no storage buffers in vertex shaders); use \
+                 Vulkan, e.g. Mesa's lavapipe",
                 adapter.get_info().name
             )));
         }

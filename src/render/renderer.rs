@@ -2,8 +2,7 @@
 //! (storage) and vertex buffers, which grow by capacity (to the next power
 //! of two, never shrinking), so a frame only writes data. Arrow and line
 //! records are pulled by the vertex shaders from storage buffers in one
-//! non-instanced draw each: llvmpipe (lavapipe) runs an instanced draw one
-//! instance at a time, which made a 1024² quiver ~25× slower.
+//! non-instanced draw each.
 
 use eframe::wgpu;
 
@@ -71,11 +70,7 @@ impl GrowBuffer {
 /// then [`Self::prepare`] and [`Self::paint`] each frame.
 pub struct WorldRenderer {
     quiver_pipeline: wgpu::RenderPipeline,
-    splat_compute: wgpu::ComputePipeline,
-    splat_pipeline: wgpu::RenderPipeline,
-    splat_layout: wgpu::BindGroupLayout,
-    splat: GrowBuffer,
-    splat_bind_group: wgpu::BindGroup,
+    fill_pipeline: wgpu::RenderPipeline,
     line_pipeline: wgpu::RenderPipeline,
     marker_pipeline: wgpu::RenderPipeline,
     globals: wgpu::Buffer,
@@ -100,12 +95,13 @@ pub const ARROW_VERTICES: u32 = 9;
 /// head).
 pub const FULL_ARROW_MIN_PX: f32 = 6.0;
 /// Arrows at least this long (and shorter than [`FULL_ARROW_MIN_PX`]) are
-/// drawn as needles (one triangle, tail to tip); shorter ones are splatted
-/// into pixels (each pixel shows the colour of an arrow standing in it).
+/// drawn as needles (one triangle, tail to tip); shorter ones as pixel
+/// fills (each pixel shows the colour of the arrow whose grid cell holds
+/// it).
 pub const NEEDLE_MIN_PX: f32 = 3.0;
 
 /// The level of detail for arrows `len_px` pixels long at full length: 0
-/// full arrows, 1 needles, 2 pixel splats. A head a few pixels long cannot be
+/// full arrows, 1 needles, 2 pixel fills. A head a few pixels long cannot be
 /// drawn; a 1024² grid in 800 pixels has arrows under one pixel long.
 pub fn lod_for_length(len_px: f32) -> u32 {
     if len_px.is_nan() || len_px < NEEDLE_MIN_PX {
@@ -124,21 +120,6 @@ pub fn arrow_vertices(lod: u32, arrows: u32) -> u32 {
         1 => 3 * arrows,
         _ => 6,
     }
-}
-
-fn make_splat_bind_group(
-    device: &wgpu::Device,
-    layout: &wgpu::BindGroupLayout,
-    splat: &GrowBuffer,
-) -> wgpu::BindGroup {
-    device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("circumnav splat"),
-        layout,
-        entries: &[wgpu::BindGroupEntry {
-            binding: 0,
-            resource: splat.buffer.as_entire_binding(),
-        }],
-    })
 }
 
 fn storage_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
@@ -273,45 +254,18 @@ impl WorldRenderer {
             wgpu::PrimitiveTopology::TriangleList,
             None,
         );
-        let splat_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("circumnav splat"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::COMPUTE | wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Storage { read_only: false },
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
-        let splat_pipeline_layout =
-            device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some("circumnav splat"),
-                bind_group_layouts: &[Some(&bgl), Some(&splat_layout)],
-                immediate_size: 0,
-            });
-        let splat_compute = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("circumnav splat"),
-            layout: Some(&splat_pipeline_layout),
-            module: &quiver_module,
-            entry_point: Some("cs_splat"),
-            compilation_options: Default::default(),
-            cache: None,
-        });
-        let splat_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("circumnav splat draw"),
-            layout: Some(&splat_pipeline_layout),
+        let fill_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("circumnav pixel fill"),
+            layout: Some(&layout),
             vertex: wgpu::VertexState {
                 module: &quiver_module,
-                entry_point: Some("vs_splat"),
+                entry_point: Some("vs_fill"),
                 compilation_options: Default::default(),
                 buffers: &[],
             },
             fragment: Some(wgpu::FragmentState {
                 module: &quiver_module,
-                entry_point: Some("fs_splat"),
+                entry_point: Some("fs_fill"),
                 compilation_options: Default::default(),
                 targets: &[Some(wgpu::ColorTargetState {
                     format,
@@ -328,8 +282,6 @@ impl WorldRenderer {
             multiview_mask: None,
             cache: None,
         });
-        let splat = GrowBuffer::new(device, "circumnav splat", wgpu::BufferUsages::STORAGE, 4096);
-        let splat_bind_group = make_splat_bind_group(device, &splat_layout, &splat);
         let line_pipeline = make(
             "circumnav lines",
             &scene_module,
@@ -350,11 +302,7 @@ impl WorldRenderer {
         );
         Self {
             quiver_pipeline,
-            splat_compute,
-            splat_pipeline,
-            splat_layout,
-            splat,
-            splat_bind_group,
+            fill_pipeline,
             arrow_lod: 0,
             line_pipeline,
             marker_pipeline,
@@ -394,6 +342,17 @@ impl WorldRenderer {
                 None => (0.0, 0, 1.0, 0.2, 0, [0.0, 1.0]),
             };
         let size = view.size();
+        let (grid_origin, grid_cell, grid_n) = match &frame.quiver {
+            Some(q) => {
+                let [dx, dy] = q.grid.spacing();
+                (
+                    [q.grid.x[0] as f32, q.grid.y[0] as f32],
+                    [dx as f32, dy as f32],
+                    [q.grid.nx, q.grid.ny],
+                )
+            }
+            None => ([0.0; 2], [1.0; 2], [0; 2]),
+        };
         Globals {
             world_min: [view.x[0] as f32, view.y[0] as f32],
             world_size: [size.x as f32, size.y as f32],
@@ -411,6 +370,10 @@ impl WorldRenderer {
             head_half_width: 0.18,
             srgb_target: u32::from(srgb_target),
             arrow_count: frame.quiver.as_ref().map_or(0, |q| q.arrows.len() as u32),
+            grid_origin,
+            grid_cell,
+            grid_n,
+            _pad2: [0; 2],
             lut: colormap::lut(),
         }
     }
@@ -450,9 +413,7 @@ impl WorldRenderer {
         }
         self.markers
             .write(device, queue, bytemuck::cast_slice(&frame.scene.markers));
-        if g.arrow_lod == 2 && !arrows.is_empty() {
-            self.splat_arrows(device, queue, viewport_px, arrows.len() as u32);
-        }
+
         let after = [
             self.arrows.capacity_bytes,
             self.lines.capacity_bytes,
@@ -464,42 +425,6 @@ impl WorldRenderer {
         self.arrow_lod = g.arrow_lod;
         self.line_count = frame.scene.lines.len() as u32;
         self.marker_count = frame.scene.markers.len() as u32;
-    }
-
-    /// lod 2: clears the per-pixel buffer and splats every arrow into it.
-    fn splat_arrows(
-        &mut self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        viewport_px: [f32; 2],
-        count: u32,
-    ) {
-        let pixels = (viewport_px[0].max(1.0) as u64) * (viewport_px[1].max(1.0) as u64);
-        let bytes = pixels * 4;
-        if bytes > self.splat.capacity_bytes {
-            let cap = bytes.next_power_of_two();
-            self.splat.buffer = GrowBuffer::alloc(device, self.splat.label, self.splat.usage, cap);
-            self.splat.capacity_bytes = cap;
-            self.splat_bind_group = make_splat_bind_group(device, &self.splat_layout, &self.splat);
-            self.reallocations += 1;
-        }
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("circumnav splat"),
-        });
-        encoder.clear_buffer(&self.splat.buffer, 0, Some(bytes));
-        {
-            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                label: Some("circumnav splat"),
-                timestamp_writes: None,
-            });
-            pass.set_pipeline(&self.splat_compute);
-            pass.set_bind_group(0, &self.bind_group, &[]);
-            pass.set_bind_group(1, &self.splat_bind_group, &[]);
-            let groups = count.div_ceil(64);
-            let x = groups.min(65535);
-            pass.dispatch_workgroups(x, groups.div_ceil(x), 1);
-        }
-        queue.submit([encoder.finish()]);
     }
 
     /// Draws the last prepared frame: arrows, then lines, then markers. The
@@ -517,8 +442,7 @@ impl WorldRenderer {
                     pass.draw(0..3 * self.arrow_count, 0..1);
                 }
                 _ => {
-                    pass.set_pipeline(&self.splat_pipeline);
-                    pass.set_bind_group(1, &self.splat_bind_group, &[]);
+                    pass.set_pipeline(&self.fill_pipeline);
                     pass.draw(0..6, 0..1);
                 }
             }

@@ -21,6 +21,10 @@ struct Globals {
     head_half_width: f32,
     srgb_target: u32,
     arrow_count: u32,
+    grid_origin: vec2<f32>,
+    grid_cell: vec2<f32>,
+    grid_n: vec2<u32>,
+    _pad2: vec2<u32>,
     lut: array<vec4<f32>, 33>,
 };
 
@@ -164,40 +168,18 @@ fn vs_main(@builtin(vertex_index) vid: u32) -> VsOut {
     return out;
 }
 
-// lod 2: arrows under 3 pixels long, too short for a head to show.
-// A compute pass splats each arrow into the pixel under its middle (the
-// highest arrow index wins, so the picture is deterministic); one quad over
-// the viewport then shows each pixel's arrow in its colour. This costs one
-// invocation per arrow instead of a primitive per arrow, which llvmpipe
-// cannot set up fast enough at 1024².
-@group(1) @binding(0) var<storage, read_write> splat: array<atomic<u32>>;
-
-@compute @workgroup_size(64)
-fn cs_splat(@builtin(global_invocation_id) id: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let i = id.x + id.y * nwg.x * 64u;
-    if (i >= g.arrow_count) {
-        return;
-    }
-    // Only the pixel is needed here; the colour is made once per pixel.
-    let a = arrows[i];
-    if (!(a.magnitude > 0.0)) {
-        return;
-    }
-    let p = floor(world_to_px(a.position));
-    if (p.x < 0.0 || p.y < 0.0 || p.x >= g.viewport_px.x || p.y >= g.viewport_px.y) {
-        return;
-    }
-    let k = u32(p.y) * u32(g.viewport_px.x) + u32(p.x);
-    atomicMax(&splat[k], i + 1u);
-}
-
-struct SplatOut {
+// lod 2: arrows under 3 pixels long, too short for a head to show. One
+// quad over the viewport; each pixel shows the colour of the arrow whose
+// grid cell holds the pixel's centre (the arrows are a regular grid, row by
+// row from the bottom). The cost is per pixel, not per arrow: llvmpipe pays
+// per primitive, and a 1024² grid in 800 pixels has more arrows than pixels.
+struct FillOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) px: vec2<f32>,
 };
 
 @vertex
-fn vs_splat(@builtin(vertex_index) vi: u32) -> SplatOut {
+fn vs_fill(@builtin(vertex_index) vi: u32) -> FillOut {
     var c: vec2<f32>;
     switch vi {
         case 0u, 3u: { c = vec2<f32>(-1.0, -1.0); }
@@ -205,21 +187,28 @@ fn vs_splat(@builtin(vertex_index) vi: u32) -> SplatOut {
         case 2u, 4u: { c = vec2<f32>(1.0, 1.0); }
         default: { c = vec2<f32>(-1.0, 1.0); }
     }
-    var out: SplatOut;
+    var out: FillOut;
     out.clip = vec4<f32>(c, 0.0, 1.0);
     out.px = (c * 0.5 + vec2<f32>(0.5, 0.5)) * g.viewport_px;
     return out;
 }
 
 @fragment
-fn fs_splat(in: SplatOut) -> @location(0) vec4<f32> {
-    let p = floor(in.px);
-    let k = u32(p.y) * u32(g.viewport_px.x) + u32(p.x);
-    let v = atomicLoad(&splat[k]);
-    if (v == 0u) {
+fn fs_fill(in: FillOut) -> @location(0) vec4<f32> {
+    let w = g.world_min + in.px / g.viewport_px * g.world_size;
+    let c = floor((w - g.grid_origin) / g.grid_cell);
+    if (c.x < 0.0 || c.y < 0.0 || c.x >= f32(g.grid_n.x) || c.y >= f32(g.grid_n.y)) {
         discard;
     }
-    return output_color(arrow(arrows[v - 1u]).color);
+    let k = u32(c.y) * g.grid_n.x + u32(c.x);
+    if (k >= g.arrow_count) {
+        discard;
+    }
+    let a = arrows[k];
+    if (!(a.magnitude > 0.0)) {
+        discard;
+    }
+    return output_color(arrow(a).color);
 }
 
 @fragment

@@ -21,6 +21,10 @@ struct Globals {
     head_half_width: f32,
     srgb_target: u32,
     arrow_count: u32,
+    grid_origin: vec2<f32>,
+    grid_cell: vec2<f32>,
+    grid_n: vec2<u32>,
+    _pad2: vec2<u32>,
     lut: array<vec4<f32>, 33>,
 };
 
