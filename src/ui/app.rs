@@ -131,10 +131,9 @@ impl App {
         let painter_only = std::env::var_os("CIRCUMNAV_NO_GPU_RENDERER").is_some();
         let gpu = match &cc.wgpu_render_state {
             Some(_) if painter_only => false,
-            Some(rs) => {
-                crate::render::app::install(rs);
-                true
-            }
+            // `install` declines devices the renderer cannot use; then egui's
+            // painter draws the quiver and the scene.
+            Some(rs) => crate::render::app::install(rs),
             None => false,
         };
         cc.egui_ctx.set_theme(egui::Theme::Light);
