@@ -155,3 +155,35 @@ fn batch_rejects_mismatched_slices_and_missing_parts() {
         Err(BatchError::PartNotForLaw { .. })
     ));
 }
+
+#[test]
+fn batch_f32_holds_near_a_fast_target() {
+    // Near the centre of a fast target the time-varying part dominates: the
+    // f32 reciprocal there must be exact enough too.
+    let s = common::preset("seed-pulse");
+    let cfg = s.field_config();
+    let target = TargetState {
+        position: DVec2::new(1.0, -2.0),
+        velocity: DVec2::new(3.0, -2.0),
+    };
+    let mut rng = Rng::new(11);
+    let n = 20_000;
+    let xs32: Vec<f32> = (0..n).map(|_| (1.0 + rng.uniform(-2.0, 2.0)) as f32).collect();
+    let ys32: Vec<f32> = (0..n).map(|_| (-2.0 + rng.uniform(-2.0, 2.0)) as f32).collect();
+    for law in [LawKind::GvfSum, LawKind::GvfNormalized] {
+        for part in [Part::Law, Part::Total] {
+            let spec = BatchSpec { config: &cfg, target, law, part };
+            let (mut fx, mut fy) = (vec![0.0f32; n], vec![0.0f32; n]);
+            spec.eval_par(&xs32, &ys32, &mut fx, &mut fy).unwrap_or_else(|e| panic!("{e}"));
+            for i in 0..n {
+                let p = DVec2::new(xs32[i] as f64, ys32[i] as f64);
+                let exact = cfg.part(law, part, &target, p).unwrap_or_default();
+                if exact.length() < 1e-3 * term_scale(&cfg, &target, law, part, p) {
+                    continue;
+                }
+                let angle = exact.angle_to(DVec2::new(fx[i] as f64, fy[i] as f64)).abs();
+                assert!(angle <= 1e-3, "{law} {part:?} at {p}: {angle} rad");
+            }
+        }
+    }
+}

@@ -157,9 +157,13 @@ fn dispatch<T: Real>(
             use std::any::TypeId;
             let plain_law =
                 matches!(part, Part::Law) || (part == Part::Total && obstacles.is_empty());
-            if law == LawKind::GvfSum && plain_law && TypeId::of::<T>() == TypeId::of::<f32>() {
+            if law == LawKind::GvfSum
+                && plain_law
+                && TypeId::of::<T>() == TypeId::of::<f32>()
+                && std::arch::is_x86_feature_detected!("fma")
+            {
                 // SAFETY: T is f32 (same TypeId), so these are the same types;
-                // the CPU supports AVX2, checked just above.
+                // the CPU supports AVX2 and FMA, checked just above.
                 unsafe {
                     let cast =
                         |v: &[T]| std::slice::from_raw_parts(v.as_ptr().cast::<f32>(), v.len());
@@ -187,10 +191,9 @@ fn dispatch<T: Real>(
 }
 
 /// The hot path of the benchmark and the quiver, by hand: gvf-sum in f32,
-/// eight points at a time, `1/ρ²` by the reciprocal estimate refined by one
-/// Newton step (relative error ~1e-7, well inside the 1e-3 rad bound), and
-/// results written with streaming stores (they are not read back soon, so
-/// they need not displace the inputs from the cache). The head and tail that
+/// eight points at a time with fused multiply-adds, `1/ρ²` by the
+/// reciprocal estimate refined by one Newton step (relative error ~1e-7,
+/// well inside the 1e-3 rad bound) instead of a division. The head and tail that
 /// do not fill eight lanes go through the same SIMD code on a padded copy, so
 /// a point's result never depends on where it falls in the slice.
 #[cfg(target_arch = "x86_64")]
@@ -214,29 +217,29 @@ mod simd {
 
     #[inline(always)]
     unsafe fn eight(c: &Consts, total: bool, x: __m256, y: __m256) -> (__m256, __m256) {
-        // SAFETY (whole body): AVX arithmetic on registers, no memory access.
+        // SAFETY (whole body): AVX/FMA arithmetic on registers, no memory access.
         unsafe {
             let dx = _mm256_sub_ps(x, c.cx);
             let dy = _mm256_sub_ps(y, c.cy);
-            let rho2 = _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy));
+            let rho2 = _mm256_fmadd_ps(dx, dx, _mm256_mul_ps(dy, dy));
             let den = _mm256_max_ps(rho2, c.min_pos);
+            // 1/den: the estimate refined by one Newton step, r0 (2 − den r0).
             let r0 = _mm256_rcp_ps(den);
-            let inv = _mm256_mul_ps(r0, _mm256_sub_ps(c.two, _mm256_mul_ps(den, r0)));
-            let num = _mm256_add_ps(_mm256_mul_ps(dx, c.lcx), _mm256_mul_ps(dy, c.lcy));
-            let radial = _mm256_add_ps(
-                _mm256_mul_ps(_mm256_sub_ps(rho2, c.r2), c.k_conv),
-                _mm256_mul_ps(num, inv),
-            );
-            let mut vx = _mm256_sub_ps(_mm256_mul_ps(dx, radial), _mm256_mul_ps(c.k_circ, dy));
-            let mut vy = _mm256_add_ps(_mm256_mul_ps(dy, radial), _mm256_mul_ps(c.k_circ, dx));
-            // 0·x + 0·y is 0 for finite x, y and NaN otherwise.
-            let z = _mm256_add_ps(_mm256_mul_ps(c.zero, vx), _mm256_mul_ps(c.zero, vy));
+            let inv = _mm256_mul_ps(r0, _mm256_fnmadd_ps(den, r0, c.two));
+            let num = _mm256_fmadd_ps(dx, c.lcx, _mm256_mul_ps(dy, c.lcy));
+            let radial =
+                _mm256_fmadd_ps(_mm256_sub_ps(rho2, c.r2), c.k_conv, _mm256_mul_ps(num, inv));
+            let mut vx = _mm256_fmsub_ps(dx, radial, _mm256_mul_ps(c.k_circ, dy));
+            let mut vy = _mm256_fmadd_ps(dy, radial, _mm256_mul_ps(c.k_circ, dx));
+            // 0·(x + y) is 0 for finite x, y and NaN otherwise (or when the
+            // sum overflows, which zeroes a vector of ~1e38: harmless).
+            let z = _mm256_mul_ps(c.zero, _mm256_add_ps(vx, vy));
             let ok = _mm256_cmp_ps::<_CMP_EQ_OQ>(z, c.zero);
             vx = _mm256_and_ps(vx, ok);
             vy = _mm256_and_ps(vy, ok);
             if total {
                 // û(V): zero stays zero.
-                let l2 = _mm256_add_ps(_mm256_mul_ps(vx, vx), _mm256_mul_ps(vy, vy));
+                let l2 = _mm256_fmadd_ps(vx, vx, _mm256_mul_ps(vy, vy));
                 let good = _mm256_and_ps(
                     _mm256_cmp_ps::<_CMP_GT_OQ>(l2, c.zero),
                     _mm256_cmp_ps::<_CMP_LT_OQ>(l2, _mm256_set1_ps(f32::INFINITY)),
@@ -250,8 +253,8 @@ mod simd {
     }
 
     /// # Safety
-    /// The CPU must support AVX2; the four slices have the same length.
-    #[target_feature(enable = "avx2")]
+    /// The CPU must support AVX2 and FMA; the four slices have the same length.
+    #[target_feature(enable = "avx2,fma")]
     pub(super) unsafe fn gvf_sum_f32(
         p: &Prepared<f32>,
         total: bool,
@@ -296,7 +299,8 @@ mod simd {
             ox[range.clone()].copy_from_slice(&bx[..len]);
             oy[range].copy_from_slice(&by[..len]);
         };
-        // Up to where out_x is 32-byte aligned, for the streaming stores.
+        // Up to where out_x is 32-byte aligned, so its stores do not split
+        // cache lines.
         let head = (ox.as_ptr().align_offset(32)).min(n);
         let mut i = 0;
         while i < head {
@@ -304,10 +308,32 @@ mod simd {
             partial(i..end, ox, oy);
             i = end;
         }
-        let y_aligned = oy[i..].as_ptr().align_offset(32) == 0;
+        // Two independent groups per turn: the chain through one group is
+        // long, so interleaving two keeps the FP units busy.
+        while i + 16 <= n {
+            // SAFETY: i + 16 ≤ n, and every slice has at least n elements.
+            unsafe {
+                let (ax, ay) = eight(
+                    &c,
+                    total,
+                    _mm256_loadu_ps(xs.as_ptr().add(i)),
+                    _mm256_loadu_ps(ys.as_ptr().add(i)),
+                );
+                let (bx, by) = eight(
+                    &c,
+                    total,
+                    _mm256_loadu_ps(xs.as_ptr().add(i + 8)),
+                    _mm256_loadu_ps(ys.as_ptr().add(i + 8)),
+                );
+                _mm256_storeu_ps(ox.as_mut_ptr().add(i), ax);
+                _mm256_storeu_ps(oy.as_mut_ptr().add(i), ay);
+                _mm256_storeu_ps(ox.as_mut_ptr().add(i + 8), bx);
+                _mm256_storeu_ps(oy.as_mut_ptr().add(i + 8), by);
+            }
+            i += 16;
+        }
         while i + 8 <= n {
-            // SAFETY: i + 8 ≤ n, every slice has at least n elements; ox is
-            // 32-byte aligned at i (head), oy checked above.
+            // SAFETY: i + 8 ≤ n, and every slice has at least n elements.
             unsafe {
                 let (vx, vy) = eight(
                     &c,
@@ -315,17 +341,11 @@ mod simd {
                     _mm256_loadu_ps(xs.as_ptr().add(i)),
                     _mm256_loadu_ps(ys.as_ptr().add(i)),
                 );
-                _mm256_stream_ps(ox.as_mut_ptr().add(i), vx);
-                if y_aligned {
-                    _mm256_stream_ps(oy.as_mut_ptr().add(i), vy);
-                } else {
-                    _mm256_storeu_ps(oy.as_mut_ptr().add(i), vy);
-                }
+                _mm256_storeu_ps(ox.as_mut_ptr().add(i), vx);
+                _mm256_storeu_ps(oy.as_mut_ptr().add(i), vy);
             }
             i += 8;
         }
-        // Streaming stores are weakly ordered: fence before anyone reads.
-        _mm_sfence();
         if i < n {
             partial(i..n, ox, oy);
         }
