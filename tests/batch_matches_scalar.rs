@@ -168,13 +168,23 @@ fn batch_f32_holds_near_a_fast_target() {
     };
     let mut rng = Rng::new(11);
     let n = 20_000;
-    let xs32: Vec<f32> = (0..n).map(|_| (1.0 + rng.uniform(-2.0, 2.0)) as f32).collect();
-    let ys32: Vec<f32> = (0..n).map(|_| (-2.0 + rng.uniform(-2.0, 2.0)) as f32).collect();
+    let xs32: Vec<f32> = (0..n)
+        .map(|_| (1.0 + rng.uniform(-2.0, 2.0)) as f32)
+        .collect();
+    let ys32: Vec<f32> = (0..n)
+        .map(|_| (-2.0 + rng.uniform(-2.0, 2.0)) as f32)
+        .collect();
     for law in [LawKind::GvfSum, LawKind::GvfNormalized] {
         for part in [Part::Law, Part::Total] {
-            let spec = BatchSpec { config: &cfg, target, law, part };
+            let spec = BatchSpec {
+                config: &cfg,
+                target,
+                law,
+                part,
+            };
             let (mut fx, mut fy) = (vec![0.0f32; n], vec![0.0f32; n]);
-            spec.eval_par(&xs32, &ys32, &mut fx, &mut fy).unwrap_or_else(|e| panic!("{e}"));
+            spec.eval_par(&xs32, &ys32, &mut fx, &mut fy)
+                .unwrap_or_else(|e| panic!("{e}"));
             for i in 0..n {
                 let p = DVec2::new(xs32[i] as f64, ys32[i] as f64);
                 let exact = cfg.part(law, part, &target, p).unwrap_or_default();
