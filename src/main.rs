@@ -230,7 +230,7 @@ fn run(args: RunArgs) -> Result<(), Failure> {
 
     if let Some(mut file) = csv {
         let dest = file.dest().display().to_string();
-        write_csv(&world, &mut file)
+        write_csv(&world, &report.provenance, &mut file)
             .and_then(|()| file.commit())
             .with_context(|| format!("writing the CSV file {dest}"))?;
     }

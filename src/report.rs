@@ -204,12 +204,12 @@ impl RunReport {
 /// The CSV header of the time series.
 pub const CSV_HEADER: &str = "t,law,x,y,heading,turn_rate,target_x,target_y,radial_error";
 
-/// Writes the recorded time series as CSV: the provenance comment, the
-/// header, then one row per law per step (step-major), floats in shortest
-/// round-trip form.
-pub fn write_csv(world: &World, out: &mut impl Write) -> io::Result<()> {
+/// Writes the recorded time series as CSV: the provenance comment (the
+/// run's, e.g. [`RunReport::provenance`]), the header, then one row per law
+/// per step (step-major), floats in shortest round-trip form.
+pub fn write_csv(world: &World, provenance: &Provenance, out: &mut impl Write) -> io::Result<()> {
     let s = world.scenario();
-    writeln!(out, "{}", Provenance::of(s).comment_line(&s.name))?;
+    writeln!(out, "{}", provenance.comment_line(&s.name))?;
     writeln!(out, "{CSV_HEADER}")?;
     let flights = world.flights();
     let n = flights.iter().map(|f| f.series().len()).max().unwrap_or(0);

@@ -18,7 +18,6 @@ fn check(name: &str, text: &str, want: &[&str]) {
     let file = dir.join("s.toml");
     std::fs::write(&file, text).unwrap_or_else(|e| panic!("{e}"));
     let csv = dir.join("out.csv");
-    let started = std::time::Instant::now();
     let out = Command::new(env!("CARGO_BIN_EXE_circumnav"))
         .arg("sweep")
         .arg(&file)
@@ -40,7 +39,6 @@ fn check(name: &str, text: &str, want: &[&str]) {
         .unwrap_or_else(|e| panic!("{e}"))
         .collect();
     assert_eq!(left.len(), 1, "{name}: wrote something");
-    let _ = started;
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -137,10 +137,9 @@ impl Param {
                 return Ok(TargetStart(i));
             }
             let (head, field) = rest.split_once('.').ok_or_else(unknown)?;
-            let (name, i) = indexed(head)
+            let (_, i) = indexed(head)
                 .filter(|(n, _)| *n == "legs")
                 .ok_or_else(unknown)?;
-            let _ = name;
             return match field {
                 "speed" => Ok(LegSpeed(i)),
                 "heading_deg" => Ok(LegHeadingDeg(i)),

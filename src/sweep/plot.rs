@@ -66,7 +66,7 @@ pub fn render(
     let gpu = Gpu::fallback().or_else(|_| Gpu::any())?;
     if sweep.axes.len() == 1 {
         let size = [960, 640];
-        let fig = line_figure(sweep, results, metric, size);
+        let fig = line_figure(sweep, results, metric);
         OffscreenRenderer::new(gpu, size[0], size[1])?.render(&fig)
     } else {
         let panel = [560, 520];
@@ -78,7 +78,7 @@ pub fn render(
         );
         let mut r = OffscreenRenderer::new(gpu, panel[0], panel[1])?;
         for li in 0..sweep.base.laws.len() {
-            let fig = heatmap_figure(sweep, results, metric, li, panel);
+            let fig = heatmap_figure(sweep, results, metric, li);
             let img = r.render(&fig)?;
             image::imageops::overlay(&mut out, &img, i64::from(panel[0] * li as u32), 0);
         }
@@ -86,7 +86,7 @@ pub fn render(
     }
 }
 
-fn line_figure(sweep: &Sweep, results: &[PointResult], metric: &str, size: [u32; 2]) -> Figure {
+fn line_figure(sweep: &Sweep, results: &[PointResult], metric: &str) -> Figure {
     let axis = &sweep.axes[0];
     let log = is_log_spaced(&axis.values);
     let xs: Vec<f64> = results
@@ -117,7 +117,6 @@ fn line_figure(sweep: &Sweep, results: &[PointResult], metric: &str, size: [u32;
     let xpad = (x1 - x0) * 0.03;
     let view = WorldView::from_extent(x0 - xpad, x1 + xpad, y0, y1);
     // Infeasible points: a band half-way to each neighbour.
-    let _ = size;
     for (i, r) in results.iter().enumerate() {
         if r.warnings.is_empty() {
             continue;
@@ -185,13 +184,7 @@ fn line_figure(sweep: &Sweep, results: &[PointResult], metric: &str, size: [u32;
     fig
 }
 
-fn heatmap_figure(
-    sweep: &Sweep,
-    results: &[PointResult],
-    metric: &str,
-    li: usize,
-    size: [u32; 2],
-) -> Figure {
+fn heatmap_figure(sweep: &Sweep, results: &[PointResult], metric: &str, li: usize) -> Figure {
     let (ax, ay) = (&sweep.axes[0], &sweep.axes[1]);
     let (logx, logy) = (is_log_spaced(&ax.values), is_log_spaced(&ay.values));
     let cx: Vec<f64> = ax.values.iter().map(|&v| axis_coord(logx, v)).collect();
@@ -208,7 +201,6 @@ fn heatmap_figure(
     };
     let (ex, ey) = (edges(&cx), edges(&cy));
     let view = WorldView::from_extent(ex[0], ex[ex.len() - 1], ey[0], ey[ey.len() - 1]);
-    let _ = size;
     // The colour range over every law, so the panels compare.
     let all: Vec<f64> = results
         .iter()
