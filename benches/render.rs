@@ -2,7 +2,8 @@
 //! no PNG encoding) with 64², 256² and 1024² arrows, on the fallback
 //! (software) adapter — lavapipe here. The arrows are computed once; each
 //! frame uploads them, draws and reads the picture back, as
-//! `../shared/baselines/mpl_quiver_bench.py` has matplotlib draw the same
+//! the project's matplotlib baseline, `bench/baselines/mpl_quiver_bench.py N`
+//! (run it with the venv of `scripts/test.sh`), has matplotlib draw the same
 //! grids of the same field into its own pixel buffer.
 //!
 //! `CIRCUMNAV_BENCH_GPU=any` uses the best adapter instead (a real GPU where

@@ -2,13 +2,18 @@
 //! (issue targets in brackets):
 //! - batch field evaluation, f32, one million random points, every law,
 //!   against a plain parallel copy of the same bytes (the memory-bandwidth
-//!   bound; gvf-sum ≥ 85 %) and against the numpy baseline
-//!   (`../shared/baselines/numpy_field_bench.py`, gvf-sum ≥ 12×);
+//!   bound; gvf-sum ≥ 85 %) and against the project's numpy baseline
+//!   (`bench/baselines/numpy_field_bench.py`, gvf-sum ≥ 12×);
 //! - a 300 s `seed-pulse` run of all three laws (< 5 ms).
 //!
 //! ```text
 //! cargo run --release --example speed -- [--rounds R] [--python PATH] [--baseline FILE]
 //! ```
+//! The Python defaults to `$CIRCUMNAV_VENV/bin/python` when that is set (as
+//! `scripts/test.sh` sets it), else the clone's `.venv/bin/python`; the
+//! baseline to the clone's `bench/baselines/numpy_field_bench.py`, wherever
+//! the example is run from.
+//!
 //! Rounds alternate the copy, each law and numpy, so drift hits all alike;
 //! figures are medians over rounds with the min–max spread. Both cores are
 //! used by the Rust side (rayon, one task per 16 K points); numpy runs on one.
@@ -72,8 +77,11 @@ fn numpy_rate(python: &str, script: &PathBuf, n: usize) -> Option<f64> {
 fn main() -> anyhow::Result<()> {
     let mut rounds = 7;
     let mut n: usize = 1_000_000;
-    let mut python = PathBuf::from(".venv/bin/python");
-    let mut baseline = PathBuf::from("../shared/baselines/numpy_field_bench.py");
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut python = std::env::var_os("CIRCUMNAV_VENV")
+        .map_or_else(|| root.join(".venv"), PathBuf::from)
+        .join("bin/python");
+    let mut baseline = root.join("bench/baselines/numpy_field_bench.py");
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut value = || {
