@@ -1,4 +1,4 @@
-//! The scenario presets (SPEC §8), built into the binary from
+//! The scenario presets (maths §8), built into the binary from
 //! `assets/scenarios/`, so a preset's name can stand wherever a path can.
 
 use std::path::Path;

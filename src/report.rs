@@ -48,7 +48,7 @@ impl Provenance {
 pub struct RunReport {
     /// The scenario's name.
     pub scenario: String,
-    /// Feasibility warnings (SPEC §5).
+    /// Feasibility warnings (maths §5.4).
     pub warnings: Vec<Warning>,
     /// Metrics per law, in the scenario's order.
     pub laws: Vec<LawMetrics>,

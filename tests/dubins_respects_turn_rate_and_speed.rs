@@ -1,4 +1,4 @@
-//! The Dubins vehicle (SPEC §5): the heading never changes by more than
+//! The Dubins vehicle (maths §5): the heading never changes by more than
 //! `ω_max·dt` in a step, the airspeed is constant, and bang-bang turns at the
 //! full rate whenever the field is non-zero and the command differs.
 

@@ -1,4 +1,4 @@
-//! The testable properties of SPEC §2–3, on random points and parameters.
+//! The testable properties of maths §2–3, on random points and parameters.
 
 mod common;
 

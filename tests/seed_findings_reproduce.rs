@@ -1,4 +1,4 @@
-//! The paper's §VIII findings (SPEC §9), asserted on the real simulation's
+//! The paper's §VIII findings (maths §9), asserted on the real simulation's
 //! metrics. Finding 2 does not hold as printed with the published Lyapunov
 //! field; the test pins down what circumnav measures (see the README).
 

@@ -1,5 +1,5 @@
 //! The Gonçalves gradient vector field for a circle around a moving target
-//! (SPEC §2).
+//! (maths §2).
 //!
 //! Surfaces: `α1 = ρ² − r²` (a cylinder moving with the target) and the
 //! guidance plane `α2`, which the vehicle sees at a constant offset
@@ -85,7 +85,7 @@ pub(crate) fn weighted<T: Real>(p: &Parts<T>, mode: GvfMode, g: T, h: T, l: T) -
     }
 }
 
-/// The whole `gvf-sum` horizontal vector, fused: `V_conv` and `V_tv` are both
+/// The whole `gvf-sum` horizontal vector, fused (maths §2.5): `V_conv` and `V_tv` are both
 /// along `d`, so `G V_conv + L V_tv = (−2Gα1 + L(d·ċ)/ρ²) d`, plus
 /// `H V_circ`. The same value as adding [`weighted`]'s parts (up to rounding),
 /// in a third of the operations: this is the hot path of the batch

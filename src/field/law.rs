@@ -2,7 +2,7 @@
 //!
 //! A law maps a position (and the target's current state) to a horizontal
 //! vector. The total field normalizes that vector to unit length and adds the
-//! obstacles' repulsion (SPEC §4); the vehicle flies the total's angle.
+//! obstacles' repulsion (maths §4.4); the vehicle flies the total's angle.
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -12,7 +12,7 @@ use super::lyapunov;
 use super::obstacle::{self, Obstacle};
 use super::real::{Real, V2};
 
-/// Orbit direction, one scenario-wide choice for every law (SPEC §1).
+/// Orbit direction, one scenario-wide choice for every law (maths §1.3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Orbit {
@@ -46,7 +46,7 @@ impl Orbit {
     }
 }
 
-/// How the Lyapunov field accounts for a moving target (SPEC §3).
+/// How the Lyapunov field accounts for a moving target (maths §3.3–3.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum LyapunovMode {
@@ -81,7 +81,7 @@ pub enum LawKind {
     GvfSum,
     /// The Gonçalves GVF, parts normalized then weighted (Eq. 11).
     GvfNormalized,
-    /// The Lyapunov field (SPEC §3).
+    /// The Lyapunov field (maths §3).
     Lyapunov,
 }
 
@@ -184,7 +184,7 @@ pub struct GuidanceParams {
     pub h: f64,
     /// Time-varying gain L.
     pub l: f64,
-    /// `Δz`, the vehicle's height above the guidance plane (SPEC §2).
+    /// `Δz`, the vehicle's height above the guidance plane (maths §2.1, §2.6).
     pub plane_offset: f64,
     /// Orbit direction for every law.
     pub orbit: Orbit,

@@ -1,5 +1,5 @@
 //! The Lyapunov guidance vector field (Lawrence; Frew, Lawrence & Morris
-//! 2008), in its published form (SPEC §3).
+//! 2008), in its published form (maths §3).
 //!
 //! Counter-clockwise:
 //! `V_L = −v / (ρ (ρ² + r²)) · [d_x (ρ² − r²) + 2ρr d_y, d_y (ρ² − r²) − 2ρr d_x]`;
@@ -56,7 +56,7 @@ pub fn lyapunov(d: DVec2, standoff_radius: f64, speed: f64, orbit: Orbit) -> DVe
     field(V2::from_glam(d), standoff_radius, speed, orbit.ccw_sign()).to_glam()
 }
 
-/// The moving-target command built on `V_L` (SPEC §3), with
+/// The moving-target command built on `V_L` (maths §3.3–3.4), with
 /// `relative_target_velocity = ċ − w`. Returns the commanded vector and whether
 /// the `exact` mode had to fall back to `add` at this point.
 pub fn lyapunov_moving(

@@ -1,6 +1,10 @@
-//! The guidance fields of the seed paper, as pure maths (SPEC §1–4).
+//! The guidance fields of the seed paper, as pure maths (maths §1–4).
 //!
-//! # Conventions (written once, here)
+//! `maths §N` in this module and elsewhere is section N of `docs/maths.md`,
+//! the project's account of the maths as implemented (its corrections to the
+//! paper included); `maths §N.M` is a subsection.
+//!
+//! # Conventions (written once, here; maths §1)
 //! - World frame: x east, y north. Headings in radians, counter-clockwise
 //!   from +x, wrapped to [−π, π) (see [`wrap_angle`]).
 //! - `d = p − c` is the position relative to the target centre `c`, `ρ = |d|`,
@@ -16,9 +20,9 @@
 //!
 //! # Map
 //! - [`gvf`]: the Gonçalves circle field, its three parts and both
-//!   combinations (SPEC §2).
-//! - [`lyapunov`]: the Lyapunov field and its moving-target modes (SPEC §3).
-//! - [`obstacle`]: repulsion and activation (SPEC §4).
+//!   combinations (maths §2).
+//! - [`lyapunov`]: the Lyapunov field and its moving-target modes (maths §3).
+//! - [`obstacle`]: repulsion and activation (maths §4).
 //! - [`law`]: the [`GuidanceLaw`] trait, the three built-in laws, the total
 //!   field of Eq. 22 and the parts a picture can show.
 //! - [`batch`]: any law or part on many points at once.

@@ -1,4 +1,4 @@
-//! Repulsive obstacle fields (paper §VIII.A, Eq. 20–22; SPEC §4).
+//! Repulsive obstacle fields (paper §VIII.A, Eq. 20–22; maths §4).
 //!
 //! An obstacle pushes with the inverted convergence field of a tiny circle
 //! (radius `r_o`) around its centre, as a unit vector, weighted by `W` and an
@@ -127,7 +127,7 @@ mod tests {
     #[test]
     fn activation_values_match_spec() {
         let r = 5.0;
-        // (value, decimals printed in the SPEC) at ρ_o = 0, R/2, 2R/3, R.
+        // (value, decimals printed in maths §4.3) at ρ_o = 0, R/2, 2R/3, R.
         let table = [
             (
                 Activation::Paper,

@@ -1,5 +1,5 @@
-//! What the guidance believes about the target: the truth, or a delayed and
-//! noisy estimate of it (a sensor model for Monte Carlo studies). The metrics
+//! What the guidance believes about the target (maths §6.3): the truth, or a
+//! delayed and noisy estimate of it (a sensor model for Monte Carlo studies). The metrics
 //! always use the truth.
 //!
 //! Noise is Gaussian, drawn from a seeded generator (SplitMix64 with

@@ -1,4 +1,4 @@
-//! The three feasibility warnings of SPEC §5: a scenario that cannot be flown
+//! The three feasibility warnings of maths §5.4: a scenario that cannot be flown
 //! is said to be so, not quietly flown.
 
 use serde::Serialize;

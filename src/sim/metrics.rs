@@ -1,4 +1,4 @@
-//! The paper's measurements (SPEC §7), accumulated online, one sample per
+//! The paper's measurements (maths §7), accumulated online, one sample per
 //! step, so a run of any length needs constant memory.
 //!
 //! Samples are `e_k = |p_k − c_k| − r` and `θ̇_k = Δθ_k/dt` for `k = 1..N`,
@@ -44,8 +44,8 @@ pub struct MetricsSetup {
 }
 
 impl MetricsSetup {
-    /// The steady window's first index for `n` steps: from the first `t_k` at
-    /// or after the target stopped, else the last quarter of the run.
+    /// The steady window's first index for `n` steps (maths §7.3): from the
+    /// first `t_k` at or after the target stopped, else the last quarter of the run.
     pub fn steady_start(n: u64, dt_s: f64, stop_time: Option<f64>) -> u64 {
         let last_quarter = n - n / 4 + 1;
         let Some(ts) = stop_time else {
@@ -129,7 +129,7 @@ pub struct ObstacleClearance {
     pub time_inside_s: f64,
 }
 
-/// The metrics of SPEC §7 for one law (the JSON shape of `circumnav run`).
+/// The metrics of maths §7 for one law (the JSON shape of `circumnav run`).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct LawMetrics {
     /// The law's name.

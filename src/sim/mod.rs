@@ -1,4 +1,4 @@
-//! The simulation (SPEC §5–7): pure and fixed-step; it reads no clock.
+//! The simulation (maths §5–7): pure and fixed-step; it reads no clock.
 //!
 //! A [`Scenario`] says what is flown; a [`World`] flies one Dubins vehicle per
 //! law side by side and accumulates each one's [`LawMetrics`];

@@ -73,7 +73,7 @@ impl ScenarioError {
     }
 }
 
-/// The vehicle: a Dubins airplane (SPEC §5).
+/// The vehicle: a Dubins airplane (maths §5).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct VehicleConfig {
     /// Airspeed `v`.

@@ -1,4 +1,4 @@
-//! The target: piecewise-constant velocity legs (SPEC §6), unknown to the
+//! The target: piecewise-constant velocity legs (maths §6), unknown to the
 //! guidance, which sees only its current position and velocity.
 
 use glam::DVec2;

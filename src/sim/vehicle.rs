@@ -1,4 +1,4 @@
-//! The Dubins vehicle (Eq. 12–14; SPEC §5): constant airspeed, heading turned
+//! The Dubins vehicle (Eq. 12–14; maths §5): constant airspeed, heading turned
 //! towards the field's angle at most `ω_max` per second.
 
 use glam::DVec2;
@@ -101,7 +101,7 @@ pub fn turn(heading: f64, command: Option<f64>, mode: HeadingMode, max_step: f64
 }
 
 impl Vehicle {
-    /// Steps 2 and 3 of SPEC §5: turn, then move with the new heading.
+    /// Steps 2 and 3 of maths §5.2: turn, then move with the new heading.
     pub fn step(
         &mut self,
         command: Option<f64>,

@@ -1,5 +1,5 @@
 //! The world: one vehicle per law, all flying the same scenario side by side,
-//! stepped in the order of SPEC §5.
+//! stepped in the order of maths §5.2.
 
 use glam::DVec2;
 
@@ -192,7 +192,7 @@ impl World {
         &self.flights
     }
 
-    /// One step of `dt` for every vehicle (SPEC §5). Can step past the
+    /// One step of `dt` for every vehicle (maths §5.2). Can step past the
     /// scenario's duration (the app's "continue").
     pub fn step(&mut self) {
         let dt = self.scenario.dt_s;

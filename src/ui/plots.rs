@@ -1,6 +1,6 @@
 //! The bottom panel: the paper's Fig. 10 live (radial error against time
 //! for every flown law, the ±ε band, each law's convergence marked), the
-//! metrics table of SPEC §7, and the feasibility warnings.
+//! metrics table of maths §7, and the feasibility warnings.
 
 use eframe::egui;
 use egui::{Color32, RichText};
