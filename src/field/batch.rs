@@ -10,6 +10,13 @@
 //! point within 1e-3 rad of the f64 field's wherever the horizontal vector is
 //! not near zero (tested in `tests/batch_matches_scalar.rs`).
 //!
+//! Two f32 code paths exist for gvf-sum's `law` and obstacle-free `total`: a
+//! hand-written AVX2+FMA kernel, taken where the CPU has both (see
+//! [`hand_kernel_available`]), and the generic per-point code every other
+//! case runs. [`Kernel::Generic`] forces the generic one, so that both can be
+//! checked on a machine that has the kernel
+//! (`tests/batch_f32_both_gvf_sum_kernels_match_f64.rs`).
+//!
 //! Each point is independent, so the parallel variants give bit-identical
 //! results for any thread count.
 
@@ -42,6 +49,38 @@ pub enum BatchError {
         /// The part's name.
         part: &'static str,
     },
+}
+
+/// Which code evaluates a batch.
+///
+/// Only gvf-sum's `law`, and its `total` without obstacles, in f32 have a
+/// choice; every other case runs the generic code whatever is asked, so the
+/// two choices give bit-identical results there.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Kernel {
+    /// The fastest code the CPU supports: the hand-written AVX2+FMA kernel
+    /// where it applies and [`hand_kernel_available`], else the generic code
+    /// (compiled for AVX2 when the CPU has it). What [`BatchSpec::eval`] and
+    /// [`BatchSpec::eval_par`] use.
+    #[default]
+    Auto,
+    /// Always the generic per-point code (the maths the simulation runs),
+    /// never the hand-written kernel.
+    Generic,
+}
+
+/// Whether [`Kernel::Auto`] runs gvf-sum in f32 through the hand-written
+/// AVX2+FMA kernel on this CPU (x86-64 with both features); when `false`
+/// only the generic code exists here.
+pub fn hand_kernel_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
 }
 
 /// Points per parallel task: large enough to amortise scheduling, small
@@ -82,9 +121,21 @@ impl BatchSpec<'_> {
         Ok(())
     }
 
-    /// Evaluates on one thread.
+    /// Evaluates on one thread ([`Kernel::Auto`]).
     pub fn eval<T: Real>(
         &self,
+        xs: &[T],
+        ys: &[T],
+        out_x: &mut [T],
+        out_y: &mut [T],
+    ) -> Result<(), BatchError> {
+        self.eval_with(Kernel::Auto, xs, ys, out_x, out_y)
+    }
+
+    /// Evaluates on one thread with the chosen code path.
+    pub fn eval_with<T: Real>(
+        &self,
+        kernel: Kernel,
         xs: &[T],
         ys: &[T],
         out_x: &mut [T],
@@ -94,6 +145,7 @@ impl BatchSpec<'_> {
         let prep = Prepared::<T>::new(self.config, &self.target);
         dispatch(
             &prep,
+            kernel,
             self.law,
             self.part,
             &self.config.obstacles,
@@ -105,9 +157,23 @@ impl BatchSpec<'_> {
         Ok(())
     }
 
-    /// Evaluates on rayon's thread pool (identical results to [`Self::eval`]).
+    /// Evaluates on rayon's thread pool ([`Kernel::Auto`]; identical results
+    /// to [`Self::eval`]).
     pub fn eval_par<T: Real>(
         &self,
+        xs: &[T],
+        ys: &[T],
+        out_x: &mut [T],
+        out_y: &mut [T],
+    ) -> Result<(), BatchError> {
+        self.eval_par_with(Kernel::Auto, xs, ys, out_x, out_y)
+    }
+
+    /// Evaluates on rayon's thread pool with the chosen code path (identical
+    /// results to [`Self::eval_with`] with the same `kernel`).
+    pub fn eval_par_with<T: Real>(
+        &self,
+        kernel: Kernel,
         xs: &[T],
         ys: &[T],
         out_x: &mut [T],
@@ -121,7 +187,9 @@ impl BatchSpec<'_> {
             .zip(ys.par_chunks(CHUNK))
             .zip(out_x.par_chunks_mut(CHUNK))
             .zip(out_y.par_chunks_mut(CHUNK))
-            .for_each(|(((x, y), ox), oy)| dispatch(&prep, law, part, obstacles, x, y, ox, oy));
+            .for_each(|(((x, y), ox), oy)| {
+                dispatch(&prep, kernel, law, part, obstacles, x, y, ox, oy)
+            });
         Ok(())
     }
 }
@@ -143,6 +211,7 @@ pub fn copy_par<T: Copy + Send + Sync>(xs: &[T], ys: &[T], out_x: &mut [T], out_
 #[allow(clippy::too_many_arguments)]
 fn dispatch<T: Real>(
     prep: &Prepared<T>,
+    kernel: Kernel,
     law: LawKind,
     part: Part,
     obstacles: &[Obstacle],
@@ -157,7 +226,8 @@ fn dispatch<T: Real>(
             use std::any::TypeId;
             let plain_law =
                 matches!(part, Part::Law) || (part == Part::Total && obstacles.is_empty());
-            if law == LawKind::GvfSum
+            if kernel == Kernel::Auto
+                && law == LawKind::GvfSum
                 && plain_law
                 && TypeId::of::<T>() == TypeId::of::<f32>()
                 && std::arch::is_x86_feature_detected!("fma")
@@ -187,6 +257,9 @@ fn dispatch<T: Real>(
             return;
         }
     }
+    // Elsewhere only the generic code exists, whatever was asked.
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = kernel;
     dispatch_inline(prep, law, part, obstacles, xs, ys, ox, oy);
 }
 
