@@ -8,7 +8,8 @@ use circumnav::field::{BuiltinLaw, FieldConfig, GuidanceLaw, LawKind, LawSample,
 use circumnav::sim::World;
 use glam::DVec2;
 
-/// Re-implements gvf-sum by hand: it must fly exactly like the built-in one.
+/// Re-implements gvf-sum by hand from SPEC §2 (its three parts added, not
+/// the built-in's fused form).
 struct HandGvfSum;
 
 impl GuidanceLaw for HandGvfSum {
@@ -34,23 +35,82 @@ impl GuidanceLaw for HandGvfSum {
     }
 }
 
+/// Hands back exactly what a built-in law says, under its own name.
+struct Delegate(LawKind);
+
+impl GuidanceLaw for Delegate {
+    fn name(&self) -> &str {
+        "delegate"
+    }
+    fn law_vector(&self, c: &FieldConfig, t: &TargetState, p: DVec2) -> LawSample {
+        BuiltinLaw(self.0).law_vector(c, t, p)
+    }
+}
+
 #[test]
-fn a_hand_written_gvf_sum_flies_like_the_builtin() {
+fn a_custom_law_is_flown_exactly_like_a_builtin() {
+    // The same vectors in, the same flight and metrics out, to the bit: the
+    // world treats a custom law as it treats its own.
     let s = common::preset("seed-obstacles");
-    let laws: Vec<Box<dyn GuidanceLaw>> =
-        vec![Box::new(BuiltinLaw(LawKind::GvfSum)), Box::new(HandGvfSum)];
-    let mut world = World::with_laws(&s, laws);
-    world.run_to_end();
-    let m = world.metrics();
-    assert_eq!(m[1].law, "hand-gvf-sum");
-    assert_eq!(m[1].obstacles.len(), 2);
-    let (a, b) = (&m[0], &m[1]);
-    common::assert_close(a.steady_rms_error, b.steady_rms_error, 1e-6, "steady rms");
-    assert_eq!(a.first_entry_time_s, b.first_entry_time_s);
-    common::assert_close(
-        a.obstacles[1].min_distance,
-        b.obstacles[1].min_distance,
-        1e-6,
-        "clearance",
+    for kind in LawKind::ALL {
+        let laws: Vec<Box<dyn GuidanceLaw>> =
+            vec![Box::new(BuiltinLaw(kind)), Box::new(Delegate(kind))];
+        let mut world = World::with_laws(&s, laws);
+        world.record_series();
+        world.run_to_end();
+        let m = world.metrics();
+        assert_eq!(m[1].law, "delegate");
+        assert_eq!(m[1].obstacles.len(), 2);
+        let mut renamed = m[1].clone();
+        renamed.law = m[0].law.clone();
+        assert_eq!(m[0], renamed, "{kind}: metrics differ");
+        let (a, b) = (world.flights()[0].series(), world.flights()[1].series());
+        assert_eq!(a.len(), 3000);
+        assert!(a == b, "{kind}: the flights differ");
+    }
+}
+
+#[test]
+fn a_hand_written_gvf_sum_gives_the_builtin_vectors() {
+    // Along the built-in gvf-sum's whole flight on seed-obstacles (moving
+    // target), the hand-written law points the same way: the two add the
+    // same three terms in a different order, so they agree to rounding,
+    // relative to the terms' size.
+    let s = common::preset("seed-obstacles");
+    let mut world = World::with_laws(
+        &s,
+        vec![Box::new(BuiltinLaw(LawKind::GvfSum)), Box::new(HandGvfSum)],
     );
+    let cfg = s.field_config();
+    let mut checked = 0;
+    while !world.is_finished() {
+        let target = world.target();
+        for f in world.flights() {
+            let p = f.vehicle.position;
+            let builtin = BuiltinLaw(LawKind::GvfSum)
+                .law_vector(&cfg, &target, p)
+                .vector;
+            let hand = HandGvfSum.law_vector(&cfg, &target, p).vector;
+            let d = p - target.position;
+            let g = &cfg.guidance;
+            let terms =
+                2.0 * g.g * (d.length_squared() - g.standoff_radius.powi(2)).abs() * d.length()
+                    + 2.0 * g.h * d.length()
+                    + g.l * target.velocity.length();
+            assert!(
+                (builtin - hand).length() <= 1e-13 * terms,
+                "at {p}: built-in {builtin}, hand {hand}"
+            );
+            checked += 1;
+        }
+        world.step();
+    }
+    assert_eq!(checked, 2 * 3000);
+    // Both fly and are reported side by side, under their own names.
+    let m = world.metrics();
+    assert_eq!(
+        m.iter().map(|x| x.law.as_str()).collect::<Vec<_>>(),
+        ["gvf-sum", "hand-gvf-sum"]
+    );
+    assert!(m.iter().all(|x| x.obstacles.len() == 2));
 }

@@ -73,26 +73,37 @@ fn rate_limited_reaches_the_command_when_it_can() {
     s.vehicle.heading_mode = HeadingMode::RateLimited;
     let mut world = World::new(&s);
     let max_rate = s.vehicle.turn_rate_max_rad_s;
-    let mut unsaturated = 0;
+    let (mut unsaturated, mut saturated) = (0, 0);
     for _ in 0..s.steps() {
         let before: Vec<f64> = world.flights().iter().map(|f| f.vehicle.heading).collect();
         world.step();
         for (f, h0) in world.flights().iter().zip(before) {
             let x = f.last.unwrap_or_else(|| panic!("no sample"));
+            let c = x.commanded_heading.unwrap_or(h0);
+            let delta = wrap_angle(c - h0);
             if !x.saturated {
                 unsaturated += 1;
-                let c = x.commanded_heading.unwrap_or(h0);
                 assert!(
                     wrap_angle(f.vehicle.heading - c).abs() < 1e-12,
                     "did not reach the command"
                 );
                 assert!(x.turn_rate.abs() <= max_rate);
+            } else {
+                // Saturated: the command was out of reach, and the vehicle
+                // turned towards it at the full rate.
+                saturated += 1;
+                assert!(delta.abs() >= max_rate * s.dt_s, "saturated within reach");
+                common::assert_close(x.turn_rate.abs(), max_rate, 1e-12, "full rate");
+                assert_eq!(x.turn_rate.signum(), delta.signum());
             }
         }
     }
+    // Both branches must have been taken for the test to say anything; how
+    // often each is depends on the flight.
+    println!("{unsaturated} unsaturated and {saturated} saturated steps");
     assert!(
-        unsaturated > 1000,
-        "rate-limited mode saturated almost always ({unsaturated})"
+        unsaturated > 0 && saturated > 0,
+        "{unsaturated} unsaturated, {saturated} saturated steps"
     );
 }
 

@@ -95,7 +95,13 @@ fn gvf_normalized_does_not_keep_the_designed_rate() {
             violations += 1;
         }
     }
-    assert!(violations > 900, "only {violations} of 1000 differ");
+    // SPEC §2: "It does not hold for gvf-normalized": one point where it
+    // fails is the whole claim; how many fail depends on the draws.
+    println!("{violations} of 1000 points break the rate for gvf-normalized");
+    assert!(
+        violations > 0,
+        "gvf-normalized kept gvf-sum's rate everywhere"
+    );
 }
 
 #[test]
