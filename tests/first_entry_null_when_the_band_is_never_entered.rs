@@ -3,9 +3,8 @@
 //! figures; a control flight that grazes the band gets the first entry
 //! worked out by hand.
 //!
-//! A constant law flies a straight line `p_k = (−10 + 0.125 k, y0)` (v = 1,
-//! dt = 0.125, 160 steps) past a still target at the origin; r = 2,
-//! ε = 0.1 r = 0.2.
+//! A constant law flies a straight line east, `p_k = (x0 + 0.125 k, y0)`
+//! (v = 1, dt = 0.125), near a still target at the origin; ε = 0.1 r.
 
 mod common;
 
@@ -14,17 +13,22 @@ use common::ConstantLaw;
 use glam::DVec2;
 
 fn pass(y0: f64) -> LawMetrics {
+    fly(-10.0, y0, 2.0, 20.0)
+}
+
+/// The straight flight from `(x0, y0)` east for `duration_s`, standoff `r`.
+fn fly(x0: f64, y0: f64, r: f64, duration_s: f64) -> LawMetrics {
     let s = common::scenario(
         &format!(
             r#"
 dt_s = 0.125
-duration_s = 20.0
+duration_s = {duration_s:?}
 [guidance]
-standoff_radius = 2.0
+standoff_radius = {r:?}
 [vehicle]
 speed = 1.0
 turn_rate_max_deg_s = 20.0
-start = [-10.0, {y0:?}]
+start = [{x0:?}, {y0:?}]
 heading_deg = 0.0
 [target]
 start = [0.0, 0.0]
@@ -42,13 +46,24 @@ duration_s = 1.0
 
 #[test]
 fn a_pass_outside_the_band_never_enters() {
-    // y0 = 2.3: the closest sample is at x = 0, e = 2.3 − 2 = 0.3 > ε.
+    // From (−10, 2.3), 160 steps, r = 2, ε = 0.2: the closest sample is at x = 0, e = 2.3 − 2 = 0.3 > ε.
     let m = pass(2.3);
     assert_eq!(m.samples, 160);
     assert_eq!(m.first_entry_time_s, None);
     assert_eq!(m.convergence_time_s, None);
     assert_eq!(m.rms_error_after_convergence, None);
     assert_eq!(m.max_error_after_convergence, None);
+}
+
+#[test]
+fn a_vehicle_that_stays_deep_inside_never_enters() {
+    // r = 10, ε = 1, from the target's centre east for 5 s: ρ_k = 0.125 k
+    // ≤ 5, so e_k = ρ_k − 10 ≤ −5: |e_k| > ε throughout (e_k ≤ ε, without
+    // the absolute value, would hold from the first sample).
+    let m = fly(0.0, 0.0, 10.0, 5.0);
+    assert_eq!(m.samples, 40);
+    assert_eq!(m.first_entry_time_s, None);
+    assert_eq!(m.convergence_time_s, None);
 }
 
 #[test]
