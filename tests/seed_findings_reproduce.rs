@@ -56,7 +56,7 @@ fn secs(t: Option<f64>) -> String {
 #[test]
 fn finding_1_gvf_laws_reach_the_circle_alike_and_lyapunov_is_slowest() {
     // maths §9.1, on first_entry_time_s: "gvf-sum and gvf-normalized reach
-    // the circle in similar time; Lyapunov is the slowest". The SPEC gives
+    // the circle in similar time; Lyapunov is the slowest". maths §9 gives
     // "similar" no number; it is read against the finding's own contrast:
     // the two GVF laws are closer to each other than either is to Lyapunov.
     let m = pulse();

@@ -144,7 +144,7 @@ mod tests {
                 let tol = 0.5 * 10f64.powi(-decimals);
                 assert!(
                     (got - w).abs() <= tol,
-                    "{shape:?} P({rho}) = {got}, SPEC {w}"
+                    "{shape:?} P({rho}) = {got}, maths §4.2 {w}"
                 );
             }
             let half = shape.eval(shape.half_radius_fraction() * r, r);
