@@ -51,6 +51,12 @@ impl MetricsSetup {
         let Some(ts) = stop_time else {
             return last_quarter;
         };
+        // A stop after the run (or one too far for the step count to reach)
+        // has no k ≤ n; answering now also keeps the search below from
+        // counting towards a k that overflows.
+        if !(ts <= n as f64 * dt_s) {
+            return last_quarter;
+        }
         let mut k = (ts / dt_s).ceil().max(1.0) as u64;
         while k > 1 && (k - 1) as f64 * dt_s >= ts {
             k -= 1;
