@@ -21,6 +21,17 @@ use super::vehicle::HeadingMode;
 /// cannot exhaust memory.
 pub const MAX_STEPS: f64 = 1e8;
 
+/// The largest size of any number in a scenario (lengths, speeds, times,
+/// gains, angles in degrees): far beyond any real scenario, and small
+/// enough that the squares, products and sums over [`MAX_STEPS`] steps of
+/// a run stay finite (1e308 coordinates overflowed the metrics to ∞).
+pub const MAX_MAGNITUDE: f64 = 1e9;
+
+/// The smallest value of a number that must be positive (a time step, a
+/// radius, a speed, a turn rate): ratios by it stay finite (a 1e-310
+/// obstacle radius made `min_distance_over_radius` ∞).
+pub const MIN_POSITIVE: f64 = 1e-9;
+
 /// A scenario file (or preset) that could not be used.
 #[derive(Debug, thiserror::Error)]
 pub enum ScenarioError {
@@ -200,25 +211,52 @@ impl Scenario {
         let bad = |field: &str, v: f64, why: &str| {
             Err(ScenarioError::invalid(file, field, fmt_num(v), why))
         };
+        // NaN fails every comparison, so it is rejected by each check.
         let positive = |field: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
+            if (MIN_POSITIVE..=MAX_MAGNITUDE).contains(&v) {
                 Ok(())
             } else {
-                bad(field, v, "must be a finite number > 0")
+                bad(field, v, "must be a number from 1e-9 to 1e9")
             }
         };
         let non_negative = |field: &str, v: f64| {
-            if v.is_finite() && v >= 0.0 {
+            if (0.0..=MAX_MAGNITUDE).contains(&v) {
                 Ok(())
             } else {
-                bad(field, v, "must be a finite number ≥ 0")
+                bad(field, v, "must be a number ≥ 0 and at most 1e9")
             }
         };
         let finite = |field: &str, v: f64| {
-            if v.is_finite() {
+            if v.abs() <= MAX_MAGNITUDE {
                 Ok(())
             } else {
-                bad(field, v, "must be a finite number")
+                bad(field, v, "must be a number from -1e9 to 1e9")
+            }
+        };
+        // Angles are checked in radians, against the bound converted the same
+        // way (the conversion is monotone), so a file's 1e9 passes exactly;
+        // the message shows degrees, as the file has them.
+        let (min_rad, max_rad) = (MIN_POSITIVE.to_radians(), MAX_MAGNITUDE.to_radians());
+        let positive_deg = |field: &str, rad: f64| {
+            if (min_rad..=max_rad).contains(&rad) {
+                Ok(())
+            } else {
+                bad(
+                    field,
+                    degrees_for_file(rad),
+                    "must be a number from 1e-9 to 1e9",
+                )
+            }
+        };
+        let finite_deg = |field: &str, rad: f64| {
+            if rad.abs() <= max_rad {
+                Ok(())
+            } else {
+                bad(
+                    field,
+                    degrees_for_file(rad),
+                    "must be a number from -1e9 to 1e9",
+                )
             }
         };
         positive("dt_s", self.dt_s)?;
@@ -270,16 +308,13 @@ impl Scenario {
 
         let v = &self.vehicle;
         positive("vehicle.speed", v.speed)?;
-        positive(
-            "vehicle.turn_rate_max_deg_s",
-            v.turn_rate_max_rad_s.to_degrees(),
-        )?;
+        positive_deg("vehicle.turn_rate_max_deg_s", v.turn_rate_max_rad_s)?;
         finite("vehicle.start[0]", v.start.x)?;
         finite("vehicle.start[1]", v.start.y)?;
-        finite("vehicle.heading_deg", v.start_heading_rad.to_degrees())?;
+        finite_deg("vehicle.heading_deg", v.start_heading_rad)?;
 
         non_negative("wind.speed", self.wind.speed)?;
-        finite("wind.direction_deg", self.wind.direction_rad.to_degrees())?;
+        finite_deg("wind.direction_deg", self.wind.direction_rad)?;
 
         let t = &self.target;
         finite("target.start[0]", t.start.x)?;
@@ -293,10 +328,7 @@ impl Scenario {
             ));
         }
         for (i, leg) in t.legs.iter().enumerate() {
-            finite(
-                &format!("target.legs[{i}].heading_deg"),
-                leg.heading_rad.to_degrees(),
-            )?;
+            finite_deg(&format!("target.legs[{i}].heading_deg"), leg.heading_rad)?;
             non_negative(&format!("target.legs[{i}].speed"), leg.speed)?;
             positive(&format!("target.legs[{i}].duration_s"), leg.duration_s)?;
         }
@@ -440,10 +472,13 @@ impl Scenario {
     }
 }
 
-/// A number as an error message shows it.
-fn fmt_num(v: f64) -> String {
+/// A number as an error message shows it: exponent form where plain
+/// decimals would run past 16 digits (1e308, 5e-324).
+pub(crate) fn fmt_num(v: f64) -> String {
     if v.is_nan() {
         "nan".to_owned()
+    } else if v != 0.0 && v.is_finite() && !(1e-6..1e16).contains(&v.abs()) {
+        format!("{v:e}")
     } else {
         format!("{v}")
     }
@@ -649,7 +684,7 @@ fn as_f64(v: &toml::Value) -> Option<f64> {
 }
 
 /// A TOML value as an error message shows it.
-fn describe(v: &toml::Value) -> String {
+pub(crate) fn describe(v: &toml::Value) -> String {
     match v {
         toml::Value::String(s) => format!("\"{s}\" (a string)"),
         toml::Value::Integer(i) => i.to_string(),
