@@ -20,6 +20,7 @@ use sha2::{Digest, Sha256};
 
 use crate::field::LawKind;
 use crate::presets;
+use crate::sim::scenario::{describe, fmt_num};
 use crate::sim::{AfterLastLeg, LawMetrics, Leg, Scenario, SplitMix64, TargetPath, World};
 
 pub use params::{Param, describe_params};
@@ -171,6 +172,14 @@ pub const SWEEP_PRESETS: [(&str, &str); 2] = [
     ),
 ];
 
+/// The most grid points a sweep may have (every point is validated before
+/// any flies, so this bounds that work too).
+pub const MAX_POINTS: f64 = 1e6;
+
+/// The largest estimate seed a point's scenario gets (the largest TOML
+/// integer).
+const MAX_SEED: u64 = i64::MAX as u64;
+
 /// The metrics a sweep can rank by, in CSV order.
 pub const METRICS: [&str; 15] = [
     "first_entry_time_s",
@@ -283,7 +292,7 @@ fn axis_values(
                     invalid(
                         file,
                         format!("{field}[{i}]"),
-                        format!("expected a number, found {x}"),
+                        format!("expected a number, found {}", describe(x)),
                     )
                 })
             })
@@ -297,7 +306,7 @@ fn axis_values(
                             invalid(
                                 file,
                                 format!("{field}.{k}"),
-                                format!("expected a number, found {x}"),
+                                format!("expected a number, found {}", describe(x)),
                             )
                         })
                     })
@@ -309,7 +318,7 @@ fn axis_values(
                 return Err(invalid(
                     file,
                     format!("{field}.count"),
-                    format!("{count}: must be a whole number from 1 to 1e6"),
+                    format!("{}: must be a whole number from 1 to 1e6", fmt_num(count)),
                 ));
             }
             let count = count as usize;
@@ -322,7 +331,7 @@ fn axis_values(
                     return Err(invalid(
                         file,
                         format!("{field}.scale"),
-                        format!("{x}: expected \"linear\" or \"log\""),
+                        format!("{}: expected \"linear\" or \"log\"", describe(x)),
                     ));
                 }
             };
@@ -335,7 +344,9 @@ fn axis_values(
                             file,
                             field.clone(),
                             format!(
-                                "a log scale needs start and stop > 0 (start {start}, stop {stop})"
+                                "a log scale needs start and stop > 0 (start {}, stop {})",
+                                fmt_num(start),
+                                fmt_num(stop)
                             ),
                         ));
                     }
@@ -364,7 +375,8 @@ fn axis_values(
                 file,
                 field,
                 format!(
-                    "expected a list of numbers or {{start, stop, count, scale}}, found {other}"
+                    "expected a list of numbers or {{start, stop, count, scale}}, found {}",
+                    describe(other)
                 ),
             ));
         }
@@ -380,7 +392,7 @@ fn axis_values(
         return Err(invalid(
             file,
             format!("{field}[{i}]"),
-            format!("{v}: must be finite"),
+            format!("{}: must be finite", fmt_num(*v)),
         ));
     }
     if *param == Param::Seed
@@ -391,7 +403,7 @@ fn axis_values(
         return Err(invalid(
             file,
             field,
-            format!("{v}: a seed is a whole number ≥ 0"),
+            format!("{}: a seed is a whole number ≥ 0", fmt_num(*v)),
         ));
     }
     Ok(values)
@@ -431,7 +443,11 @@ impl Sweep {
             match root.get(k) {
                 None => Ok(None),
                 Some(toml::Value::String(s)) => Ok(Some(s.clone())),
-                Some(v) => Err(invalid(file, k, format!("expected a string, found {v}"))),
+                Some(v) => Err(invalid(
+                    file,
+                    k,
+                    format!("expected a string, found {}", describe(v)),
+                )),
             }
         };
         let name = string("name")?.unwrap_or_else(|| default_name.to_owned());
@@ -470,7 +486,7 @@ impl Sweep {
                 return Err(invalid(
                     file,
                     "base",
-                    format!("expected a string or a table, found {v}"),
+                    format!("expected a string or a table, found {}", describe(v)),
                 ));
             }
         };
@@ -479,7 +495,7 @@ impl Sweep {
                 return Err(invalid(
                     file,
                     "laws",
-                    format!("expected a list of law names, found {v}"),
+                    format!("expected a list of law names, found {}", describe(v)),
                 ));
             };
             base.laws = a
@@ -490,7 +506,10 @@ impl Sweep {
                         invalid(
                             file,
                             format!("laws[{i}]"),
-                            format!("{x}: expected one of gvf-sum, gvf-normalized, lyapunov"),
+                            format!(
+                                "{}: expected one of gvf-sum, gvf-normalized, lyapunov",
+                                describe(x)
+                            ),
                         )
                     })
                 })
@@ -518,7 +537,7 @@ impl Sweep {
                 return Err(invalid(
                     file,
                     "axes",
-                    format!("expected [[axes]] tables, found {v}"),
+                    format!("expected [[axes]] tables, found {}", describe(v)),
                 ));
             }
             None => return Err(invalid(file, "axes", "required: one or two [[axes]]")),
@@ -557,6 +576,14 @@ impl Sweep {
             )?;
             axes.push(Axis { param, values });
         }
+        let points: f64 = axes.iter().map(|a| a.values.len() as f64).product();
+        if points > MAX_POINTS {
+            return Err(invalid(
+                file,
+                "axes",
+                format!("{points} grid points: a sweep has at most {MAX_POINTS:e}"),
+            ));
+        }
         if axes.len() == 2 && axes[0].param == axes[1].param {
             return Err(invalid(
                 file,
@@ -591,7 +618,7 @@ impl Sweep {
                             invalid(
                                 file,
                                 format!("{at}.{k}"),
-                                format!("{v}: expected a finite number"),
+                                format!("{}: expected a finite number", describe(v)),
                             )
                         })
                     })
@@ -642,7 +669,10 @@ impl Sweep {
                                 _ => Err(invalid(
                                     file,
                                     format!("{at}.{k}"),
-                                    format!("{v}: expected a number or [lo, hi] with lo ≤ hi"),
+                                    format!(
+                                        "{}: expected a number or [lo, hi] with lo ≤ hi",
+                                        describe(v)
+                                    ),
                                 )),
                             }
                         }
@@ -655,7 +685,7 @@ impl Sweep {
                         return Err(invalid(
                             file,
                             format!("{at}.legs"),
-                            format!("{v}: expected a whole number from 1 to 1000"),
+                            format!("{}: expected a whole number from 1 to 1000", describe(v)),
                         ));
                     }
                 };
@@ -686,7 +716,7 @@ impl Sweep {
                 return Err(invalid(
                     file,
                     "random_target",
-                    format!("expected a table, found {v}"),
+                    format!("expected a table, found {}", describe(v)),
                 ));
             }
         };
@@ -760,9 +790,12 @@ impl Sweep {
                     s.target = rt.path(seed, s.target.start);
                 }
                 if let Some(e) = &mut s.estimate {
+                    // 63 bits: a scenario file's seed is a TOML integer ≥ 0,
+                    // so the point's scenario can be written and read back.
                     e.seed = e
                         .seed
-                        .wrapping_add(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+                        .wrapping_add(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15))
+                        & MAX_SEED;
                 }
             } else {
                 param.set(&mut s, v);
@@ -772,7 +805,7 @@ impl Sweep {
                     file: self.source.clone(),
                     axis: k.to_string(),
                     param: param.to_string(),
-                    value: format!("{v}"),
+                    value: fmt_num(v),
                     source: Box::new(source),
                 })?;
         }
@@ -784,7 +817,7 @@ impl Sweep {
                     file: self.source.clone(),
                     axis: format!("links[{k}]"),
                     param: l.param.to_string(),
-                    value: format!("{v}"),
+                    value: fmt_num(v),
                     source: Box::new(source),
                 })?;
         }
