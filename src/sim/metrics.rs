@@ -54,7 +54,7 @@ impl MetricsSetup {
         // A stop after the run (or one too far for the step count to reach)
         // has no k ≤ n; answering now also keeps the search below from
         // counting towards a k that overflows.
-        if !(ts <= n as f64 * dt_s) {
+        if ts.is_nan() || ts > n as f64 * dt_s {
             return last_quarter;
         }
         let mut k = (ts / dt_s).ceil().max(1.0) as u64;
