@@ -285,15 +285,15 @@ impl Mutator {
     }
 
     /// One of `items`.
-    pub fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
-        &items[self.below(items.len())]
+    pub fn pick<T: Copy>(&mut self, items: &[T]) -> T {
+        items[self.below(items.len())]
     }
 
     fn hostile_value(&mut self) -> &'static str {
         if self.below(4) == 0 {
-            *self.pick(VALUES)
+            self.pick(VALUES)
         } else {
-            *self.pick(NUMBERS)
+            self.pick(NUMBERS)
         }
     }
 
@@ -303,7 +303,7 @@ impl Mutator {
         let mut out = text.to_owned();
         let mut kinds = Vec::with_capacity(n);
         for _ in 0..n {
-            let kind = *self.pick(&KINDS);
+            let kind = self.pick(&KINDS);
             out = self.apply(&out, kind);
             kinds.push(kind);
         }
@@ -334,7 +334,7 @@ impl Mutator {
                 if spans.is_empty() {
                     return self.apply(text, Kind::SwapValue);
                 }
-                let (s, e) = *self.pick(&spans);
+                let (s, e) = self.pick(&spans);
                 format!("{}{}{}", &text[..s], self.hostile_value(), &text[e..])
             }
             Kind::SwapValue => {
@@ -347,7 +347,7 @@ impl Mutator {
                 if with_eq.is_empty() {
                     return text.to_owned();
                 }
-                let i = *self.pick(&with_eq);
+                let i = self.pick(&with_eq);
                 let (key, _) = lines[i].split_once('=').unwrap_or((lines[i], ""));
                 let line = format!("{key}= {}\n", self.hostile_value());
                 replace_line(&lines, i, &line)
@@ -384,7 +384,7 @@ impl Mutator {
                     }
                     let at = boundary(&out, self.below(out.len()));
                     let end = boundary(&out, at + 1);
-                    let c = *self.pick(GARBLE);
+                    let c = self.pick(GARBLE);
                     out.replace_range(at..end, c.encode_utf8(&mut [0; 4]));
                 }
                 out
@@ -399,7 +399,7 @@ impl Mutator {
                 if keyed.is_empty() {
                     return text.to_owned();
                 }
-                let i = *self.pick(&keyed);
+                let i = self.pick(&keyed);
                 let (key, value) = lines[i].split_once('=').unwrap_or((lines[i], ""));
                 let key = key.trim_end();
                 let renamed = match self.below(3) {
@@ -800,14 +800,23 @@ fn must_be_positive(field: &str) -> bool {
 /// same scenario.
 pub fn check_scenario_accepted(s: &Scenario, file: &str) -> Result<(), String> {
     let max = MAX_MAGNITUDE;
-    if let Some((k, v)) = numbers(s).into_iter().find(|(_, v)| !(v.abs() <= max)) {
+    if let Some((k, v)) = numbers(s)
+        .into_iter()
+        .find(|(_, v)| v.is_nan() || v.abs() > max)
+    {
         return Err(format!(
             "accepted with `{k}` = {v:e} (more than {max:e} or not finite)"
         ));
     }
     let min = MIN_POSITIVE;
     if let Some((k, v)) = numbers(s).into_iter().find(|(k, v)| {
-        must_be_positive(k) && !(*v >= min || k.ends_with("_rad_s") && *v >= min.to_radians())
+        // Turn rates are kept in radians, bounded in degrees.
+        let floor = if k.ends_with("_rad_s") {
+            min.to_radians()
+        } else {
+            min
+        };
+        must_be_positive(k) && (v.is_nan() || *v < floor)
     }) {
         return Err(format!("accepted with `{k}` = {v:e} (below {min:e})"));
     }
@@ -880,7 +889,10 @@ pub fn check_sweep_accepted(s: &Sweep, file: &str) -> Result<(), String> {
             .scenario(i)
             .map_err(|e| format!("point {i} of an accepted sweep is rejected: {e}"))?;
         let max = MAX_MAGNITUDE;
-        if let Some((k, v)) = numbers(&p).into_iter().find(|(_, v)| !(v.abs() <= max)) {
+        if let Some((k, v)) = numbers(&p)
+            .into_iter()
+            .find(|(_, v)| v.is_nan() || v.abs() > max)
+        {
             return Err(format!("point {i} accepted with `{k}` = {v:e}"));
         }
         let text = p.to_toml_string();
