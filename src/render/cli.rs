@@ -189,9 +189,18 @@ pub fn parse_part(s: &str, law: LawKind) -> Result<Part, FieldError> {
     Ok(part)
 }
 
-/// Runs `circumnav field`: checks every input before any work, proves the
-/// PNG path writable, renders, writes the PNG. Nothing is written on error.
-pub fn run(args: &FieldArgs) -> Result<FieldSummary, FieldError> {
+/// The inputs of `circumnav field`, parsed and checked.
+struct Checked {
+    law: Option<LawKind>,
+    part: Option<Part>,
+    color_scale: ColorScale,
+    size: [u32; 2],
+    extent: Option<[f64; 4]>,
+    scenario: crate::sim::Scenario,
+}
+
+/// Parses and checks every input of `args` and loads the scenario.
+fn check(args: &FieldArgs) -> Result<Checked, FieldError> {
     let (law, part) = if args.activation {
         (None, None)
     } else {
@@ -211,7 +220,7 @@ pub fn run(args: &FieldArgs) -> Result<FieldSummary, FieldError> {
             args.grid
         )));
     }
-    let [w, h] = parse_size(&args.size)?;
+    let size = parse_size(&args.size)?;
     let extent = args.extent.as_deref().map(parse_extent).transpose()?;
     if !(args.time.is_finite() && args.time >= 0.0) {
         return Err(input(format!(
@@ -220,7 +229,21 @@ pub fn run(args: &FieldArgs) -> Result<FieldSummary, FieldError> {
         )));
     }
     let loaded = presets::load_scenario(&args.scenario).map_err(|e| input(format!("{e}")))?;
-    let scenario = loaded.scenario;
+    Ok(Checked {
+        law,
+        part,
+        color_scale,
+        size,
+        extent,
+        scenario: loaded.scenario,
+    })
+}
+
+/// Runs `circumnav field`: checks every input before any work, proves the
+/// PNG path writable, renders, writes the PNG. Nothing is written on error.
+pub fn run(args: &FieldArgs) -> Result<FieldSummary, FieldError> {
+    let checked = check(args)?;
+    let [w, h] = checked.size;
     let file = AtomicFile::create(&args.png).map_err(|e| {
         input(format!(
             "cannot write the PNG file {}: {e}",
@@ -232,88 +255,7 @@ pub fn run(args: &FieldArgs) -> Result<FieldSummary, FieldError> {
     let adapter = gpu.describe();
     let mut offscreen = OffscreenRenderer::new(gpu, w, h)?;
 
-    let (figure, arrows) = if args.activation {
-        (
-            activation_figure(&scenario, [w, h], args.title.as_deref()),
-            0,
-        )
-    } else {
-        let (Some(law), Some(part)) = (law, part) else {
-            return Err(input("--law and --part are required"));
-        };
-        let mut world = World::new(&scenario);
-        if args.trajectory {
-            world.record_series();
-        }
-        let steps = (args.time / scenario.dt_s).round() as u64;
-        for _ in 0..steps {
-            world.step();
-        }
-        let target = world.target();
-        let style = QuiverStyle {
-            arrows: if args.unit_arrows {
-                ArrowMode::Unit
-            } else {
-                ArrowMode::Scaled
-            },
-            color_scale,
-            ..QuiverStyle::default()
-        };
-        let mut scene = Scene::from_world(&world, args.trajectory);
-        if !args.trajectory {
-            // Without the flown paths the vehicles are not part of the picture.
-            scene = Scene::default();
-            for o in &scenario.obstacles {
-                scene.obstacle(o);
-            }
-            scene.standoff(target.position, scenario.guidance.standoff_radius);
-            scene.target(target.position, &[]);
-        }
-        let [x0, x1, y0, y1] = match extent {
-            Some(e) => e,
-            None => default_extent(&world, args.trajectory),
-        };
-        let plot = Figure::plot_rect([w, h], true, true);
-        let view = WorldView::fit_extent(x0, x1, y0, y1, plot.size());
-        let spec = BatchSpec {
-            config: world.field_config(),
-            target,
-            law,
-            part,
-        };
-        let quiver = Quiver::compute(&spec, &QuiverGrid::covering(&view, args.grid), &style)?;
-        let legend = ColorLegend::of(&quiver);
-        let n = quiver.arrows.len();
-        let title = args.title.clone().unwrap_or_else(|| {
-            format!(
-                "{}: {} / {} ({} arrows), t = {} s",
-                scenario.name,
-                law.name(),
-                part.name(),
-                if args.unit_arrows { "unit" } else { "scaled" },
-                args.time
-            )
-        });
-        let mut fig = Figure::new(
-            WorldFrame {
-                view,
-                quiver: Some(quiver),
-                scene,
-            },
-            title,
-        );
-        fig.legend = Some(legend);
-        if args.trajectory {
-            fig.lines = world
-                .flights()
-                .iter()
-                .enumerate()
-                .map(|(i, f)| (f.name().to_owned(), palette::law_color_by_name(f.name(), i)))
-                .chain([("target".to_owned(), palette::TARGET_TRAIL)])
-                .collect();
-        }
-        (fig, n)
-    };
+    let (figure, arrows) = build_figure(args, &checked)?;
     let image = offscreen.render(&figure)?;
     let path = args.png.display().to_string();
     write_png(&image, file).map_err(|source| FieldError::Io { path, source })?;
@@ -322,6 +264,100 @@ pub fn run(args: &FieldArgs) -> Result<FieldSummary, FieldError> {
         view: figure.frame.view,
         adapter,
     })
+}
+
+/// The figure `circumnav field` draws for `args` and its arrow count,
+/// without rendering it or writing anything (the picture tests change its
+/// scene before rendering).
+pub fn figure(args: &FieldArgs) -> Result<(Figure, usize), FieldError> {
+    build_figure(args, &check(args)?)
+}
+
+/// Flies the scenario to `--time` and builds the figure.
+fn build_figure(args: &FieldArgs, checked: &Checked) -> Result<(Figure, usize), FieldError> {
+    let scenario = &checked.scenario;
+    let [w, h] = checked.size;
+    if args.activation {
+        return Ok((
+            activation_figure(scenario, [w, h], args.title.as_deref()),
+            0,
+        ));
+    }
+    let (Some(law), Some(part)) = (checked.law, checked.part) else {
+        return Err(input("--law and --part are required"));
+    };
+    let mut world = World::new(scenario);
+    if args.trajectory {
+        world.record_series();
+    }
+    let steps = (args.time / scenario.dt_s).round() as u64;
+    for _ in 0..steps {
+        world.step();
+    }
+    let target = world.target();
+    let style = QuiverStyle {
+        arrows: if args.unit_arrows {
+            ArrowMode::Unit
+        } else {
+            ArrowMode::Scaled
+        },
+        color_scale: checked.color_scale,
+        ..QuiverStyle::default()
+    };
+    let mut scene = Scene::from_world(&world, args.trajectory);
+    if !args.trajectory {
+        // Without the flown paths the vehicles are not part of the picture.
+        scene = Scene::default();
+        for o in &scenario.obstacles {
+            scene.obstacle(o);
+        }
+        scene.standoff(target.position, scenario.guidance.standoff_radius);
+        scene.target(target.position, &[]);
+    }
+    let [x0, x1, y0, y1] = match checked.extent {
+        Some(e) => e,
+        None => default_extent(&world, args.trajectory),
+    };
+    let plot = Figure::plot_rect([w, h], true, true);
+    let view = WorldView::fit_extent(x0, x1, y0, y1, plot.size());
+    let spec = BatchSpec {
+        config: world.field_config(),
+        target,
+        law,
+        part,
+    };
+    let quiver = Quiver::compute(&spec, &QuiverGrid::covering(&view, args.grid), &style)?;
+    let legend = ColorLegend::of(&quiver);
+    let n = quiver.arrows.len();
+    let title = args.title.clone().unwrap_or_else(|| {
+        format!(
+            "{}: {} / {} ({} arrows), t = {} s",
+            scenario.name,
+            law.name(),
+            part.name(),
+            if args.unit_arrows { "unit" } else { "scaled" },
+            args.time
+        )
+    });
+    let mut fig = Figure::new(
+        WorldFrame {
+            view,
+            quiver: Some(quiver),
+            scene,
+        },
+        title,
+    );
+    fig.legend = Some(legend);
+    if args.trajectory {
+        fig.lines = world
+            .flights()
+            .iter()
+            .enumerate()
+            .map(|(i, f)| (f.name().to_owned(), palette::law_color_by_name(f.name(), i)))
+            .chain([("target".to_owned(), palette::TARGET_TRAIL)])
+            .collect();
+    }
+    Ok((fig, n))
 }
 
 /// The extent centred on the target, wide enough for the orbit, the
