@@ -271,6 +271,12 @@ impl App {
         &mut self.settings.view
     }
 
+    /// Parts of the world the view leaves undrawn: tests use it to prove
+    /// that the window snapshot notices a missing part.
+    pub fn leave_out_mut(&mut self) -> &mut world_view::LeaveOut {
+        &mut self.view_state.leave_out
+    }
+
     /// The world view's transform in the last frame.
     pub fn view_transform(&self) -> Option<ViewTransform> {
         self.view_state.transform

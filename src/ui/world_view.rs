@@ -147,9 +147,26 @@ impl QuiverData {
     }
 }
 
+/// Parts of the world the view does not draw (by default none). Tests set
+/// it to prove that the window snapshot notices a missing part; nothing
+/// else does.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct LeaveOut {
+    /// Flights (by index) whose vehicle marker is not drawn.
+    pub vehicles: Vec<usize>,
+    /// Flights (by index) whose trail is not drawn.
+    pub trails: Vec<usize>,
+    /// The target's marker is not drawn (its trail is).
+    pub target: bool,
+    /// Obstacles (by index) not drawn (their editing labels still are).
+    pub obstacles: Vec<usize>,
+}
+
 /// The world view's own state between frames.
 #[derive(Default)]
 pub struct WorldViewState {
+    /// Parts left undrawn (tests only).
+    pub leave_out: LeaveOut,
     drag: Option<Drag>,
     /// The view's transform in the last frame (tests map world points with
     /// it).
@@ -463,17 +480,31 @@ fn draw(
             scene.circle(c, r - eps, [0.0, 0.0, 0.0, 0.25], 1.0);
         }
         scene.circle(c, r + eps, [0.0, 0.0, 0.0, 0.25], 1.0);
-        for o in &s.obstacles {
-            scene.obstacle(o);
+        let skip = &state.leave_out;
+        for (i, o) in s.obstacles.iter().enumerate() {
+            if !skip.obstacles.contains(&i) {
+                scene.obstacle(o);
+            }
         }
+        // A marker left out is cut from what its helper added (the helper's
+        // lines are the trail, its markers the marker).
+        let markers = scene.markers.len();
         scene.target(c, &target_trail);
-        for ((f, trail), law) in world.flights().iter().zip(&trails).zip(&s.laws) {
+        if skip.target {
+            scene.markers.truncate(markers);
+        }
+        for (i, ((f, trail), law)) in world.flights().iter().zip(&trails).zip(&s.laws).enumerate() {
+            let markers = scene.markers.len();
+            let trail: &[DVec2] = if skip.trails.contains(&i) { &[] } else { trail };
             scene.vehicle(
                 f.vehicle.position,
                 f.vehicle.heading,
                 trail,
                 palette::law_color(*law),
             );
+            if skip.vehicles.contains(&i) {
+                scene.markers.truncate(markers);
+            }
         }
         let frame = WorldFrame {
             view: rview,
@@ -485,7 +516,15 @@ fn draw(
         if let Some(q) = &state.quiver.quiver {
             painter.add(quiver_mesh(q, t));
         }
-        painter_scene(&painter, s, flying, t, &target_trail, &trails);
+        painter_scene(
+            &painter,
+            s,
+            flying,
+            t,
+            &target_trail,
+            &trails,
+            &state.leave_out,
+        );
     }
 
     // The editing overlay: selection, handles, names.
@@ -553,6 +592,7 @@ fn painter_scene(
     t: &ViewTransform,
     target_trail: &[DVec2],
     trails: &[Vec<DVec2>],
+    skip: &LeaveOut,
 ) {
     let world = &flying.world;
     let c = world.target().position;
@@ -563,7 +603,12 @@ fn painter_scene(
         (r * t.points_per_unit) as f32,
         Stroke::new(2.0, dark),
     );
-    for o in &s.obstacles {
+    for (_, o) in s
+        .obstacles
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| !skip.obstacles.contains(i))
+    {
         let center = t.to_screen(o.center);
         let radius = (o.radius * t.points_per_unit) as f32;
         painter.circle_filled(center, radius, palette::to_color32(palette::OBSTACLE_FILL));
@@ -588,15 +633,22 @@ fn painter_scene(
         }
     };
     line(target_trail, palette::to_color32(palette::TARGET_TRAIL));
-    for ((f, trail), law) in world.flights().iter().zip(trails).zip(&s.laws) {
+    for (i, ((f, trail), law)) in world.flights().iter().zip(trails).zip(&s.laws).enumerate() {
         let col = law_color(*law);
-        line(trail, col);
-        vehicle_shape(
-            painter,
-            t.to_screen(f.vehicle.position),
-            f.vehicle.heading,
-            col,
-        );
+        if !skip.trails.contains(&i) {
+            line(trail, col);
+        }
+        if !skip.vehicles.contains(&i) {
+            vehicle_shape(
+                painter,
+                t.to_screen(f.vehicle.position),
+                f.vehicle.heading,
+                col,
+            );
+        }
+    }
+    if skip.target {
+        return;
     }
     let tc = t.to_screen(c);
     painter.add(Shape::convex_polygon(
