@@ -60,3 +60,31 @@ pub fn dump(img: &image::RgbaImage, name: &str) {
     let _ = img.save(&path);
     eprintln!("picture saved to {}", path.display());
 }
+
+/// The golden scene's picture (`tests/golden/seed_obstacles_t60.png`).
+pub fn golden_path() -> std::path::PathBuf {
+    std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden/seed_obstacles_t60.png")
+}
+
+/// Seconds the golden scene is flown.
+pub const GOLDEN_TIME_S: f64 = 60.0;
+
+/// The `circumnav field` arguments of the golden scene: the obstacle preset
+/// flown to 60 s, gvf-normalized's total field, unit arrows, trails.
+pub fn golden_args(png: std::path::PathBuf) -> circumnav::render::cli::FieldArgs {
+    circumnav::render::cli::FieldArgs {
+        scenario: "seed-obstacles".to_owned(),
+        law: Some("gvf-normalized".to_owned()),
+        part: Some("total".to_owned()),
+        unit_arrows: true,
+        grid: 24,
+        size: "480x480".to_owned(),
+        extent: None,
+        color_scale: "log".to_owned(),
+        time: GOLDEN_TIME_S,
+        trajectory: true,
+        activation: false,
+        title: None,
+        png,
+    }
+}
