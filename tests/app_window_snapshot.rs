@@ -1,20 +1,14 @@
 //! A snapshot of the whole window (1280×800) on lavapipe, paused at a fixed
 //! simulation time, compared with `tests/snapshots/app_window.png` within
-//! the bounds of `kittest.toml`. `UPDATE_SNAPSHOTS=1` rewrites it.
+//! the picture tests' limits (whole image and every 16×16 window; see
+//! `tests/picture_support`). `UPDATE_SNAPSHOTS=1` rewrites it, except
+//! under `CI`; nothing is written beside it otherwise.
 
 mod app_support;
-
-use circumnav::ui::Command;
+mod picture_support;
 
 #[test]
 fn whole_window_snapshot() {
-    let mut h = app_support::app("snapshot", "seed-obstacles");
-    app_support::pause(&mut h);
-    h.state_mut().apply(Command::Reset);
-    for _ in 0..600 {
-        h.state_mut().apply(Command::Step);
-    }
-    h.run_steps(3);
-    assert_eq!(h.state().world().step_index(), 600);
-    h.snapshot("app_window");
+    let got = app_support::snapshot_image("snapshot", Default::default());
+    picture_support::check_against(&app_support::snapshot_path(), &got, "UPDATE_SNAPSHOTS");
 }

@@ -129,3 +129,26 @@ pub fn all_finite(app: &App) -> bool {
                 && f.last.is_none_or(|s| s.radial_error.is_finite())
         })
 }
+
+/// The whole window of the snapshot test: `seed-obstacles` paused at step
+/// 600 (t = 60 s), with `leave_out` not drawn, rendered on lavapipe.
+pub fn snapshot_image(
+    name: &str,
+    leave_out: circumnav::ui::world_view::LeaveOut,
+) -> image::RgbaImage {
+    let mut h = app(name, "seed-obstacles");
+    pause(&mut h);
+    h.state_mut().apply(circumnav::ui::Command::Reset);
+    for _ in 0..600 {
+        h.state_mut().apply(circumnav::ui::Command::Step);
+    }
+    *h.state_mut().leave_out_mut() = leave_out;
+    h.run_steps(3);
+    assert_eq!(h.state().world().step_index(), 600);
+    h.render().expect("render the window")
+}
+
+/// The window snapshot's reference picture.
+pub fn snapshot_path() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots/app_window.png")
+}
