@@ -1,6 +1,6 @@
 //! 240 mutated files through the binary (`run FILE --json`,
 //! `run FILE --csv out.csv`, `sweep FILE --csv out.csv`, 80 each, fixed
-//! seed): every run exits 0 or 2, exactly when the library accepts or
+//! seed; one in ten also holds a byte that is not UTF-8): every run exits 0 or 2, exactly when the library accepts or
 //! rejects the file; on 2 the message names the file and the run's folder
 //! holds no new file (partial or not); on 0 the output is whole: JSON with
 //! every metric a number, a CSV with every row and only finite numbers.
@@ -141,7 +141,8 @@ enum Verb {
 struct Case {
     index: usize,
     verb: Verb,
-    text: String,
+    /// The file's bytes (one in ten holds a byte that is not UTF-8).
+    bytes: Vec<u8>,
     /// What the library says: `Some(work)` accepted, `None` rejected.
     accepted: Option<Accepted>,
 }
@@ -161,8 +162,10 @@ fn work_dir() -> PathBuf {
     d
 }
 
-/// What the library makes of `text` read from `file`.
-fn judge(verb: Verb, text: &str, file: &str) -> Option<Accepted> {
+/// What the library makes of the file's `bytes` read from `file` (not
+/// UTF-8: a read error, so rejected).
+fn judge(verb: Verb, bytes: &[u8], file: &str) -> Option<Accepted> {
+    let text = std::str::from_utf8(bytes).ok()?;
     match verb {
         Verb::RunJson | Verb::RunCsv => {
             Scenario::from_toml_str(text, file, "in")
@@ -212,7 +215,12 @@ fn cases(dir: &Path) -> (Vec<Case>, usize) {
                 m.mutate_numbers(base, 2)
             };
             let file = dir.join(format!("case-{index:03}")).join("in.toml");
-            let accepted = judge(verb, &text, &file.display().to_string());
+            let mut bytes = text.into_bytes();
+            if m.below(10) == 0 {
+                let at = m.below(bytes.len() + 1);
+                bytes.insert(at, m.pick(&[0xFF_u8, 0xC3, 0x80, 0xFE]));
+            }
+            let accepted = judge(verb, &bytes, &file.display().to_string());
             if let Some(a) = accepted
                 && a.steps * a.laws as u64 * a.points as u64 > MAX_WORK
             {
@@ -222,7 +230,7 @@ fn cases(dir: &Path) -> (Vec<Case>, usize) {
             out.push(Case {
                 index,
                 verb,
-                text,
+                bytes,
                 accepted,
             });
             made += 1;
@@ -322,7 +330,7 @@ fn run_case(c: &Case, dir: &Path, logs: &Path) -> Result<(), String> {
     let case_dir = dir.join(format!("case-{:03}", c.index));
     std::fs::create_dir_all(&case_dir).map_err(|e| e.to_string())?;
     let input = case_dir.join("in.toml");
-    std::fs::write(&input, &c.text).map_err(|e| e.to_string())?;
+    std::fs::write(&input, &c.bytes).map_err(|e| e.to_string())?;
     let csv = case_dir.join("out.csv");
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_circumnav"));
     match c.verb {
@@ -340,6 +348,7 @@ fn run_case(c: &Case, dir: &Path, logs: &Path) -> Result<(), String> {
     let err_path = logs.join(format!("{:03}.err", c.index));
     let stdout = std::fs::File::create(&out_path).map_err(|e| e.to_string())?;
     let stderr = std::fs::File::create(&err_path).map_err(|e| e.to_string())?;
+    // CI: no progress bar whatever the terminal.
     let mut child = cmd
         .env_remove("RERUN")
         .env("CI", "1")
@@ -447,7 +456,9 @@ fn mutated_files_exit_0_or_2_and_leave_nothing_on_2() {
                             c.index,
                             format!(
                                 "case {} ({:?}): {m}\n--- input ---\n{}",
-                                c.index, c.verb, c.text
+                                c.index,
+                                c.verb,
+                                String::from_utf8_lossy(&c.bytes)
                             ),
                         ));
                     }
