@@ -1,70 +1,133 @@
 //! A one-line progress bar on stderr: shown only when stderr is a terminal
-//! and only once the run has taken more than a second, so short runs and
-//! logs stay quiet.
+//! and the `CI` variable is not set, and only once the run has taken more
+//! than a second, so short runs, pipes, logs and CI stay quiet.
+//!
+//! The bar reads time from a clock it is given and writes to a writer it is
+//! given ([`Progress::with_output`]), so what it draws, and when, can be
+//! checked with a fake clock instead of a fast or slow machine.
 
-use std::io::{IsTerminal as _, Write as _};
+use std::ffi::OsStr;
+use std::io::{IsTerminal as _, Write};
 use std::time::{Duration, Instant};
 
 /// Wait this long before drawing anything.
-const SHOW_AFTER: Duration = Duration::from_secs(1);
+pub const SHOW_AFTER: Duration = Duration::from_secs(1);
 /// Redraw at most this often.
-const REDRAW_EVERY: Duration = Duration::from_millis(100);
+pub const REDRAW_EVERY: Duration = Duration::from_millis(100);
 /// Width of the bar in characters.
 const WIDTH: usize = 30;
 
+/// A source of elapsed time: any call returns the time since a fixed origin
+/// of the caller's choosing (only differences are used).
+pub type Clock = Box<dyn Fn() -> Duration>;
+
+/// The real clock: time since this call.
+pub fn wall_clock() -> Clock {
+    let origin = Instant::now();
+    Box::new(move || origin.elapsed())
+}
+
+/// Whether a bar belongs on stderr: it must be a terminal, and the `CI`
+/// variable (`ci`, its value if set) must be unset, whatever its value.
+pub fn draws_on(stderr_is_terminal: bool, ci: Option<&OsStr>) -> bool {
+    stderr_is_terminal && ci.is_none()
+}
+
 /// Progress over a known number of steps.
 pub struct Progress {
-    enabled: bool,
-    start: Instant,
-    last_draw: Option<Instant>,
+    /// Where the bar goes (`None`: it is never drawn).
+    out: Option<Box<dyn Write>>,
+    clock: Clock,
+    start: Duration,
+    last_draw: Option<Duration>,
+    /// The widest line drawn, so clearing covers it.
+    drawn_width: usize,
     total: u64,
 }
 
 impl Progress {
-    /// A bar over `total` steps; silent unless stderr is a terminal.
+    /// A bar over `total` steps on stderr, on the wall clock; silent unless
+    /// stderr is a terminal and `CI` is unset ([`draws_on`]).
     pub fn new(total: u64) -> Self {
-        Self::with_terminal(total, std::io::stderr().is_terminal())
+        let ci = std::env::var_os("CI");
+        if draws_on(std::io::stderr().is_terminal(), ci.as_deref()) {
+            Self::with_output(total, Box::new(std::io::stderr()), wall_clock())
+        } else {
+            Self::silent(total)
+        }
     }
 
-    /// A bar over `total` steps that draws only if `terminal` is true.
-    pub fn with_terminal(total: u64, terminal: bool) -> Self {
+    /// A bar that never draws.
+    pub fn silent(total: u64) -> Self {
         Self {
-            enabled: terminal,
-            start: Instant::now(),
+            out: None,
+            clock: Box::new(|| Duration::ZERO),
+            start: Duration::ZERO,
             last_draw: None,
+            drawn_width: 0,
             total,
         }
     }
 
-    /// Reports `done` steps, at simulated time `t_s`; cheap when nothing is
-    /// drawn.
-    pub fn update(&mut self, done: u64, t_s: f64) {
-        if !self.enabled || !done.is_multiple_of(64) {
-            return;
+    /// A bar over `total` steps drawn on `out`, timed by `clock` (read now
+    /// for the start, then at each update).
+    pub fn with_output(total: u64, out: Box<dyn Write>, clock: Clock) -> Self {
+        let start = clock();
+        Self {
+            out: Some(out),
+            clock,
+            start,
+            last_draw: None,
+            drawn_width: 0,
+            total,
         }
-        let now = Instant::now();
-        if now.duration_since(self.start) < SHOW_AFTER {
+    }
+
+    /// Whether the bar can draw at all (a terminal, or a writer given).
+    pub fn is_enabled(&self) -> bool {
+        self.out.is_some()
+    }
+
+    /// Reports `done` steps, at simulated time `t_s`: draws the bar if the
+    /// run has taken more than [`SHOW_AFTER`] and the last drawing is at
+    /// least [`REDRAW_EVERY`] old. One clock reading when enabled, nothing
+    /// when not.
+    pub fn update(&mut self, done: u64, t_s: f64) {
+        let Some(out) = &mut self.out else {
+            return;
+        };
+        let now = (self.clock)();
+        let elapsed = now.saturating_sub(self.start);
+        if elapsed < SHOW_AFTER {
             return;
         }
         if self
             .last_draw
-            .is_some_and(|last| now.duration_since(last) < REDRAW_EVERY)
+            .is_some_and(|last| now.saturating_sub(last) < REDRAW_EVERY)
         {
             return;
         }
         self.last_draw = Some(now);
-        let line = render(done, self.total, t_s, now.duration_since(self.start));
-        let mut err = std::io::stderr().lock();
-        let _ = write!(err, "\r{line}");
-        let _ = err.flush();
+        let line = render(done, self.total, t_s, elapsed);
+        let width = line.chars().count();
+        // Pad to the widest line so far, so a shorter line leaves no tail.
+        let pad = self.drawn_width.saturating_sub(width);
+        self.drawn_width = self.drawn_width.max(width);
+        // A broken stderr must not stop the run: the bar is best effort.
+        let _ = write!(out, "\r{line}{:pad$}", "");
+        let _ = out.flush();
     }
 
-    /// Clears the line if anything was drawn.
+    /// Clears the line if anything was drawn (and then draws nothing more
+    /// until the next update is due).
     pub fn finish(&mut self) {
+        let Some(out) = &mut self.out else {
+            return;
+        };
         if self.last_draw.take().is_some() {
-            let mut err = std::io::stderr().lock();
-            let _ = write!(err, "\r{:width$}\r", "", width = WIDTH + 60);
-            let _ = err.flush();
+            let _ = write!(out, "\r{:width$}\r", "", width = self.drawn_width);
+            let _ = out.flush();
+            self.drawn_width = 0;
         }
     }
 }
@@ -107,9 +170,11 @@ mod tests {
     }
 
     #[test]
-    fn silent_when_not_a_terminal() {
-        let mut p = Progress::with_terminal(10, false);
-        p.update(0, 0.0);
-        assert!(p.last_draw.is_none());
+    fn only_on_a_terminal_outside_ci() {
+        assert!(draws_on(true, None));
+        assert!(!draws_on(false, None), "a pipe");
+        assert!(!draws_on(true, Some(OsStr::new("true"))), "CI=true");
+        assert!(!draws_on(true, Some(OsStr::new(""))), "CI set, even empty");
+        assert!(!Progress::silent(10).is_enabled());
     }
 }
