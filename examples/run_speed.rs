@@ -1,0 +1,104 @@
+//! How much faster `circumnav run` flies its laws side by side than one
+//! after another: a long scenario (default `seed-pulse` for 300 000 s,
+//! 3 million steps of three laws) flown by the sequential `World::step`
+//! loop and by `World::run_parallel`, alternately, in rounds.
+//!
+//! ```text
+//! cargo run --release --example run_speed -- [--rounds R] [--duration S] [--threads N] [--chunk STEPS] [SCENARIO]
+//! ```
+//! Prints each round, then `sequential X s, parallel Y s, ratio Z` with the
+//! medians over the rounds (the ratio is the median of the rounds' ratios)
+//! and their min–max. Every round also checks that both flights end with
+//! the same metrics, to the bit. The target (issue 9): ratio ≥ 1.4 for
+//! three laws on two cores. Other work on the machine lowers it; say what
+//! else was running when you report a figure.
+
+use std::sync::atomic::AtomicBool;
+use std::time::Instant;
+
+use anyhow::{Context as _, bail};
+use circumnav::presets::load_scenario;
+use circumnav::sim::World;
+
+fn median_spread(v: &[f64]) -> (f64, f64, f64) {
+    let mut v = v.to_vec();
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    let m = if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    };
+    (m, v[0], v[n - 1])
+}
+
+fn main() -> anyhow::Result<()> {
+    let mut rounds = 5usize;
+    let mut duration_s = 300_000.0;
+    let mut threads: Option<usize> = None;
+    let mut chunk = circumnav::sim::PARALLEL_CHUNK;
+    let mut scenario = "seed-pulse".to_owned();
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        let mut value = || args.next().with_context(|| format!("{a} needs a value"));
+        match a.as_str() {
+            "--rounds" => rounds = value()?.parse().context("--rounds")?,
+            "--duration" => duration_s = value()?.parse().context("--duration")?,
+            "--threads" => threads = Some(value()?.parse().context("--threads")?),
+            "--chunk" => chunk = value()?.parse().context("--chunk")?,
+            s if !s.starts_with('-') => scenario = s.to_owned(),
+            _ => bail!(
+                "unknown option {a} (--rounds R, --duration S, --threads N, --chunk STEPS, SCENARIO)"
+            ),
+        }
+    }
+    if rounds == 0 || threads == Some(0) {
+        bail!("--rounds and --threads must be at least 1");
+    }
+    let mut s = load_scenario(&scenario)?.scenario;
+    s.duration_s = duration_s;
+    s.validate("--duration")?;
+    let laws = s.laws.len();
+    let threads = threads.unwrap_or(laws);
+    let cores = std::thread::available_parallelism().map_or(1, usize::from);
+    println!(
+        "{}: {} steps × {laws} laws; parallel on {threads} threads in chunks of {chunk} steps, \
+         {cores} cores available",
+        s.name,
+        s.steps()
+    );
+
+    let never = AtomicBool::new(false);
+    let (mut seq, mut par, mut ratio) = (Vec::new(), Vec::new(), Vec::new());
+    for round in 1..=rounds {
+        let t0 = Instant::now();
+        let mut a = World::new(&s);
+        a.run_to_end();
+        let ts = t0.elapsed().as_secs_f64();
+
+        let t0 = Instant::now();
+        let mut b = World::new(&s);
+        b.run_parallel_chunked(threads, chunk, &never, &mut |_, _| {});
+        let tp = t0.elapsed().as_secs_f64();
+
+        if format!("{:?}", a.metrics()) != format!("{:?}", b.metrics()) {
+            bail!("round {round}: the parallel flight's metrics differ from the sequential one's");
+        }
+        println!(
+            "round {round}: sequential {ts:.3} s, parallel {tp:.3} s, ratio {:.2}",
+            ts / tp
+        );
+        seq.push(ts);
+        par.push(tp);
+        ratio.push(ts / tp);
+    }
+    let (sm, s0, s1) = median_spread(&seq);
+    let (pm, p0, p1) = median_spread(&par);
+    let (rm, r0, r1) = median_spread(&ratio);
+    println!(
+        "sequential {sm:.3} s, parallel {pm:.3} s, ratio {rm:.2} \
+         (medians of {rounds} rounds; sequential {s0:.3}–{s1:.3} s, parallel {p0:.3}–{p1:.3} s, \
+         ratio {r0:.2}–{r1:.2}; target ≥ 1.4 on two cores)"
+    );
+    Ok(())
+}
