@@ -3,6 +3,8 @@
 
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use anyhow::Context as _;
 use clap::{Parser, Subcommand, ValueEnum};
@@ -10,8 +12,9 @@ use clap::{Parser, Subcommand, ValueEnum};
 use circumnav::field::LawKind;
 use circumnav::output::AtomicFile;
 use circumnav::presets;
+use circumnav::record::progress::Progress;
 use circumnav::report::{RunReport, write_csv};
-use circumnav::sim::World;
+use circumnav::sim::{RunEnd, World};
 
 #[derive(Parser)]
 #[command(
@@ -94,6 +97,10 @@ struct RunArgs {
     /// Fly only this law (repeatable; overrides the scenario's `laws`).
     #[arg(long = "law", value_name = "NAME")]
     laws: Vec<LawArg>,
+    /// Threads flying the laws side by side (default: one per law). The
+    /// numbers do not depend on it. A recorded run flies on one.
+    #[arg(long, value_name = "N")]
+    threads: Option<usize>,
     /// Recording for the rerun viewer (`--rrd`, `--connect`, `--spawn`, `--field-*`).
     #[command(flatten)]
     record: circumnav::record::RecordArgs,
@@ -174,7 +181,37 @@ fn main() -> ExitCode {
     }
 }
 
+/// The JSON of an interrupted run: the report over the steps flown, and
+/// where it stopped.
+#[derive(serde::Serialize)]
+struct InterruptedReport<'a> {
+    #[serde(flatten)]
+    report: &'a RunReport,
+    interrupted: Interruption,
+}
+
+/// Where Ctrl-C stopped a run.
+#[derive(serde::Serialize)]
+struct Interruption {
+    steps_flown: u64,
+    total_steps: u64,
+    t_s: f64,
+}
+
+/// Installs the Ctrl-C handler (the only one in the process) and returns the
+/// flag it sets; the library's runs stop when they see it.
+fn ctrl_c_flag() -> Arc<AtomicBool> {
+    let flag = Arc::new(AtomicBool::new(false));
+    let f = Arc::clone(&flag);
+    if let Err(e) = ctrlc::set_handler(move || f.store(true, Ordering::SeqCst)) {
+        eprintln!("warning: cannot catch Ctrl-C ({e}); it will end the run without a report");
+    }
+    flag
+}
+
 fn run(args: RunArgs) -> Result<(), Failure> {
+    // First of all, so that whatever is announced below can be interrupted.
+    let interrupt = ctrl_c_flag();
     let loaded = presets::load_scenario(&args.scenario).map_err(Failure::input)?;
     let mut scenario = loaded.scenario;
     if let Some(d) = args.duration {
@@ -186,6 +223,11 @@ fn run(args: RunArgs) -> Result<(), Failure> {
     scenario
         .validate("command line (--duration/--law)")
         .map_err(Failure::input)?;
+    if args.threads == Some(0) {
+        return Err(Failure::input(anyhow::anyhow!(
+            "--threads 0: need at least one"
+        )));
+    }
     // Open outputs before flying, so a bad path fails at once.
     let csv = match &args.csv {
         Some(path) => Some(
@@ -196,13 +238,16 @@ fn run(args: RunArgs) -> Result<(), Failure> {
         None => None,
     };
 
-    let recorder = args.record.open(&scenario).map_err(|e| {
-        if e.is_input() {
-            Failure::input(e)
-        } else {
-            Failure::from(e)
-        }
-    })?;
+    let recorder = args
+        .record
+        .open(&scenario, Arc::clone(&interrupt))
+        .map_err(|e| {
+            if e.is_input() {
+                Failure::input(e)
+            } else {
+                Failure::from(e)
+            }
+        })?;
     for note in recorder.iter().flat_map(|r| r.notes()) {
         eprintln!("note: {note}");
     }
@@ -211,6 +256,7 @@ fn run(args: RunArgs) -> Result<(), Failure> {
     if csv.is_some() {
         world.record_series();
     }
+    let mut interrupted = false;
     match recorder {
         Some(recorder) => {
             let summary = recorder.fly(&mut world)?;
@@ -224,9 +270,34 @@ fn run(args: RunArgs) -> Result<(), Failure> {
                 });
             }
         }
-        None => world.run_to_end(),
+        None => {
+            let total = world.total_steps();
+            let threads = args
+                .threads
+                .unwrap_or(world.flights().len())
+                .min(world.flights().len().max(1));
+            let plural = |n: usize| if n == 1 { "" } else { "s" };
+            let laws = world.flights().len();
+            eprintln!(
+                "flying {total} steps: {laws} law{} on {threads} thread{}",
+                plural(laws),
+                plural(threads)
+            );
+            let mut progress = Progress::new(total);
+            let end = world.run_parallel(threads, &interrupt, &mut |k, t| progress.update(k, t));
+            progress.finish();
+            interrupted = end == RunEnd::Interrupted;
+        }
     }
     let report = RunReport::new(&world);
+    let (k, total) = (world.step_index(), world.total_steps());
+    let note = interrupted.then(|| {
+        format!(
+            "interrupted by Ctrl-C after {k} of {total} steps (t = {:.1} s): the metrics are \
+             over the steps flown",
+            world.time()
+        )
+    });
 
     if let Some(mut file) = csv {
         let dest = file.dest().display().to_string();
@@ -235,12 +306,33 @@ fn run(args: RunArgs) -> Result<(), Failure> {
             .with_context(|| format!("writing the CSV file {dest}"))?;
     }
     if args.json {
-        println!("{}", report.to_json());
+        if interrupted {
+            let json = InterruptedReport {
+                report: &report,
+                interrupted: Interruption {
+                    steps_flown: k,
+                    total_steps: total,
+                    t_s: world.time(),
+                },
+            };
+            println!("{}", serde_json::to_string_pretty(&json)?);
+        } else {
+            println!("{}", report.to_json());
+        }
     } else {
+        if let Some(note) = &note {
+            println!("{note}");
+        }
         print!("{}", report.to_table());
         for w in &report.warnings {
             eprintln!("warning: {}", w.message);
         }
+    }
+    if let Some(note) = note {
+        return Err(Failure {
+            code: 130,
+            error: anyhow::anyhow!("{note} (exit code 130)"),
+        });
     }
     Ok(())
 }

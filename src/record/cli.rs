@@ -2,6 +2,8 @@
 //! so the command line and the library agree on names and defaults).
 
 use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
 
 use crate::field::{LawKind, Part};
 use crate::sim::Scenario;
@@ -73,10 +75,15 @@ impl RecordArgs {
         Ok(Some(RecordOptions { sink, field }))
     }
 
-    /// Opens the recording asked for, if any (see [`Recorder::open`]).
-    pub fn open(&self, scenario: &Scenario) -> Result<Option<Recorder>, RecordError> {
+    /// Opens the recording asked for, if any (see [`Recorder::open`]),
+    /// stopped by `interrupt`.
+    pub fn open(
+        &self,
+        scenario: &Scenario,
+        interrupt: Arc<AtomicBool>,
+    ) -> Result<Option<Recorder>, RecordError> {
         self.options()?
-            .map(|o| Recorder::open(o, scenario))
+            .map(|o| Recorder::open(o, scenario, interrupt))
             .transpose()
     }
 }

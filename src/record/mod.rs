@@ -49,6 +49,17 @@ pub enum Sink {
     Spawn,
 }
 
+impl Sink {
+    /// Where the recording goes, for messages (`FILE`, the viewer's URL).
+    pub fn describe(&self) -> String {
+        match self {
+            Self::File(p) => p.display().to_string(),
+            Self::Connect(url) => format!("the viewer at {url}"),
+            Self::Spawn => "the spawned viewer".to_owned(),
+        }
+    }
+}
+
 /// The quiver: which field, on which grid, how often.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FieldOptions {
@@ -297,21 +308,6 @@ pub fn viewer_listening(url: &str) -> Result<(), String> {
     Err(last)
 }
 
-/// The Ctrl-C flag, with the handler installed on first use (a process has
-/// one handler; later calls share it).
-pub fn interrupt_flag() -> Arc<AtomicBool> {
-    static FLAG: std::sync::OnceLock<Arc<AtomicBool>> = std::sync::OnceLock::new();
-    FLAG.get_or_init(|| {
-        let flag = Arc::new(AtomicBool::new(false));
-        let f = Arc::clone(&flag);
-        // If another handler is already installed, Ctrl-C keeps its default
-        // meaning; the recording is then lost, never left broken at FILE.
-        let _ = ctrlc::set_handler(move || f.store(true, Ordering::SeqCst));
-        flag
-    })
-    .clone()
-}
-
 /// An open recording, ready to fly a world.
 pub struct Recorder {
     rec: RecordingStream,
@@ -327,9 +323,15 @@ impl Recorder {
     /// what does not change: the scenario, the obstacles, the frame and the
     /// layout. Everything the user can get wrong fails here, before flying:
     /// a bad path, bad field options, `--spawn` without a viewer.
-    pub fn open(options: RecordOptions, scenario: &Scenario) -> Result<Self, RecordError> {
+    ///
+    /// `interrupt` stops the flight when set (the binary sets it on Ctrl-C;
+    /// the library installs no signal handler).
+    pub fn open(
+        options: RecordOptions,
+        scenario: &Scenario,
+        interrupt: Arc<AtomicBool>,
+    ) -> Result<Self, RecordError> {
         options.field.validate()?;
-        let interrupt = interrupt_flag();
         let started = Instant::now();
         let mut notes = Vec::new();
         if rerun_env_off() {
@@ -389,15 +391,15 @@ impl Recorder {
         &self.notes
     }
 
-    /// The flag that stops the run (set by Ctrl-C); setting it by hand has
-    /// the same effect.
+    /// The flag that stops the run (the one given to [`Recorder::open`]).
     pub fn interrupt(&self) -> Arc<AtomicBool> {
         Arc::clone(&self.interrupt)
     }
 
     /// Flies `world` (fresh from [`World::new`]) to the end of its scenario,
     /// or until interrupted, logging every step; then finishes the
-    /// recording (and moves the file into place).
+    /// recording (and moves the file into place). Says on stderr
+    /// `recording: flying N steps to …` when the flight starts.
     pub fn fly(self, world: &mut World) -> Result<RecordSummary, RecordError> {
         // Bindings drop in reverse order: on an error `rec` goes first
         // (closing the temporary file), then `file`, whose drop removes it.
@@ -409,6 +411,11 @@ impl Recorder {
             started,
             notes: _,
         } = self;
+        eprintln!(
+            "recording: flying {} steps to {}",
+            world.total_steps() - world.step_index().min(world.total_steps()),
+            options.sink.describe()
+        );
         let outcome = fly_logged(&rec, world, &options.field, &interrupt)?;
         // Dropping the stream flushes it and writes the footer; only then is
         // the file complete and may be moved into place.

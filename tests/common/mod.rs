@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod child;
+
 use circumnav::presets;
 use circumnav::sim::Scenario;
 
