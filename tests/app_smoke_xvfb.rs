@@ -2,6 +2,9 @@
 //! lavapipe (Vulkan), `circumnav --exit-after 3 --screenshot out.png
 //! --no-persist` must exit 0 and its own screenshot must show the quiver
 //! (viridis-coloured arrows) and the three vehicles (their law colours).
+//! `--exit-after 3` flies to t = 3 s of simulated time and stops there
+//! before the screenshot, so the picture is the same however fast the
+//! machine draws frames (`app_exit_after_stops_at_sim_time.rs` pins that).
 //! Needs `xvfb-run` and lavapipe (`scripts/test.sh` installs both).
 
 use std::process::Command;

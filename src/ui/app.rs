@@ -51,7 +51,9 @@ pub struct AppOptions {
     pub scenario: Option<String>,
     /// Where settings live.
     pub persistence: Persistence,
-    /// Close after this many seconds of real time.
+    /// Close once the flight reaches this simulated time (it stops there,
+    /// or at the end of the duration if that comes first), after the
+    /// screenshot: the picture does not depend on how fast the machine is.
     pub exit_after_s: Option<f64>,
     /// Save a PNG of the window just before closing.
     pub screenshot: Option<PathBuf>,
@@ -93,11 +95,11 @@ pub struct App {
     message: Option<(bool, String)>,
     view_state: WorldViewState,
     gpu: bool,
-    started: Instant,
     exit_after_s: Option<f64>,
     screenshot_path: Option<PathBuf>,
     screenshot: ScreenshotSlot,
-    screenshot_requested: bool,
+    /// When the screenshot was asked for (only to give up on it).
+    screenshot_requested: Option<Instant>,
     closing: bool,
     bench: Option<Bench>,
 }
@@ -172,11 +174,10 @@ impl App {
             message,
             view_state,
             gpu,
-            started: Instant::now(),
             exit_after_s: options.exit_after_s,
             screenshot_path: options.screenshot,
             screenshot: Arc::new(Mutex::new(None)),
-            screenshot_requested: false,
+            screenshot_requested: None,
             closing: false,
             bench: options.bench.map(Bench::new),
             settings,
@@ -536,6 +537,11 @@ impl App {
             0
         };
         self.accumulator_s -= owed.max(0.0) * dt;
+        // With --exit-after, never past the step it stops at.
+        let n = match self.exit_step() {
+            Some(stop) => n.min(stop.saturating_sub(self.flying.world.step_index())),
+            None => n,
+        };
         if !(self.accumulator_s.is_finite()) || self.accumulator_s > dt * MAX_STEPS_PER_FRAME as f64
         {
             self.accumulator_s = 0.0;
@@ -553,14 +559,28 @@ impl App {
         }
     }
 
+    /// With --exit-after S: the step the flight stops at, `round(S/dt)`,
+    /// or the end of the duration if that comes first.
+    pub fn exit_step(&self) -> Option<u64> {
+        let after = self.exit_after_s?;
+        let k = (after / self.scenario.dt_s).round();
+        // `after` is checked finite and ≥ 0 on the command line.
+        let k = if k.is_finite() && k >= 0.0 {
+            k as u64
+        } else {
+            0
+        };
+        Some(k.min(self.flying.world.total_steps()))
+    }
+
     fn exit_and_screenshot(&mut self, ctx: &egui::Context) {
-        let Some(after) = self.exit_after_s else {
+        let Some(stop) = self.exit_step() else {
             return;
         };
         if self.closing {
             return;
         }
-        if self.started.elapsed().as_secs_f64() < after {
+        if self.flying.world.step_index() < stop {
             return;
         }
         let Some(path) = self.screenshot_path.clone() else {
@@ -568,8 +588,8 @@ impl App {
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);
             return;
         };
-        if !self.screenshot_requested {
-            self.screenshot_requested = true;
+        let Some(requested) = self.screenshot_requested else {
+            self.screenshot_requested = Some(Instant::now());
             let slot = self.screenshot.clone();
             let ctx2 = ctx.clone();
             ctx.request_screenshot(move |image| {
@@ -579,7 +599,7 @@ impl App {
                 ctx2.request_repaint();
             });
             return;
-        }
+        };
         let image = self.screenshot.lock().ok().and_then(|mut s| s.take());
         if let Some(image) = image {
             if let Err(e) = save_png(&path, &image) {
@@ -587,7 +607,7 @@ impl App {
             }
             self.closing = true;
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-        } else if self.started.elapsed().as_secs_f64() > after + 20.0 {
+        } else if requested.elapsed().as_secs_f64() > 20.0 {
             eprintln!("error: no screenshot arrived within 20 s; closing without one");
             self.closing = true;
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);

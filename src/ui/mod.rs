@@ -34,7 +34,8 @@ pub struct AppArgs {
     /// A scenario file (TOML) or a preset name; default: the last one used,
     /// else `seed-pulse`.
     pub scenario: Option<String>,
-    /// Close the app after this many seconds (after taking the screenshot).
+    /// Fly to t = S simulated seconds (or the end of the scenario, if that
+    /// comes first), stop there, take the screenshot, close the app.
     #[arg(long, value_name = "S")]
     pub exit_after: Option<f64>,
     /// With --exit-after: save a PNG of the window just before closing.
@@ -81,7 +82,7 @@ pub fn run_app(args: AppArgs) -> Result<(), AppError> {
         && !(s.is_finite() && s >= 0.0)
     {
         return Err(AppError::Args(format!(
-            "--exit-after {s}: must be a number of seconds ≥ 0"
+            "--exit-after {s}: must be a number of simulated seconds ≥ 0"
         )));
     }
     if let Some(x) = args.speed
