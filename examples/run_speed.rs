@@ -20,6 +20,18 @@ use anyhow::{Context as _, bail};
 use circumnav::presets::load_scenario;
 use circumnav::sim::World;
 
+/// CPU seconds this process has used so far, all threads (Linux: from
+/// `/proc/self/stat`, in USER_HZ = 100 ticks; `None` elsewhere).
+fn cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // The fields after the command name in parentheses; utime and stime
+    // are the 14th and 15th of the line.
+    let rest = stat.rsplit_once(')')?.1;
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0)
+}
+
 fn median_spread(v: &[f64]) -> (f64, f64, f64) {
     let mut v = v.to_vec();
     v.sort_by(f64::total_cmp);
@@ -76,16 +88,21 @@ fn main() -> anyhow::Result<()> {
         a.run_to_end();
         let ts = t0.elapsed().as_secs_f64();
 
-        let t0 = Instant::now();
+        let (t0, c0) = (Instant::now(), cpu_seconds());
         let mut b = World::new(&s);
         b.run_parallel_chunked(threads, chunk, &never, &mut |_, _| {});
         let tp = t0.elapsed().as_secs_f64();
+        // How many cores the parallel flight got, on average: below 2 on a
+        // two-core machine means other work had the rest.
+        let busy = c0.zip(cpu_seconds()).map_or(String::new(), |(a, b)| {
+            format!(", {:.2} cores busy", (b - a) / tp)
+        });
 
         if format!("{:?}", a.metrics()) != format!("{:?}", b.metrics()) {
             bail!("round {round}: the parallel flight's metrics differ from the sequential one's");
         }
         println!(
-            "round {round}: sequential {ts:.3} s, parallel {tp:.3} s, ratio {:.2}",
+            "round {round}: sequential {ts:.3} s, parallel {tp:.3} s{busy}, ratio {:.2}",
             ts / tp
         );
         seq.push(ts);
