@@ -1,5 +1,7 @@
 //! The world: one vehicle per law, all flying the same scenario side by side,
-//! stepped in the order of SPEC §5.
+//! stepped in the order of SPEC §5: all together one step at a time
+//! ([`World::step`]), or each vehicle on a thread of its own in lockstep
+//! chunks ([`World::run_parallel`]), with the same numbers to the bit.
 
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
