@@ -12,6 +12,14 @@
 //! the same metrics, to the bit. The target (issue 9): ratio ≥ 1.4 for
 //! three laws on two cores. Other work on the machine lowers it; say what
 //! else was running when you report a figure.
+//!
+//! Each round also measures what the machine gives two threads at that
+//! moment: a one-law flight alone, then two of them at once on two threads.
+//! `capacity` is how many one-thread flights' worth of work the pair got
+//! done in that time: 2.0 on two free cores, less when other work runs (or
+//! the two virtual cores share a physical one). The laws' flights cannot
+//! go faster than the cores they are given, so the ratio can reach at most
+//! the capacity: read the two side by side.
 
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
@@ -81,7 +89,16 @@ fn main() -> anyhow::Result<()> {
     );
 
     let never = AtomicBool::new(false);
-    let (mut seq, mut par, mut ratio) = (Vec::new(), Vec::new(), Vec::new());
+    // A one-law copy of the scenario, for the capacity check.
+    let mut one = s.clone();
+    one.laws.truncate(1);
+    let fly_one = || {
+        let mut w = World::new(&one);
+        w.run_to_end();
+        w.metrics()
+    };
+    let (mut seq, mut par, mut ratio, mut capacity) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for round in 1..=rounds {
         let t0 = Instant::now();
         let mut a = World::new(&s);
@@ -98,24 +115,40 @@ fn main() -> anyhow::Result<()> {
             format!(", {:.2} cores busy", (b - a) / tp)
         });
 
+        let t0 = Instant::now();
+        fly_one();
+        let alone = t0.elapsed().as_secs_f64();
+        let t0 = Instant::now();
+        std::thread::scope(|sc| {
+            let other = sc.spawn(fly_one);
+            fly_one();
+            other.join().is_ok()
+        });
+        let pair = t0.elapsed().as_secs_f64();
+        let cap = 2.0 * alone / pair;
+
         if format!("{:?}", a.metrics()) != format!("{:?}", b.metrics()) {
             bail!("round {round}: the parallel flight's metrics differ from the sequential one's");
         }
         println!(
-            "round {round}: sequential {ts:.3} s, parallel {tp:.3} s{busy}, ratio {:.2}",
+            "round {round}: sequential {ts:.3} s, parallel {tp:.3} s{busy}, ratio {:.2}; \
+             capacity {cap:.2}",
             ts / tp
         );
         seq.push(ts);
         par.push(tp);
         ratio.push(ts / tp);
+        capacity.push(cap);
     }
     let (sm, s0, s1) = median_spread(&seq);
     let (pm, p0, p1) = median_spread(&par);
     let (rm, r0, r1) = median_spread(&ratio);
+    let (cm, c0, c1) = median_spread(&capacity);
     println!(
         "sequential {sm:.3} s, parallel {pm:.3} s, ratio {rm:.2} \
          (medians of {rounds} rounds; sequential {s0:.3}–{s1:.3} s, parallel {p0:.3}–{p1:.3} s, \
-         ratio {r0:.2}–{r1:.2}; target ≥ 1.4 on two cores)"
+         ratio {r0:.2}–{r1:.2}; target ≥ 1.4 on two cores); two-thread capacity {cm:.2} \
+         ({c0:.2}–{c1:.2})"
     );
     Ok(())
 }
