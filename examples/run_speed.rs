@@ -79,8 +79,9 @@ fn main() -> anyhow::Result<()> {
     s.duration_s = duration_s;
     s.validate("--duration")?;
     let laws = s.laws.len();
-    let threads = threads.unwrap_or(laws);
     let cores = std::thread::available_parallelism().map_or(1, usize::from);
+    // As `circumnav run` does.
+    let threads = threads.unwrap_or(cores).min(laws);
     println!(
         "{}: {} steps × {laws} laws; parallel on {threads} threads in chunks of {chunk} steps, \
          {cores} cores available",

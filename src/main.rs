@@ -97,8 +97,9 @@ struct RunArgs {
     /// Fly only this law (repeatable; overrides the scenario's `laws`).
     #[arg(long = "law", value_name = "NAME")]
     laws: Vec<LawArg>,
-    /// Threads flying the laws side by side (default: one per law). The
-    /// numbers do not depend on it. A recorded run flies on one.
+    /// Threads flying the laws side by side (default: one per core, at most
+    /// one per law). The numbers do not depend on it. A recorded run flies
+    /// on one.
     #[arg(long, value_name = "N")]
     threads: Option<usize>,
     /// Recording for the rerun viewer (`--rrd`, `--connect`, `--spawn`, `--field-*`).
@@ -272,12 +273,10 @@ fn run(args: RunArgs) -> Result<(), Failure> {
         }
         None => {
             let total = world.total_steps();
-            let threads = args
-                .threads
-                .unwrap_or(world.flights().len())
-                .min(world.flights().len().max(1));
-            let plural = |n: usize| if n == 1 { "" } else { "s" };
             let laws = world.flights().len();
+            let cores = std::thread::available_parallelism().map_or(1, usize::from);
+            let threads = args.threads.unwrap_or(cores).min(laws.max(1));
+            let plural = |n: usize| if n == 1 { "" } else { "s" };
             eprintln!(
                 "flying {total} steps: {laws} law{} on {threads} thread{}",
                 plural(laws),

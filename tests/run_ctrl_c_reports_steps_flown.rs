@@ -66,8 +66,8 @@ fn flown(s: &Scenario, k: u64, series: bool) -> World {
 #[test]
 fn json_reports_the_steps_flown() {
     let out = interrupted_run(
-        &["--json"],
-        &format!("flying {STEPS} steps: 3 laws on 3 threads"),
+        &["--json", "--threads", "2"],
+        &format!("flying {STEPS} steps: 3 laws on 2 threads"),
     );
     let v: serde_json::Value = serde_json::from_str(&out.stdout)
         .unwrap_or_else(|e| panic!("JSON on stdout ({e}): {}", out.stdout));

@@ -1,9 +1,9 @@
 //! `World::run_parallel` (what `circumnav run` flies) gives the numbers of
 //! the sequential `World::step` loop bit for bit, on 1, 2 and 3 threads:
 //! seed-pulse, seed-obstacles and a scenario with a noisy, delayed target
-//! estimate (whose generator is drawn once per step for all vehicles), over
-//! several lockstep chunks and in one; an interrupt stops every vehicle at
-//! the same step, equal to that many sequential steps; and the binary's
+//! estimate (whose generator is drawn once per step for all vehicles), in
+//! many chunks and in one; an interrupt stops every vehicle at the same
+//! step, equal to that many sequential steps; and the binary's
 //! JSON and CSV with `--threads 1` and `--threads 2` are byte-identical to
 //! the report of the sequential flight.
 
@@ -16,7 +16,7 @@ use circumnav::sim::{EstimateConfig, PARALLEL_CHUNK, RunEnd, Scenario, World};
 
 /// 2000 s at dt 0.1: 20 000 steps.
 const DURATION_S: f64 = 2000.0;
-/// Chunks of 4096 steps: five of them, the last one short.
+/// Chunks of 4096 steps: five per vehicle, the last one short.
 const CHUNK: u64 = 4096;
 
 fn scenarios() -> Vec<Scenario> {
@@ -87,9 +87,14 @@ fn parallel_flight_equals_the_step_loop_on_any_thread_count() {
                 });
             assert_eq!(end, RunEnd::Finished);
             assert_same(&seq, &w, &format!("{} on {threads} threads", s.name));
-            // Progress after each chunk, up to the end, at t_k = k·dt.
+            // Progress: the steps every vehicle has done, never going back,
+            // up to the end, at t_k = k·dt.
             let ks: Vec<u64> = reported.iter().map(|r| r.0).collect();
-            assert_eq!(ks, [4096, 8192, 12288, 16384, 20000], "{}", s.name);
+            if threads == 1 {
+                assert_eq!(ks, [4096, 8192, 12288, 16384, 20000], "{}", s.name);
+            }
+            assert!(ks.windows(2).all(|p| p[0] <= p[1]), "{ks:?}");
+            assert_eq!(ks.last(), Some(&n), "{ks:?}");
             for (k, t) in reported {
                 assert_eq!(t, k as f64 * s.dt_s);
             }
@@ -124,35 +129,37 @@ fn the_estimate_changes_the_flight() {
 #[test]
 fn an_interrupt_stops_every_vehicle_at_the_same_step() {
     for s in scenarios() {
-        for threads in [1, 2] {
+        for threads in [1, 2, 3] {
             let mut w = World::new(&s);
             w.record_series();
             let stop = AtomicBool::new(false);
-            // Ctrl-C comes during the second chunk: seen at its end.
-            let end = w.run_parallel_chunked(threads, CHUNK, &stop, &mut |k, _| {
-                if k > CHUNK {
+            // Ctrl-C once the vehicles are past the first chunk; with one
+            // thread it is seen at the end of the second.
+            let end = w.run_parallel_chunked(threads, 1000, &stop, &mut |k, _| {
+                if k > 1000 {
                     stop.store(true, Ordering::SeqCst);
                 }
             });
-            assert_eq!(end, RunEnd::Interrupted);
             let k = w.step_index();
-            assert_eq!(k, 2 * CHUNK, "stops at the end of the chunk");
-            for f in w.flights() {
-                assert_eq!(
-                    f.series().len() as u64,
-                    k,
-                    "{}: every vehicle at k",
-                    f.name()
-                );
+            let what = format!("{} interrupted on {threads} threads at {k}", s.name);
+            assert_eq!(end, RunEnd::Interrupted, "{what}");
+            assert!(k > 1000 && k < s.steps(), "{what}");
+            if threads == 1 {
+                assert_eq!(k, 2000, "{what}");
             }
-            assert_same(&sequential(&s, k), &w, &format!("{} interrupted", s.name));
+            for f in w.flights() {
+                assert_eq!(f.series().len() as u64, k, "{what}: {} at k", f.name());
+            }
+            assert_same(&sequential(&s, k), &w, &what);
         }
     }
     // Set before the start: nothing is flown.
     let s = &scenarios()[0];
-    let mut w = World::new(s);
-    let end = w.run_parallel(2, &AtomicBool::new(true), &mut |_, _| {});
-    assert_eq!((end, w.step_index()), (RunEnd::Interrupted, 0));
+    for threads in [1, 2] {
+        let mut w = World::new(s);
+        let end = w.run_parallel(threads, &AtomicBool::new(true), &mut |_, _| {});
+        assert_eq!((end, w.step_index()), (RunEnd::Interrupted, 0));
+    }
 }
 
 #[test]

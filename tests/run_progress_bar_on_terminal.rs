@@ -13,11 +13,11 @@ use std::process::Command;
 
 use common::child::{BAR, piped_run, quote, terminal_run};
 
-const FLYING: &str = "flying 100000000 steps: 3 laws on 3 threads";
+const FLYING: &str = "flying 100000000 steps: 3 laws on 2 threads";
 
 fn line() -> String {
     format!(
-        "exec {} run seed-pulse --duration 10000000",
+        "exec {} run seed-pulse --duration 10000000 --threads 2",
         quote(env!("CARGO_BIN_EXE_circumnav"))
     )
 }
@@ -57,7 +57,14 @@ fn no_bar_with_ci_set() {
 fn no_bar_on_a_pipe() {
     let out = piped_run(
         Command::new(env!("CARGO_BIN_EXE_circumnav"))
-            .args(["run", "seed-pulse", "--duration", "10000000"])
+            .args([
+                "run",
+                "seed-pulse",
+                "--duration",
+                "10000000",
+                "--threads",
+                "2",
+            ])
             .env_remove("CI"),
         FLYING,
     );

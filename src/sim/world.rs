@@ -142,12 +142,106 @@ impl<'a> StepSetup<'a> {
     }
 }
 
-/// Steps per lockstep chunk of [`World::run_parallel`]: between chunks it
-/// reports progress and looks at the interrupt flag. About 25 ms of one
-/// vehicle's flying on the development machine: long enough that three
-/// threads on two cores share them fairly (shorter chunks left one thread
-/// waiting for a core at every meeting), short enough for Ctrl-C.
-pub const PARALLEL_CHUNK: u64 = 1 << 18;
+/// Steps of one vehicle a thread of [`World::run_parallel`] flies before it
+/// looks at the interrupt flag and picks a vehicle again: about 3 ms on the
+/// development machine.
+pub const PARALLEL_CHUNK: u64 = 1 << 15;
+
+/// One vehicle of a parallel run.
+struct Lane<'a> {
+    /// The vehicle and its estimator, when no thread is flying it.
+    idle: Option<(&'a mut Flight, Option<Estimator>)>,
+    /// The step it will be at when the chunk being flown ends.
+    committed: u64,
+    /// The step it is at.
+    done: u64,
+}
+
+/// Every vehicle of a parallel run, and where they stop.
+struct Lanes<'a> {
+    lanes: Vec<Lane<'a>>,
+    /// Every vehicle flies to this step: the scenario's end, or after an
+    /// interrupt the furthest one's committed step.
+    stop_at: u64,
+    /// Whether the interrupt has been seen.
+    stopped: bool,
+}
+
+/// What the threads of a parallel run share.
+struct Pool<'a> {
+    setup: StepSetup<'a>,
+    track: &'a TargetTrack,
+    lanes: Mutex<Lanes<'a>>,
+    interrupt: &'a AtomicBool,
+    chunk_steps: u64,
+}
+
+impl Pool<'_> {
+    /// One thread's share: chunks of the vehicle furthest behind, until no
+    /// idle vehicle is short of the stop; `progress` (the calling thread's
+    /// only) hears the steps every vehicle has done.
+    fn work(&self, mut progress: Option<&mut dyn FnMut(u64, f64)>) {
+        let lock = || {
+            self.lanes
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
+        };
+        loop {
+            let job = {
+                let mut plan = lock();
+                if !plan.stopped && self.interrupt.load(Ordering::Relaxed) {
+                    plan.stopped = true;
+                    let furthest = plan.lanes.iter().map(|l| l.committed).max();
+                    plan.stop_at = furthest.unwrap_or(plan.stop_at);
+                }
+                let stop_at = plan.stop_at;
+                plan.lanes
+                    .iter_mut()
+                    .enumerate()
+                    .filter(|(_, l)| l.idle.is_some() && l.committed < stop_at)
+                    .min_by_key(|(_, l)| l.committed)
+                    .and_then(|(i, lane)| {
+                        let (flight, estimator) = lane.idle.take()?;
+                        let from = lane.committed;
+                        lane.committed = stop_at.min(from.saturating_add(self.chunk_steps));
+                        Some((i, flight, estimator, from, lane.committed))
+                    })
+            };
+            let Some((i, flight, mut estimator, from, to)) = job else {
+                return;
+            };
+            self.fly(flight, &mut estimator, from, to);
+            let all_done = {
+                let mut plan = lock();
+                let lane = &mut plan.lanes[i];
+                lane.done = to;
+                lane.idle = Some((flight, estimator));
+                plan.lanes.iter().map(|l| l.done).min().unwrap_or(to)
+            };
+            if let Some(p) = progress.as_mut() {
+                p(all_done, all_done as f64 * self.setup.dt_s);
+            }
+        }
+    }
+
+    /// One vehicle from step `from` to step `to`: the same operations, in
+    /// the same order, as [`World::step`] does for it.
+    fn fly(&self, f: &mut Flight, estimator: &mut Option<Estimator>, from: u64, to: u64) {
+        let dt = self.setup.dt_s;
+        // The world's target at t_from (`World::target` is this same call).
+        let mut before_truth = self.track.state_at(from as f64 * dt);
+        for k in from..to {
+            let target_before = match estimator {
+                Some(e) => e.estimate(self.track, k as f64 * dt),
+                None => before_truth,
+            };
+            let t = (k + 1) as f64 * dt;
+            let now = self.track.state_at(t);
+            f.step(&self.setup, &target_before, &now, t);
+            before_truth = now;
+        }
+    }
+}
 
 /// How [`World::run_parallel`] ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -309,14 +403,19 @@ impl World {
     }
 
     /// Flies the rest of the scenario with the vehicles on up to `threads`
-    /// threads (0 counts as 1), in lockstep chunks of [`PARALLEL_CHUNK`]
-    /// steps: between chunks it calls `progress` with the steps done and
-    /// `t_k`, and stops if `interrupt` is set. Every vehicle is then at the
-    /// same step `k`, and every number is bit-identical to `k` calls of
-    /// [`World::step`], whatever `threads` is.
+    /// threads (0 counts as 1), a chunk of [`PARALLEL_CHUNK`] steps of one
+    /// vehicle at a time: each thread takes the vehicle furthest behind
+    /// that no other thread is flying, so no thread waits while there is
+    /// work and the vehicles stay within a chunk or two of each other. The
+    /// calling thread is one of them; it calls `progress` with the steps
+    /// every vehicle has done and `t_k`.
     ///
-    /// Each vehicle's thread draws its own copy of the target estimator
-    /// (same state, so the same draws as the shared one in [`World::step`]).
+    /// When `interrupt` is set, no vehicle goes past the furthest one's
+    /// current chunk: those behind catch up, and every vehicle stops at the
+    /// same step `k` ([`World::step_index`]). Every number is then
+    /// bit-identical to `k` calls of [`World::step`], whatever `threads` is.
+    /// Each vehicle has its own copy of the target estimator, which draws
+    /// what the shared one draws in [`World::step`].
     pub fn run_parallel(
         &mut self,
         threads: usize,
@@ -328,8 +427,8 @@ impl World {
 
     /// [`World::run_parallel`] with chunks of `chunk_steps` steps (0 counts
     /// as 1): smaller chunks answer the interrupt and report progress
-    /// sooner, larger ones leave the threads more time between meetings.
-    /// The numbers do not depend on it.
+    /// sooner, larger ones take the lock less often. The numbers do not
+    /// depend on it.
     pub fn run_parallel_chunked(
         &mut self,
         threads: usize,
@@ -339,76 +438,77 @@ impl World {
     ) -> RunEnd {
         let chunk_steps = chunk_steps.max(1);
         let workers = threads.clamp(1, self.flights.len().max(1));
-        while !self.is_finished() {
-            if interrupt.load(Ordering::Relaxed) {
-                return RunEnd::Interrupted;
-            }
-            let to = self.n.min(self.k.saturating_add(chunk_steps));
-            if self.flights.is_empty() || workers == 1 {
+        if self.flights.is_empty() || workers == 1 {
+            // One thread: the step loop itself, the interrupt seen between
+            // chunks.
+            while !self.is_finished() {
+                if interrupt.load(Ordering::Relaxed) {
+                    return RunEnd::Interrupted;
+                }
+                let to = self.n.min(self.k.saturating_add(chunk_steps));
                 while self.k < to {
                     self.step();
                 }
-            } else {
-                self.fly_chunk(to, workers);
+                progress(self.k, self.time());
             }
-            progress(self.k, self.time());
+            return RunEnd::Finished;
         }
-        RunEnd::Finished
-    }
-
-    /// Every vehicle from step `self.k` to step `to`, on `workers` threads
-    /// (the caller's among them), each vehicle taken whole by one thread.
-    fn fly_chunk(&mut self, to: u64, workers: usize) {
-        let from = self.k;
-        let setup = StepSetup::new(&self.config, &self.scenario, self.wind);
-        let (track, start_target, estimator) = (&self.track, self.target, &self.estimator);
-        // Threads take vehicles in turn until none is left; which thread
-        // flies which vehicle does not change any number.
-        let queue = Mutex::new(self.flights.iter_mut());
-        let work = || {
-            let mut last_estimator = None;
-            loop {
-                let next = queue
-                    .lock()
-                    .unwrap_or_else(std::sync::PoisonError::into_inner)
-                    .next();
-                let Some(f) = next else {
-                    break;
-                };
-                // The same sequence of operations as `step`, for one vehicle.
-                let mut estimator = estimator.clone();
-                let mut before_truth = start_target;
-                for k in from..to {
-                    let target_before = match &mut estimator {
-                        Some(e) => e.estimate(track, k as f64 * setup.dt_s),
-                        None => before_truth,
-                    };
-                    let t = (k + 1) as f64 * setup.dt_s;
-                    let now = track.state_at(t);
-                    f.step(&setup, &target_before, &now, t);
-                    before_truth = now;
+        let (k, estimator, stopped) = {
+            let lanes = Mutex::new(Lanes {
+                lanes: self
+                    .flights
+                    .iter_mut()
+                    .map(|f| Lane {
+                        idle: Some((f, self.estimator.clone())),
+                        committed: self.k,
+                        done: self.k,
+                    })
+                    .collect(),
+                stop_at: self.n,
+                stopped: false,
+            });
+            let pool = Pool {
+                setup: StepSetup::new(&self.config, &self.scenario, self.wind),
+                track: &self.track,
+                lanes,
+                interrupt,
+                chunk_steps,
+            };
+            std::thread::scope(|s| {
+                let pool = &pool;
+                let helpers: Vec<_> = (1..workers)
+                    .map(|_| s.spawn(move || pool.work(None)))
+                    .collect();
+                pool.work(Some(progress));
+                for h in helpers {
+                    if let Err(panic) = h.join() {
+                        std::panic::resume_unwind(panic);
+                    }
                 }
-                last_estimator = Some(estimator);
-            }
-            last_estimator
+            });
+            let plan = pool
+                .lanes
+                .into_inner()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            // Every lane is at `stop_at`, its estimator with it; each copy
+            // drew the same numbers, keep the first as the world's.
+            let estimator = plan
+                .lanes
+                .into_iter()
+                .next()
+                .and_then(|l| l.idle)
+                .and_then(|(_, e)| e);
+            (plan.stop_at, estimator, plan.stopped)
         };
-        let estimators: Vec<_> = std::thread::scope(|s| {
-            let helpers: Vec<_> = (1..workers).map(|_| s.spawn(work)).collect();
-            let mut all = vec![work()];
-            for h in helpers {
-                match h.join() {
-                    Ok(e) => all.push(e),
-                    Err(panic) => std::panic::resume_unwind(panic),
-                }
-            }
-            all
-        });
-        // Every copy drew the same numbers; keep one as the world's.
-        if let Some(e) = estimators.into_iter().flatten().next() {
-            self.estimator = e;
+        self.estimator = estimator;
+        self.k = k;
+        self.target = self.track.state_at(k as f64 * self.scenario.dt_s);
+        progress(self.k, self.time());
+        if stopped && !self.is_finished() {
+            RunEnd::Interrupted
+        } else {
+            RunEnd::Finished
         }
-        self.k = to;
-        self.target = self.track.state_at(to as f64 * self.scenario.dt_s);
     }
 
     /// Steps until the scenario's duration is flown.
