@@ -6,6 +6,7 @@
 //! subsection N.M) of that document. Dependencies point one way: [`field`] ←
 //! [`sim`] ← everything that does I/O.
 
+pub mod decl;
 pub mod field;
 pub mod output;
 pub mod presets;

@@ -260,10 +260,10 @@ fn sweep(args: SweepArgs) -> Result<(), Failure> {
     use std::io::Write as _;
     let s = sweep::load_sweep(&args.sweep).map_err(Failure::input)?;
     let metric = args.metric.clone().unwrap_or_else(|| s.metric.clone());
-    if !sweep::METRICS.contains(&metric.as_str()) {
+    if !sweep::is_metric(&metric) {
         return Err(Failure::input(anyhow::anyhow!(
             "--metric {metric}: not a metric (expected one of: {})",
-            sweep::METRICS.join(", ")
+            sweep::metric_names()
         )));
     }
     let shard = match &args.shard {

@@ -7,7 +7,8 @@ use std::io::{self, Write};
 use serde::Serialize;
 use sha2::{Digest, Sha256};
 
-use crate::sim::{LawMetrics, Scenario, Warning, World, feasibility_warnings};
+use crate::decl::Metrics as _;
+use crate::sim::{LawMetrics, ObstacleClearance, Scenario, Warning, World, feasibility_warnings};
 
 /// Which build computed a result, from which scenario.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
@@ -73,93 +74,34 @@ impl RunReport {
         serde_json::to_string_pretty(self).unwrap_or_default()
     }
 
-    /// The metrics as a text table, one column per law, warnings below.
+    /// The metrics as a text table, one column per law, warnings below:
+    /// every declared metric with its label and precision, then each
+    /// obstacle's clearance.
     pub fn to_table(&self) -> String {
-        let mut rows: Vec<(String, Vec<String>)> = Vec::new();
-        let opt = |v: Option<f64>, p: usize| v.map_or("—".to_owned(), |x| format!("{x:.p$}"));
-        let num = |v: f64, p: usize| format!("{v:.p$}");
-        macro_rules! row {
-            ($label:expr, $f:expr) => {
-                rows.push(($label.to_owned(), self.laws.iter().map($f).collect()));
-            };
-        }
-        row!("first entry (s)", |m: &LawMetrics| opt(
-            m.first_entry_time_s,
-            1
-        ));
-        row!("convergence (s)", |m: &LawMetrics| opt(
-            m.convergence_time_s,
-            1
-        ));
-        row!("rms error after conv.", |m: &LawMetrics| opt(
-            m.rms_error_after_convergence,
-            4
-        ));
-        row!("max error after conv.", |m: &LawMetrics| opt(
-            m.max_error_after_convergence,
-            4
-        ));
-        row!("steady window from (s)", |m: &LawMetrics| num(
-            m.steady_window_start_s,
-            1
-        ));
-        row!("steady rms error", |m: &LawMetrics| num(
-            m.steady_rms_error,
-            4
-        ));
-        row!("steady max error", |m: &LawMetrics| num(
-            m.steady_max_error,
-            4
-        ));
-        row!("turn-rate TV (rad/s²)", |m: &LawMetrics| num(
-            m.turn_rate_total_variation_per_s,
-            4
-        ));
-        row!("sign flips (1/s)", |m: &LawMetrics| num(
-            m.turn_rate_sign_flips_per_s,
-            3
-        ));
-        row!("saturated fraction", |m: &LawMetrics| num(
-            m.saturated_fraction,
-            3
-        ));
-        row!("steady TV (rad/s²)", |m: &LawMetrics| num(
-            m.steady_turn_rate_total_variation_per_s,
-            4
-        ));
-        row!("steady sign flips (1/s)", |m: &LawMetrics| num(
-            m.steady_turn_rate_sign_flips_per_s,
-            3
-        ));
-        row!("steady saturated frac.", |m: &LawMetrics| num(
-            m.steady_saturated_fraction,
-            3
-        ));
-        row!("peak |error|", |m: &LawMetrics| num(m.peak_abs_error, 4));
-        row!("path length", |m: &LawMetrics| num(m.path_length, 2));
-        if self
-            .laws
+        let mut rows: Vec<(String, Vec<String>)> = LawMetrics::METRICS
             .iter()
-            .any(|m| m.exact_fallback_fraction.is_some())
-        {
-            row!("exact fallback frac.", |m: &LawMetrics| opt(
-                m.exact_fallback_fraction,
-                3
-            ));
-        }
+            .map(|d| {
+                (
+                    d.label.to_owned(),
+                    self.laws.iter().map(|m| d.show(m)).collect(),
+                )
+            })
+            .collect();
         let n_obstacles = self.laws.first().map_or(0, |m| m.obstacles.len());
         for i in 0..n_obstacles {
-            row!(format!("obstacle {i} min distance"), |m: &LawMetrics| num(
-                m.obstacles[i].min_distance,
-                3
-            ));
-            row!(format!("obstacle {i} min / R"), |m: &LawMetrics| num(
-                m.obstacles[i].min_distance_over_radius,
-                3
-            ));
-            row!(format!("obstacle {i} time inside (s)"), |m: &LawMetrics| {
-                num(m.obstacles[i].time_inside_s, 1)
-            });
+            for d in ObstacleClearance::METRICS {
+                rows.push((
+                    format!("obstacle {i} {}", d.label),
+                    self.laws
+                        .iter()
+                        .map(|m| {
+                            m.obstacles
+                                .get(i)
+                                .map_or_else(|| "—".to_owned(), |o| d.show(o))
+                        })
+                        .collect(),
+                ));
+            }
         }
 
         let label_w = rows

@@ -26,7 +26,8 @@ fn settings_come_back() {
         persistence: Persistence::File(store.clone()),
         ..AppOptions::default()
     });
-    h.state_mut().apply(Command::SetParam(Param::G, 3.5));
+    let g = Param::parse("guidance.g").unwrap_or_else(|e| panic!("{e}"));
+    h.state_mut().apply(Command::SetParam(g, 3.5));
     h.state_mut().apply(Command::SetSimSpeed(7.0));
     h.state_mut().view_settings_mut().grid_density = 40;
     h.run_steps(2);

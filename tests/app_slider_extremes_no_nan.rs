@@ -4,6 +4,7 @@
 
 mod app_support;
 
+use circumnav::sim::params::sliders;
 use circumnav::ui::{Command, Param};
 use glam::DVec2;
 
@@ -24,16 +25,21 @@ fn fly_some(h: &mut egui_kittest::Harness<'static, circumnav::ui::App>) {
 fn each_slider_at_each_end() {
     let mut h = app_support::app("extremes", "seed-obstacles");
     app_support::pause(&mut h);
-    for p in Param::ALL {
-        for end in [*p.range().start(), *p.range().end()] {
+    let all = sliders();
+    assert!(all.len() >= 10, "{all:?}");
+    for p in all {
+        let Some(r) = p.info().meta.slider else {
+            panic!("{p} has no slider")
+        };
+        for end in [r.lo, r.hi] {
             h.state_mut().apply(Command::Reset);
-            h.state_mut().apply(Command::SetParam(p, end));
+            h.state_mut().apply(Command::SetParam(p.clone(), end));
             let s = h.state().scenario().clone();
-            assert!(s.validate("test").is_ok(), "{p:?} = {end}");
+            assert!(s.validate("test").is_ok(), "{p} = {end}");
+            let got = p.get(&s).unwrap_or(f64::NAN);
             assert!(
-                (p.get(&s) - end).abs() <= 1e-9 * end.abs().max(1.0),
-                "{p:?} = {end} took {}",
-                p.get(&s)
+                (got - end).abs() <= 1e-9 * end.abs().max(1.0),
+                "{p} = {end} took {got}"
             );
             fly_some(&mut h);
             // Back to the preset for the next one.
@@ -49,10 +55,12 @@ fn all_sliders_at_once_at_each_end() {
     let mut h = app_support::app("extremes_all", "seed-pulse");
     app_support::pause(&mut h);
     for lo in [true, false] {
-        for p in Param::ALL {
-            let r = p.range();
+        for p in sliders() {
+            let Some(r) = p.info().meta.slider else {
+                continue;
+            };
             h.state_mut()
-                .apply(Command::SetParam(p, if lo { *r.start() } else { *r.end() }));
+                .apply(Command::SetParam(p, if lo { r.lo } else { r.hi }));
         }
         fly_some(&mut h);
     }
@@ -83,8 +91,8 @@ fn obstacle_onto_target_and_vehicles() {
     for (radius, weight) in [(0.0, 0.0), (1e9, 1e9), (f64::NAN, f64::NAN)] {
         h.state_mut()
             .apply(Command::ResizeObstacle { index: 0, radius });
-        h.state_mut()
-            .apply(Command::SetObstacleWeight { index: 0, weight });
+        let w = Param::parse("obstacles[0].weight").unwrap_or_else(|e| panic!("{e}"));
+        h.state_mut().apply(Command::SetParam(w, weight));
         assert!(h.state().scenario().validate("test").is_ok());
         fly_some(&mut h);
     }

@@ -45,11 +45,17 @@ fn a_hand_written_gvf_sum_flies_like_the_builtin() {
     assert_eq!(m[1].law, "hand-gvf-sum");
     assert_eq!(m[1].obstacles.len(), 2);
     let (a, b) = (&m[0], &m[1]);
-    common::assert_close(a.steady_rms_error, b.steady_rms_error, 1e-6, "steady rms");
+    let some = |v: Option<f64>| v.unwrap_or_else(|| panic!("a null metric"));
+    common::assert_close(
+        some(a.steady_rms_error),
+        some(b.steady_rms_error),
+        1e-6,
+        "steady rms",
+    );
     assert_eq!(a.first_entry_time_s, b.first_entry_time_s);
     common::assert_close(
-        a.obstacles[1].min_distance,
-        b.obstacles[1].min_distance,
+        some(a.obstacles[1].min_distance),
+        some(b.obstacles[1].min_distance),
         1e-6,
         "clearance",
     );

@@ -45,7 +45,7 @@ fn finding_1_gvf_laws_reach_the_circle_alike_and_lyapunov_is_slowest() {
 #[test]
 fn finding_2_gvf_sum_tracks_best_in_steady_state() {
     let m = run("seed-pulse", |_| {});
-    let e = |k| law(&m, k).steady_rms_error;
+    let e = |k| law(&m, k).steady_rms_error.unwrap_or(f64::INFINITY);
     let (sum, norm, lyap) = (
         e(LawKind::GvfSum),
         e(LawKind::GvfNormalized),
@@ -66,7 +66,7 @@ fn finding_2_gvf_sum_tracks_best_in_steady_state() {
 #[test]
 fn finding_3_gvf_sum_chatters_more_than_gvf_normalized() {
     let m = run("seed-pulse", |_| {});
-    let f = |k| law(&m, k).turn_rate_sign_flips_per_s;
+    let f = |k| law(&m, k).turn_rate_sign_flips_per_s.unwrap_or(0.0);
     let (sum, norm) = (f(LawKind::GvfSum), f(LawKind::GvfNormalized));
     assert!(sum > norm, "sign flips per s: sum {sum}, normalized {norm}");
 }
@@ -84,8 +84,8 @@ fn finding_4_obstacles_divert_every_vehicle() {
             .zip(&law(&without, k).obstacles)
         {
             assert!(
-                a.min_distance >= 2.0 * b.min_distance,
-                "{k} obstacle {}: closest {} with W = 50, {} with W = 0",
+                a.min_distance.unwrap_or(0.0) >= 2.0 * b.min_distance.unwrap_or(f64::INFINITY),
+                "{k} obstacle {}: closest {:?} with W = 50, {:?} with W = 0",
                 a.index,
                 a.min_distance,
                 b.min_distance

@@ -4,7 +4,7 @@
 
 use std::process::Command;
 
-use circumnav::sweep::{METRICS, load_sweep};
+use circumnav::sweep::{load_sweep, metrics};
 
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_circumnav"))
@@ -70,7 +70,7 @@ fn loiter_ratio_rows_match_single_runs() {
             let row = &rows[point * 3 + li];
             assert_eq!(row[col("point")], point.to_string());
             assert_eq!(row[col("law")], law["law"].as_str().unwrap_or_default());
-            for m in METRICS {
+            for m in metrics().map(|d| d.key) {
                 let cell = row[col(m)];
                 let text = sections[li]
                     .split(&format!("\"{m}\": "))

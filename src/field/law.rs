@@ -7,20 +7,23 @@
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
+use crate::decl::{Invalid, Meta, Rule};
+
 use super::gvf::{self, GvfMode};
 use super::lyapunov;
 use super::obstacle::{self, Obstacle};
 use super::real::{Real, V2};
 
-/// Orbit direction, one scenario-wide choice for every law (maths §1.3).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Orbit {
-    /// Clockwise (the seed's GVF figures).
-    #[default]
-    Cw,
-    /// Counter-clockwise.
-    Ccw,
+crate::decl::choice! {
+    /// Orbit direction, one scenario-wide choice for every law (maths §1).
+    #[derive(Default)]
+    pub enum Orbit {
+        /// Clockwise (the seed's GVF figures).
+        #[default]
+        Cw = "cw",
+        /// Counter-clockwise.
+        Ccw = "ccw",
+    }
 }
 
 impl Orbit {
@@ -31,137 +34,89 @@ impl Orbit {
             Self::Ccw => T::ONE,
         }
     }
+}
 
-    /// The name used in scenario files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Cw => "cw",
-            Self::Ccw => "ccw",
-        }
-    }
-
-    /// Parses a scenario-file name.
-    pub fn from_name(s: &str) -> Option<Self> {
-        [Self::Cw, Self::Ccw].into_iter().find(|o| o.name() == s)
+crate::decl::choice! {
+    /// How the Lyapunov field accounts for a moving target (maths §3.3).
+    #[derive(Default)]
+    pub enum LyapunovMode {
+        /// Command the direction of `V_L + c`, `c = ċ − w` (the seed's).
+        #[default]
+        Add = "add",
+        /// Make the velocity relative to the target point along `V_L` (wind
+        /// triangle), falling back to `add` where that has no solution.
+        Exact = "exact",
     }
 }
 
-/// How the Lyapunov field accounts for a moving target (maths §3.3–3.4).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum LyapunovMode {
-    /// Command the direction of `V_L + c`, `c = ċ − w` (the seed's).
-    #[default]
-    Add,
-    /// Make the velocity relative to the target point along `V_L` (wind
-    /// triangle), falling back to `add` where that has no solution.
-    Exact,
-}
-
-impl LyapunovMode {
-    /// The name used in scenario files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Add => "add",
-            Self::Exact => "exact",
-        }
+crate::decl::choice! {
+    /// The three built-in laws, in the order tables and plots show them.
+    #[derive(PartialOrd, Ord)]
+    pub enum LawKind {
+        /// The Gonçalves GVF, parts summed (Eq. 4).
+        GvfSum = "gvf-sum",
+        /// The Gonçalves GVF, parts normalized then weighted (Eq. 11).
+        GvfNormalized = "gvf-normalized",
+        /// The Lyapunov field (maths §3).
+        Lyapunov = "lyapunov",
     }
-
-    /// Parses a scenario-file name.
-    pub fn from_name(s: &str) -> Option<Self> {
-        [Self::Add, Self::Exact].into_iter().find(|m| m.name() == s)
-    }
-}
-
-/// The three built-in laws.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum LawKind {
-    /// The Gonçalves GVF, parts summed (Eq. 4).
-    GvfSum,
-    /// The Gonçalves GVF, parts normalized then weighted (Eq. 11).
-    GvfNormalized,
-    /// The Lyapunov field (maths §3).
-    Lyapunov,
 }
 
 impl LawKind {
-    /// All three, in the order tables and plots show them.
-    pub const ALL: [Self; 3] = [Self::GvfSum, Self::GvfNormalized, Self::Lyapunov];
-
-    /// The law's name (`gvf-sum`, `gvf-normalized`, `lyapunov`).
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::GvfSum => "gvf-sum",
-            Self::GvfNormalized => "gvf-normalized",
-            Self::Lyapunov => "lyapunov",
-        }
-    }
-
-    /// Parses a law name.
-    pub fn from_name(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|k| k.name() == s)
-    }
-
     /// Whether this is one of the two GVF laws (which have parts).
     pub fn is_gvf(self) -> bool {
         !matches!(self, Self::Lyapunov)
     }
 }
 
-impl std::fmt::Display for LawKind {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
+/// The scenario's `laws`: names of built-in laws.
+impl crate::decl::Value for Vec<LawKind> {
+    type File = Vec<LawKind>;
+    fn from_file(v: Vec<LawKind>, _: &Meta, _: &str) -> Result<Self, Invalid> {
+        Ok(v)
+    }
+    fn from_default(d: crate::decl::Default) -> Option<Self> {
+        matches!(d, crate::decl::Default::Derived(_)).then(Vec::new)
+    }
+    fn write(&self, _: &Meta) -> Option<Vec<LawKind>> {
+        Some(self.clone())
+    }
+    fn check(&self, _: &Meta, at: &str) -> Result<(), Invalid> {
+        for (i, law) in self.iter().enumerate() {
+            if self[..i].contains(law) {
+                return Err(Invalid::new(
+                    format!("{at}[{i}]"),
+                    format!("\"{law}\""),
+                    "is listed twice",
+                ));
+            }
+        }
+        Ok(())
+    }
+    fn kind() -> String {
+        format!("list of {}", <LawKind as crate::decl::Value>::kind())
     }
 }
 
-/// What a picture (or a probe) evaluates.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Part {
-    /// The whole Eq. 22 field: `û(law) + Σ W·P·û(repulsion)`.
-    Total,
-    /// The law's own vector.
-    Law,
-    /// GVF only: the convergence part as the law adds it.
-    Convergence,
-    /// GVF only: the circulation part as the law adds it.
-    Circulation,
-    /// GVF only: the time-varying part as the law adds it.
-    TimeVarying,
-    /// The obstacles' sum `Σ W·P·û(repulsion)` alone.
-    Repulsion,
+crate::decl::choice! {
+    /// What a picture (or a probe) evaluates.
+    pub enum Part {
+        /// The whole Eq. 22 field: `û(law) + Σ W·P·û(repulsion)`.
+        Total = "total",
+        /// The law's own vector.
+        Law = "law",
+        /// GVF only: the convergence part as the law adds it.
+        Convergence = "convergence",
+        /// GVF only: the circulation part as the law adds it.
+        Circulation = "circulation",
+        /// GVF only: the time-varying part as the law adds it.
+        TimeVarying = "time-varying",
+        /// The obstacles' sum `Σ W·P·û(repulsion)` alone.
+        Repulsion = "repulsion",
+    }
 }
 
 impl Part {
-    /// Every part, in a fixed order.
-    pub const ALL: [Self; 6] = [
-        Self::Total,
-        Self::Law,
-        Self::Convergence,
-        Self::Circulation,
-        Self::TimeVarying,
-        Self::Repulsion,
-    ];
-
-    /// The part's name (`total`, `law`, `convergence`, `circulation`,
-    /// `time-varying`, `repulsion`).
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Total => "total",
-            Self::Law => "law",
-            Self::Convergence => "convergence",
-            Self::Circulation => "circulation",
-            Self::TimeVarying => "time-varying",
-            Self::Repulsion => "repulsion",
-        }
-    }
-
-    /// Parses a part name.
-    pub fn from_name(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|p| p.name() == s)
-    }
-
     /// Whether the part exists for `law` (the three GVF parts only for the
     /// GVF laws).
     pub fn applies_to(self, law: LawKind) -> bool {
@@ -173,24 +128,35 @@ impl Part {
     }
 }
 
-/// The guidance parameters shared by the laws.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct GuidanceParams {
-    /// Standoff (orbit) radius `r`.
-    pub standoff_radius: f64,
-    /// Convergence gain G.
-    pub g: f64,
-    /// Circulation gain H.
-    pub h: f64,
-    /// Time-varying gain L.
-    pub l: f64,
-    /// `Δz`, the vehicle's height above the guidance plane (maths §2.1, §2.6).
-    pub plane_offset: f64,
-    /// Orbit direction for every law.
-    pub orbit: Orbit,
-    /// Moving-target mode of the Lyapunov law.
-    pub lyapunov_mode: LyapunovMode,
+crate::decl::section! {
+    /// The guidance parameters shared by the laws (`[guidance]`).
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct GuidanceParams, file GuidanceFile {
+        /// Standoff (orbit) radius r.
+        standoff_radius "standoff_radius": f64 = Meta::new()
+            .unit("length")
+            .rule(Rule::Positive)
+            .slider("standoff radius r", 0.2, 50.0, true),
+        /// Convergence gain G.
+        g "g": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("G", 0.0, 10.0, false),
+        /// Circulation gain H.
+        h "h": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("H", 0.0, 10.0, false),
+        /// Time-varying gain L.
+        l "l": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("L", 0.0, 10.0, false),
+        /// Δz, the vehicle's height above the guidance plane (maths §2.1, §2.6).
+        plane_offset "plane_offset": f64 = Meta::new()
+            .unit("length")
+            .or(1.0)
+            .rule(Rule::NonNegative)
+            .slider("plane offset Δz", 0.0, 5.0, false),
+        /// Orbit direction, for every law.
+        orbit "orbit": Orbit = Meta::new().or_name("cw"),
+        /// The Lyapunov law's moving-target mode (maths §3.3).
+        lyapunov_mode "lyapunov_mode": LyapunovMode = Meta::new().or_name("add"),
+    }
 }
+
+impl crate::decl::Section for GuidanceParams {}
 
 impl Default for GuidanceParams {
     fn default() -> Self {
@@ -207,7 +173,7 @@ impl Default for GuidanceParams {
 }
 
 /// Everything the field needs besides the position and the target's state.
-#[derive(Clone, Debug, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Default)]
 pub struct FieldConfig {
     /// Law parameters.
     pub guidance: GuidanceParams,

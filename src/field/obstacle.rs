@@ -5,41 +5,27 @@
 //! activation `P(ρ_o)` that falls from 1 at the centre to 0 beyond the
 //! keep-out radius `R`. There is no cut-off and no guarantee of clearance.
 
+use crate::decl::{Meta, Rule};
 use glam::DVec2;
-use serde::{Deserialize, Serialize};
 
 use super::real::{Real, V2};
 
-/// How the activation falls off with the distance `ρ_o` to the centre.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Activation {
-    /// `P = ½ (1 + tanh(π − 2π ρ_o/R))`: Eq. 20 read with the normalized depth
-    /// `1 − ρ_o/R` and without its leading factor `R`. `P(R/2) = ½`.
-    #[default]
-    Paper,
-    /// `P = ½ (1 − tanh(6 ρ_o/R − 4))`: the seed authors' `hyper` decay.
-    /// `P(2R/3) = ½`.
-    SeedCode,
+crate::decl::choice! {
+    /// How the activation falls off with the distance `ρ_o` to the centre
+    /// (maths §4.2).
+    #[derive(Default)]
+    pub enum Activation {
+        /// `P = ½ (1 + tanh(π − 2π ρ_o/R))`: Eq. 20 read with the normalized
+        /// depth `1 − ρ_o/R` and without its leading factor `R`. `P(R/2) = ½`.
+        #[default]
+        Paper = "paper",
+        /// `P = ½ (1 − tanh(6 ρ_o/R − 4))`: the seed authors' `hyper` decay.
+        /// `P(2R/3) = ½`.
+        SeedCode = "seed-code",
+    }
 }
 
 impl Activation {
-    /// Both shapes, in a fixed order.
-    pub const ALL: [Self; 2] = [Self::Paper, Self::SeedCode];
-
-    /// The name used in scenario files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Paper => "paper",
-            Self::SeedCode => "seed-code",
-        }
-    }
-
-    /// Parses a scenario-file name.
-    pub fn from_name(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|a| a.name() == s)
-    }
-
     /// `P(ρ_o)` for keep-out radius `radius`.
     pub fn eval(self, rho_o: f64, radius: f64) -> f64 {
         activation(self, rho_o, radius)
@@ -70,19 +56,46 @@ pub(crate) fn activation<T: Real>(shape: Activation, rho_o: T, radius: T) -> T {
     T::ONE / (T::ONE + exponent.exp())
 }
 
-/// One circular obstacle.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Obstacle {
-    /// Centre `o` in world coordinates.
-    pub center: DVec2,
-    /// Keep-out radius `R` (drawn, and used by the clearance metric).
-    pub radius: f64,
-    /// Weight `W` of the repulsion in Eq. 22.
-    pub weight: f64,
-    /// Radius `r_o` of the tiny inverted circle; the field flips inside it.
-    pub inner_radius: f64,
-    /// Activation shape.
-    pub activation: Activation,
+crate::decl::section! {
+    /// One circular obstacle (`[[obstacles]]`).
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Obstacle, file ObstacleFile {
+        /// Centre o in world coordinates.
+        center "center": DVec2 = Meta::new().unit("length"),
+        /// Keep-out radius R (drawn, and used by the clearance metric).
+        radius "radius": f64 = Meta::new()
+            .unit("length")
+            .rule(Rule::Positive)
+            .slider("obstacle radius R", 0.1, 100.0, true),
+        /// Weight W of the repulsion in Eq. 22.
+        weight "weight": f64 = Meta::new()
+            .or(1.0)
+            .rule(Rule::NonNegative)
+            .slider("obstacle weight W", 0.0, 200.0, false),
+        /// Radius r_o of the tiny inverted circle, less than R; the field flips inside it.
+        inner_radius "inner_radius": f64 = Meta::new()
+            .unit("length")
+            .or(Obstacle::DEFAULT_INNER_RADIUS)
+            .rule(Rule::Positive),
+        /// Activation shape (maths §4.2).
+        activation "activation": Activation = Meta::new().or_name("paper"),
+    }
+}
+
+impl crate::decl::Section for Obstacle {
+    fn check_more(&self, at: &crate::decl::At) -> Result<(), crate::decl::Invalid> {
+        if self.inner_radius >= self.radius {
+            return Err(crate::decl::Invalid::new(
+                at.key("inner_radius"),
+                crate::decl::fmt_num(self.inner_radius),
+                format!(
+                    "must be smaller than the obstacle's radius {}",
+                    crate::decl::fmt_num(self.radius)
+                ),
+            ));
+        }
+        Ok(())
+    }
 }
 
 impl Obstacle {

@@ -27,11 +27,12 @@ use std::time::{Duration, Instant};
 use glam::DVec2;
 use rerun::{RecordingStream, RecordingStreamBuilder};
 
+use crate::decl::Metrics as _;
 use crate::field::batch::BatchSpec;
 use crate::field::{LawKind, Part, wrap_angle};
 use crate::output::AtomicFile;
 use crate::report::{Provenance, RunReport};
-use crate::sim::{Scenario, World, feasibility_warnings};
+use crate::sim::{LawMetrics, Scenario, World, feasibility_warnings};
 
 pub use cli::RecordArgs;
 
@@ -528,6 +529,14 @@ fn log_static(
             paths::heading(law),
             &rerun::Arrows2D::update_fields().with_colors([color]),
         )?;
+        for d in LawMetrics::METRICS {
+            rec.log_static(
+                paths::metric(law, d.key),
+                &rerun::SeriesLines::new()
+                    .with_colors([color])
+                    .with_names([format!("{} ({law})", d.label)]),
+            )?;
+        }
         for path in [
             paths::radial_error(law),
             paths::turn_rate(law),
@@ -614,6 +623,19 @@ fn log_field(
     Ok(())
 }
 
+/// Every declared metric of every law over the samples so far, as series.
+fn log_metrics(rec: &RecordingStream, world: &World) -> Result<(), RecordError> {
+    for f in world.flights() {
+        let m = f.metrics();
+        for d in LawMetrics::METRICS {
+            if let Some(v) = (d.get)(&m) {
+                rec.log(paths::metric(f.name(), d.key), &rerun::Scalars::single(v))?;
+            }
+        }
+    }
+    Ok(())
+}
+
 /// The run itself: one logged row per entity per step.
 fn fly_logged(
     rec: &RecordingStream,
@@ -642,6 +664,7 @@ fn fly_logged(
         })
         .collect();
     let every = field.every_steps(dt);
+    let metrics_every = ((paths::METRICS_EVERY_S / dt).round() as u64).max(1);
 
     set_time(rec, world.step_index(), dt);
     for w in feasibility_warnings(&scenario) {
@@ -760,6 +783,9 @@ fn fly_logged(
         }
         if every.is_some_and(|e| k.is_multiple_of(e)) {
             log_field(rec, world, field)?;
+        }
+        if k.is_multiple_of(metrics_every) || world.is_finished() {
+            log_metrics(rec, world)?;
         }
         progress.update(k, world.time());
     }

@@ -49,3 +49,12 @@ pub fn turn_rate(law: &str) -> String {
 pub fn heading_error(law: &str) -> String {
     format!("plots/heading_error/{law}")
 }
+
+/// Every second of simulated time and at the end: metric `key` of a law
+/// over the samples so far (one series per declared metric).
+pub fn metric(law: &str, key: &str) -> String {
+    format!("metrics/{key}/{law}")
+}
+
+/// How often the metric series are logged, in simulated seconds.
+pub const METRICS_EVERY_S: f64 = 1.0;

@@ -5,7 +5,7 @@
 use rerun::RecordingStreamBuilder;
 
 use crate::output::AtomicFile;
-use crate::sweep::{METRICS, PointResult, Sweep, metric_value};
+use crate::sweep::{PointResult, Sweep, metrics};
 
 /// Logs `results` to a recording written to `file` (moved into place only
 /// when complete).
@@ -40,10 +40,10 @@ pub fn log_sweep(sweep: &Sweep, results: &[PointResult], file: AtomicFile) -> an
             )?;
         }
         for m in &r.laws {
-            for name in METRICS {
-                if let Some(v) = metric_value(m, name) {
+            for d in metrics() {
+                if let Some(v) = (d.get)(m) {
                     rec.log(
-                        format!("sweep/metrics/{name}/{}", m.law),
+                        format!("sweep/metrics/{}/{}", d.key, m.law),
                         &rerun::Scalars::single(v),
                     )?;
                 }

@@ -5,7 +5,6 @@
 //! stamped `t_k = k·dt`; the initial state is not a sample.
 
 use glam::DVec2;
-use serde::Serialize;
 
 /// One step's sample, as the world hands it over.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -116,60 +115,68 @@ impl Chatter {
     }
 }
 
-/// Closest approach to one obstacle.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct ObstacleClearance {
-    /// The obstacle's index in the scenario.
-    pub index: usize,
-    /// `min ρ_o` over the samples.
-    pub min_distance: f64,
-    /// `min ρ_o / R`.
-    pub min_distance_over_radius: f64,
-    /// Time with `ρ_o < R`.
-    pub time_inside_s: f64,
+crate::decl::metrics! {
+    /// Closest approach to one obstacle (maths §7.6).
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct ObstacleClearance {
+        /// The obstacle's index in the scenario.
+        index: usize,
+        ---
+        /// The least distance ρ_o from a sample to the obstacle's centre.
+        min_distance: "min distance", "length", 3, "", sweeps: true,
+        /// The least distance as a fraction of the keep-out radius R.
+        min_distance_over_radius: "min distance / R", "1", 3, "", sweeps: true,
+        /// The time spent with ρ_o < R.
+        time_inside_s: "time inside (s)", "s", 1, "", sweeps: true,
+        ---
+    }
 }
 
-/// The metrics of maths §7 for one law (the JSON shape of `circumnav run`).
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct LawMetrics {
-    /// The law's name.
-    pub law: String,
-    /// Number of samples `N`.
-    pub samples: u64,
-    /// Least `t_k` with `|e_k| ≤ ε`.
-    pub first_entry_time_s: Option<f64>,
-    /// Settled: `t_j` for the least `j` with `|e_i| ≤ ε` on `[j, j+m]`.
-    pub convergence_time_s: Option<f64>,
-    /// RMS of `e_k` for `k ≥ j`.
-    pub rms_error_after_convergence: Option<f64>,
-    /// Max `|e_k|` for `k ≥ j`.
-    pub max_error_after_convergence: Option<f64>,
-    /// Start of the steady window.
-    pub steady_window_start_s: f64,
-    /// RMS of `e_k` over the steady window.
-    pub steady_rms_error: f64,
-    /// Max `|e_k|` over the steady window.
-    pub steady_max_error: f64,
-    /// `Σ |θ̇_k − θ̇_{k−1}| / T`.
-    pub turn_rate_total_variation_per_s: f64,
-    /// Sign changes of `θ̇` per second.
-    pub turn_rate_sign_flips_per_s: f64,
-    /// Share of steps at the turn-rate limit.
-    pub saturated_fraction: f64,
-    /// Sign flips per second over the steady window.
-    pub steady_turn_rate_sign_flips_per_s: f64,
-    /// Total variation per second over the steady window.
-    pub steady_turn_rate_total_variation_per_s: f64,
-    /// Saturated share over the steady window.
-    pub steady_saturated_fraction: f64,
-    /// Max `|e_k|` for `t_k ≥ peak_after_s`.
-    pub peak_abs_error: f64,
-    /// Ground distance flown.
-    pub path_length: f64,
-    /// Lyapunov `exact` only: share of steps that fell back to `add`.
-    pub exact_fallback_fraction: Option<f64>,
-    /// Clearance of each obstacle.
-    pub obstacles: Vec<ObstacleClearance>,
+crate::decl::metrics! {
+    /// The metrics of maths §7 for one flight (the JSON shape of `circumnav run`).
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct LawMetrics {
+        /// The law's name.
+        law: String,
+        /// Number of samples N.
+        samples: u64,
+        ---
+        /// The least t_k with |e_k| ≤ ε.
+        first_entry_time_s: "first entry (s)", "s", 1, "the vehicle never entered the band", sweeps: true,
+        /// Settled convergence: t_j for the least j with |e_i| ≤ ε for one orbit from j.
+        convergence_time_s: "convergence (s)", "s", 1, "it never stayed in the band for one orbit", sweeps: true,
+        /// RMS of e_k from the convergence on.
+        rms_error_after_convergence: "rms error after conv.", "length", 4, "it never converged", sweeps: true,
+        /// The largest |e_k| from the convergence on.
+        max_error_after_convergence: "max error after conv.", "length", 4, "it never converged", sweeps: true,
+        /// The first time of the steady window (the target's stop, else the last quarter).
+        steady_window_start_s: "steady window from (s)", "s", 1, "", sweeps: false,
+        /// RMS of e_k over the steady window.
+        steady_rms_error: "steady rms error", "length", 4, "the steady window has not started", sweeps: true,
+        /// The largest |e_k| over the steady window.
+        steady_max_error: "steady max error", "length", 4, "the steady window has not started", sweeps: true,
+        /// Total variation of the turn rate per second: Σ|θ̇_k − θ̇_{k−1}| / T.
+        turn_rate_total_variation_per_s: "turn-rate TV (rad/s²)", "rad/s²", 4, "", sweeps: true,
+        /// Sign changes of the turn rate per second.
+        turn_rate_sign_flips_per_s: "sign flips (1/s)", "1/s", 3, "", sweeps: true,
+        /// The share of steps at the turn-rate limit.
+        saturated_fraction: "saturated fraction", "1", 3, "", sweeps: true,
+        /// Sign flips per second over the steady window.
+        steady_turn_rate_sign_flips_per_s: "steady sign flips (1/s)", "1/s", 3, "the steady window has not started", sweeps: true,
+        /// Total variation per second over the steady window.
+        steady_turn_rate_total_variation_per_s: "steady TV (rad/s²)", "rad/s²", 4, "the steady window has not started", sweeps: true,
+        /// The saturated share over the steady window.
+        steady_saturated_fraction: "steady saturated frac.", "1", 3, "the steady window has not started", sweeps: true,
+        /// The largest |e_k| over t_k ≥ `peak_after_s`.
+        peak_abs_error: "peak |error|", "length", 4, "", sweeps: true,
+        /// Ground distance flown.
+        path_length: "path length", "length", 2, "", sweeps: true,
+        /// Lyapunov `exact` mode: the share of steps that fell back to `add`.
+        exact_fallback_fraction: "exact fallback frac.", "1", 3, "the law is not Lyapunov in `exact` mode", sweeps: true,
+        ---
+        /// Clearance of each obstacle.
+        obstacles: Vec<ObstacleClearance>,
+    }
 }
 
 /// The online accumulator for one vehicle.
@@ -271,6 +278,8 @@ impl MetricsAccumulator {
         let t_of = |k: u64| k as f64 * dt;
         let conv = self.converged.as_ref();
         let n = self.k.max(1) as f64;
+        let steady = self.steady.count > 0;
+        let per_s = |c: &Chatter, x: f64| Some(c.per_s(x, dt));
         LawMetrics {
             law: law.to_owned(),
             samples: self.k,
@@ -278,23 +287,20 @@ impl MetricsAccumulator {
             convergence_time_s: conv.map(|&(j, _)| t_of(j)),
             rms_error_after_convergence: conv.and_then(|(_, s)| s.rms()),
             max_error_after_convergence: conv.and_then(|(_, s)| s.max()),
-            steady_window_start_s: t_of(self.setup.steady_start_k),
-            steady_rms_error: self.steady_errors.rms().unwrap_or(0.0),
-            steady_max_error: self.steady_errors.max().unwrap_or(0.0),
-            turn_rate_total_variation_per_s: self.all.per_s(self.all.total_variation, dt),
-            turn_rate_sign_flips_per_s: self.all.per_s(self.all.sign_flips as f64, dt),
-            saturated_fraction: self.all.saturated as f64 / n,
-            steady_turn_rate_sign_flips_per_s: self.steady.per_s(self.steady.sign_flips as f64, dt),
-            steady_turn_rate_total_variation_per_s: self
-                .steady
-                .per_s(self.steady.total_variation, dt),
-            steady_saturated_fraction: if self.steady.count == 0 {
-                0.0
-            } else {
-                self.steady.saturated as f64 / self.steady.count as f64
-            },
-            peak_abs_error: self.peak_abs_error,
-            path_length: self.path_length,
+            steady_window_start_s: Some(t_of(self.setup.steady_start_k)),
+            steady_rms_error: self.steady_errors.rms(),
+            steady_max_error: self.steady_errors.max(),
+            turn_rate_total_variation_per_s: per_s(&self.all, self.all.total_variation),
+            turn_rate_sign_flips_per_s: per_s(&self.all, self.all.sign_flips as f64),
+            saturated_fraction: Some(self.all.saturated as f64 / n),
+            steady_turn_rate_sign_flips_per_s: steady
+                .then(|| self.steady.per_s(self.steady.sign_flips as f64, dt)),
+            steady_turn_rate_total_variation_per_s: steady
+                .then(|| self.steady.per_s(self.steady.total_variation, dt)),
+            steady_saturated_fraction: steady
+                .then(|| self.steady.saturated as f64 / self.steady.count as f64),
+            peak_abs_error: Some(self.peak_abs_error),
+            path_length: Some(self.path_length),
             exact_fallback_fraction: self
                 .setup
                 .reports_fallback
@@ -306,9 +312,9 @@ impl MetricsAccumulator {
                 .enumerate()
                 .map(|(i, &(_, r))| ObstacleClearance {
                     index: i,
-                    min_distance: self.min_distance[i],
-                    min_distance_over_radius: self.min_distance[i] / r,
-                    time_inside_s: self.inside_steps[i] as f64 * dt,
+                    min_distance: Some(self.min_distance[i]),
+                    min_distance_over_radius: Some(self.min_distance[i] / r),
+                    time_inside_s: Some(self.inside_steps[i] as f64 * dt),
                 })
                 .collect(),
         }
@@ -358,16 +364,28 @@ mod tests {
         let rms = ((0.05f64 * 0.05 + 0.01 + 0.04) / 5.0).sqrt();
         assert!((m.rms_error_after_convergence.unwrap_or(0.0) - rms).abs() < 1e-15);
         // Sign flips: (1,-1), (-1,1), (0.5,-0.5): 3 over T = 4.5 s.
-        assert!((m.turn_rate_sign_flips_per_s - 3.0 / 4.5).abs() < 1e-15);
+        let close = |v: Option<f64>, want: f64| v.is_some_and(|v| (v - want).abs() < 1e-15);
+        assert!(close(m.turn_rate_sign_flips_per_s, 3.0 / 4.5));
         // Total variation: 2 + 2 + 0 + 0.5 + 0 + 1 + 0.5 + 0 = 6.
-        assert!((m.turn_rate_total_variation_per_s - 6.0 / 4.5).abs() < 1e-15);
-        assert!((m.saturated_fraction - 4.0 / 9.0).abs() < 1e-15);
+        assert!(close(m.turn_rate_total_variation_per_s, 6.0 / 4.5));
+        assert!(close(m.saturated_fraction, 4.0 / 9.0));
         // Steady window k ≥ 5: rates 0.5, 0.5, -0.5, 0, 0 → one flip in 2.5 s.
-        assert!((m.steady_turn_rate_sign_flips_per_s - 1.0 / 2.5).abs() < 1e-15);
-        assert_eq!(m.steady_max_error, 0.2);
+        assert!(close(m.steady_turn_rate_sign_flips_per_s, 1.0 / 2.5));
+        assert_eq!(m.steady_max_error, Some(0.2));
         // Peak counts t_k ≥ 1.0, i.e. k ≥ 2.
-        assert_eq!(m.peak_abs_error, 0.5);
-        assert_eq!(m.path_length, 9.0);
+        assert_eq!(m.peak_abs_error, Some(0.5));
+        assert_eq!(m.path_length, Some(9.0));
+    }
+
+    #[test]
+    fn steady_figures_are_null_before_the_window_starts() {
+        let mut acc = MetricsAccumulator::new(setup(2));
+        feed(&mut acc, &[0.0; 4], &[0.0; 4]);
+        let m = acc.report("x");
+        assert_eq!(m.steady_rms_error, None);
+        assert_eq!(m.steady_turn_rate_sign_flips_per_s, None);
+        feed(&mut acc, &[0.3], &[0.0]);
+        assert_eq!(acc.report("x").steady_max_error, Some(0.3));
     }
 
     #[test]

@@ -7,6 +7,7 @@
 pub mod estimate;
 pub mod feasibility;
 pub mod metrics;
+pub mod params;
 pub mod scenario;
 pub mod target;
 pub mod vehicle;

@@ -3,43 +3,36 @@
 
 use glam::DVec2;
 
+use crate::decl::{Meta, Rule};
 use crate::field::TargetState;
 
-/// What the target does after its last leg.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum AfterLastLeg {
-    /// It stops where the last leg ends.
-    #[default]
-    Stop,
-    /// It keeps the last leg's velocity.
-    Hold,
-}
-
-impl AfterLastLeg {
-    /// The name used in scenario files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Stop => "stop",
-            Self::Hold => "hold",
-        }
-    }
-
-    /// Parses a scenario-file name.
-    pub fn from_name(s: &str) -> Option<Self> {
-        [Self::Stop, Self::Hold].into_iter().find(|a| a.name() == s)
+crate::decl::choice! {
+    /// What the target does after its last leg.
+    #[derive(Default)]
+    pub enum AfterLastLeg {
+        /// It stops where the last leg ends.
+        #[default]
+        Stop = "stop",
+        /// It keeps the last leg's velocity.
+        Hold = "hold",
     }
 }
 
-/// One leg: constant velocity for a while.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Leg {
-    /// Heading, radians counter-clockwise from +x.
-    pub heading_rad: f64,
-    /// Speed (0 for a still target).
-    pub speed: f64,
-    /// How long the leg lasts.
-    pub duration_s: f64,
+crate::decl::section! {
+    /// One leg of the target's path: constant velocity for a while
+    /// (`[[target.legs]]`).
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Leg, file LegFile {
+        /// Heading, counter-clockwise from +x.
+        heading_rad "heading_deg": f64 = Meta::new().degrees().or(0.0),
+        /// Speed (0 for a still target).
+        speed "speed": f64 = Meta::new().unit("length/s").rule(Rule::NonNegative),
+        /// How long the leg lasts.
+        duration_s "duration_s": f64 = Meta::new().unit("s").rule(Rule::Positive),
+    }
 }
+
+impl crate::decl::Section for Leg {}
 
 impl Leg {
     /// The leg's velocity.
@@ -48,15 +41,30 @@ impl Leg {
     }
 }
 
-/// The target's whole path.
-#[derive(Clone, Debug, PartialEq)]
-pub struct TargetPath {
-    /// Position at `t = 0`.
-    pub start: DVec2,
-    /// The legs, flown in order from `t = 0`.
-    pub legs: Vec<Leg>,
-    /// After the last leg.
-    pub after_last_leg: AfterLastLeg,
+crate::decl::section! {
+    /// The target's whole path, unknown to the guidance (`[target]`).
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct TargetPath, file TargetFile {
+        /// Position at t = 0.
+        start "start": DVec2 = Meta::new().unit("length").or_point(0.0, 0.0),
+        /// What the target does after its last leg.
+        after_last_leg "after_last_leg": AfterLastLeg = Meta::new().or_name("stop"),
+        /// The legs, flown in order from t = 0 (a still target is one leg of speed 0).
+        legs "legs": Vec<Leg> = Meta::new(),
+    }
+}
+
+impl crate::decl::Section for TargetPath {
+    fn check_more(&self, at: &crate::decl::At) -> Result<(), crate::decl::Invalid> {
+        if self.legs.is_empty() {
+            return Err(crate::decl::Invalid::new(
+                at.key("legs"),
+                "[]",
+                "needs at least one leg (a still target is one leg of speed 0)",
+            ));
+        }
+        Ok(())
+    }
 }
 
 impl TargetPath {

@@ -5,30 +5,15 @@ use glam::DVec2;
 
 use crate::field::wrap_angle;
 
-/// How the heading follows the commanded angle.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum HeadingMode {
-    /// Turn at the full rate towards the command every step (the seed's code).
-    #[default]
-    BangBang,
-    /// Turn by the heading error, clamped to `±ω_max dt`.
-    RateLimited,
-}
-
-impl HeadingMode {
-    /// The name used in scenario files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::BangBang => "bang-bang",
-            Self::RateLimited => "rate-limited",
-        }
-    }
-
-    /// Parses a scenario-file name.
-    pub fn from_name(s: &str) -> Option<Self> {
-        [Self::BangBang, Self::RateLimited]
-            .into_iter()
-            .find(|m| m.name() == s)
+crate::decl::choice! {
+    /// How the heading follows the commanded angle (maths §5.2).
+    #[derive(Default)]
+    pub enum HeadingMode {
+        /// Turn at the full rate towards the command every step (the seed's code).
+        #[default]
+        BangBang = "bang-bang",
+        /// Turn by the heading error, clamped to `±ω_max dt`.
+        RateLimited = "rate-limited",
     }
 }
 

@@ -9,7 +9,6 @@
 //! the CSV has one row per point and law, in that order, whatever the
 //! thread count or shard.
 
-mod params;
 pub mod plot;
 
 use std::fmt::Write as _;
@@ -18,11 +17,44 @@ use std::path::{Path, PathBuf};
 use rayon::prelude::*;
 use sha2::{Digest, Sha256};
 
+use crate::decl::{Metric, Metrics as _};
 use crate::field::LawKind;
 use crate::presets;
-use crate::sim::{AfterLastLeg, LawMetrics, Leg, Scenario, SplitMix64, TargetPath, World};
+use crate::sim::{
+    AfterLastLeg, LawMetrics, Leg, ObstacleClearance, Scenario, SplitMix64, TargetPath, World,
+};
 
-pub use params::{Param, describe_params};
+pub use crate::sim::params::{Param, describe_params};
+
+/// What an axis sweeps: a scenario parameter, or the Monte Carlo seed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Swept {
+    /// The Monte Carlo seed: a random target path (`[random_target]`) and
+    /// the estimate's noise.
+    Seed,
+    /// A scenario parameter.
+    Param(Param),
+}
+
+impl Swept {
+    /// The axis's `param` as the file names it.
+    pub fn parse(path: &str) -> Result<Self, String> {
+        if path == "seed" {
+            Ok(Self::Seed)
+        } else {
+            Param::parse(path).map(Self::Param)
+        }
+    }
+}
+
+impl std::fmt::Display for Swept {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Seed => f.write_str("seed"),
+            Self::Param(p) => p.fmt(f),
+        }
+    }
+}
 
 /// A sweep that cannot be run, named by file, axis and value.
 #[derive(Debug, thiserror::Error)]
@@ -84,7 +116,7 @@ fn invalid(file: &str, field: impl Into<String>, message: impl Into<String>) -> 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Axis {
     /// What is swept.
-    pub param: Param,
+    pub param: Swept,
     /// The values, in order.
     pub values: Vec<f64>,
 }
@@ -171,45 +203,25 @@ pub const SWEEP_PRESETS: [(&str, &str); 2] = [
     ),
 ];
 
-/// The metrics a sweep can rank by, in CSV order.
-pub const METRICS: [&str; 15] = [
-    "first_entry_time_s",
-    "convergence_time_s",
-    "rms_error_after_convergence",
-    "max_error_after_convergence",
-    "steady_rms_error",
-    "steady_max_error",
-    "turn_rate_total_variation_per_s",
-    "turn_rate_sign_flips_per_s",
-    "saturated_fraction",
-    "steady_turn_rate_sign_flips_per_s",
-    "steady_turn_rate_total_variation_per_s",
-    "steady_saturated_fraction",
-    "peak_abs_error",
-    "path_length",
-    "exact_fallback_fraction",
-];
+/// The metrics a sweep can rank by, in CSV order: every declared metric
+/// that sweeps list.
+pub fn metrics() -> impl Iterator<Item = &'static Metric<LawMetrics>> {
+    LawMetrics::METRICS.iter().filter(|m| m.in_sweeps)
+}
 
-/// A metric's value (`None`: null).
+/// The names of [`metrics`], comma-separated.
+pub fn metric_names() -> String {
+    metrics().map(|m| m.key).collect::<Vec<_>>().join(", ")
+}
+
+/// A metric's value (`None`: null, or not a metric).
 pub fn metric_value(m: &LawMetrics, name: &str) -> Option<f64> {
-    match name {
-        "first_entry_time_s" => m.first_entry_time_s,
-        "convergence_time_s" => m.convergence_time_s,
-        "rms_error_after_convergence" => m.rms_error_after_convergence,
-        "max_error_after_convergence" => m.max_error_after_convergence,
-        "steady_rms_error" => Some(m.steady_rms_error),
-        "steady_max_error" => Some(m.steady_max_error),
-        "turn_rate_total_variation_per_s" => Some(m.turn_rate_total_variation_per_s),
-        "turn_rate_sign_flips_per_s" => Some(m.turn_rate_sign_flips_per_s),
-        "saturated_fraction" => Some(m.saturated_fraction),
-        "steady_turn_rate_sign_flips_per_s" => Some(m.steady_turn_rate_sign_flips_per_s),
-        "steady_turn_rate_total_variation_per_s" => Some(m.steady_turn_rate_total_variation_per_s),
-        "steady_saturated_fraction" => Some(m.steady_saturated_fraction),
-        "peak_abs_error" => Some(m.peak_abs_error),
-        "path_length" => Some(m.path_length),
-        "exact_fallback_fraction" => m.exact_fallback_fraction,
-        _ => None,
-    }
+    LawMetrics::metric(name).and_then(|d| (d.get)(m))
+}
+
+/// Whether `name` is a metric a sweep can rank by.
+pub fn is_metric(name: &str) -> bool {
+    metrics().any(|m| m.key == name)
 }
 
 /// Reads a sweep file or a sweep preset's name.
@@ -271,7 +283,7 @@ fn axis_values(
     file: &str,
     at: &str,
     v: &toml::Value,
-    param: &Param,
+    param: &Swept,
 ) -> Result<Vec<f64>, SweepError> {
     let field = format!("{at}.values");
     let values = match v {
@@ -327,7 +339,7 @@ fn axis_values(
                 }
             };
             match get("stop")? {
-                None if *param == Param::Seed => (0..count).map(|i| start + i as f64).collect(),
+                None if *param == Swept::Seed => (0..count).map(|i| start + i as f64).collect(),
                 None => return Err(invalid(file, format!("{field}.stop"), "required")),
                 Some(stop) => {
                     if scale == "log" && !(start > 0.0 && stop > 0.0) {
@@ -383,7 +395,7 @@ fn axis_values(
             format!("{v}: must be finite"),
         ));
     }
-    if *param == Param::Seed
+    if *param == Swept::Seed
         && let Some(v) = values
             .iter()
             .find(|v| !(v.fract() == 0.0 && **v >= 0.0 && **v < 9.0e15))
@@ -501,13 +513,13 @@ impl Sweep {
             })?;
         }
         let metric = string("metric")?.unwrap_or_else(|| "steady_rms_error".to_owned());
-        if !METRICS.contains(&metric.as_str()) {
+        if !is_metric(&metric) {
             return Err(invalid(
                 file,
                 "metric",
                 format!(
                     "`{metric}` is not a metric (expected one of: {})",
-                    METRICS.join(", ")
+                    metric_names()
                 ),
             ));
         }
@@ -544,10 +556,11 @@ impl Sweep {
                     "required: the parameter's path",
                 )
             })?;
-            let param = Param::parse(pname).map_err(|m| invalid(file, format!("{at}.param"), m))?;
-            param
-                .check(&base)
-                .map_err(|m| invalid(file, format!("{at}.param"), m))?;
+            let param = Swept::parse(pname).map_err(|m| invalid(file, format!("{at}.param"), m))?;
+            if let Swept::Param(p) = &param {
+                p.check(&base)
+                    .map_err(|m| invalid(file, format!("{at}.param"), m))?;
+            }
             let values = axis_values(
                 file,
                 &at,
@@ -690,7 +703,7 @@ impl Sweep {
                 ));
             }
         };
-        if axes.iter().any(|a| a.param == Param::Seed)
+        if axes.iter().any(|a| a.param == Swept::Seed)
             && random_target.is_none()
             && base.estimate.is_none()
         {
@@ -747,14 +760,21 @@ impl Sweep {
         // Seeds first (they replace the target), the standoff ratio last of
         // the axes (it reads the vehicle's speed and turn rate), then links.
         let mut order: Vec<usize> = (0..self.axes.len()).collect();
-        order.sort_by_key(|&k| match self.axes[k].param {
-            Param::Seed => 0,
-            Param::StandoffRatio => 2,
-            _ => 1,
+        order.sort_by_key(|&k| match &self.axes[k].param {
+            Swept::Seed => 0,
+            Swept::Param(p) if p.is_derived() => 2,
+            Swept::Param(_) => 1,
         });
         for k in order {
             let (param, v) = (&self.axes[k].param, values[k]);
-            if *param == Param::Seed {
+            let point_error = |message: String| SweepError::Invalid {
+                file: self.source.clone(),
+                field: format!("axes[{k}].param"),
+                message,
+            };
+            if let Swept::Param(p) = param {
+                p.set(&mut s, v).map_err(point_error)?;
+            } else {
                 let seed = v as u64;
                 if let Some(rt) = &self.random_target {
                     s.target = rt.path(seed, s.target.start);
@@ -764,8 +784,6 @@ impl Sweep {
                         .seed
                         .wrapping_add(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15));
                 }
-            } else {
-                param.set(&mut s, v);
             }
             s.validate(&self.source)
                 .map_err(|source| SweepError::Point {
@@ -777,8 +795,13 @@ impl Sweep {
                 })?;
         }
         for (k, l) in self.links.iter().enumerate() {
-            let v = l.offset + l.scale * l.from.get(&s);
-            l.param.set(&mut s, v);
+            let link_error = |message: String| SweepError::Invalid {
+                file: self.source.clone(),
+                field: format!("links[{k}]"),
+                message,
+            };
+            let v = l.offset + l.scale * l.from.get(&s).map_err(link_error)?;
+            l.param.set(&mut s, v).map_err(link_error)?;
             s.validate(&self.source)
                 .map_err(|source| SweepError::Point {
                     file: self.source.clone(),
@@ -816,14 +839,13 @@ impl Sweep {
             let _ = write!(h, ",{}", a.param);
         }
         h.push_str(",law");
-        for m in METRICS {
-            let _ = write!(h, ",{m}");
+        for m in metrics() {
+            let _ = write!(h, ",{}", m.key);
         }
         for i in 0..self.base.obstacles.len() {
-            let _ = write!(
-                h,
-                ",obstacle{i}_min_distance,obstacle{i}_min_distance_over_radius,obstacle{i}_time_inside_s"
-            );
+            for m in ObstacleClearance::METRICS {
+                let _ = write!(h, ",obstacle{i}_{}", m.key);
+            }
         }
         h.push_str(",warnings");
         h
@@ -928,15 +950,13 @@ pub fn to_csv(sweep: &Sweep, results: &[PointResult]) -> String {
                 let _ = write!(out, ",{v:?}");
             }
             let _ = write!(out, ",{}", m.law);
-            for name in METRICS {
-                let _ = write!(out, ",{}", cell(metric_value(m, name)));
+            for d in metrics() {
+                let _ = write!(out, ",{}", cell((d.get)(m)));
             }
             for o in &m.obstacles {
-                let _ = write!(
-                    out,
-                    ",{:?},{:?},{:?}",
-                    o.min_distance, o.min_distance_over_radius, o.time_inside_s
-                );
+                for d in ObstacleClearance::METRICS {
+                    let _ = write!(out, ",{}", cell((d.get)(o)));
+                }
             }
             let _ = writeln!(out, ",{}", r.warnings.join(";"));
         }
@@ -1040,7 +1060,7 @@ pub fn summary(sweep: &Sweep, results: &[PointResult], metric: &str) -> String {
         results.len(),
         sweep.base.laws.len()
     );
-    let seed_axis = sweep.axes.iter().position(|a| a.param == Param::Seed);
+    let seed_axis = sweep.axes.iter().position(|a| a.param == Swept::Seed);
     let fmt_point = |r: &PointResult| {
         sweep
             .axes
@@ -1097,7 +1117,7 @@ pub fn summary(sweep: &Sweep, results: &[PointResult], metric: &str) -> String {
             }
             for (li, law) in sweep.base.laws.iter().enumerate() {
                 let _ = writeln!(out, "  {}", law.name());
-                for name in METRICS {
+                for name in metrics().map(|d| d.key) {
                     let mut vals = Vec::new();
                     let mut nulls = 0;
                     for r in results.iter().filter(|r| match (g, other) {

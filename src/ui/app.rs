@@ -20,7 +20,7 @@ use crate::presets;
 use crate::sim::{Leg, Scenario, World};
 
 use super::bench::{Bench, BenchAction, BenchConfig};
-use super::commands::{Command, OBSTACLE_RADIUS_MAX, OBSTACLE_RADIUS_MIN};
+use super::commands::Command;
 use super::controls::{self, ControlsInput};
 use super::plots;
 use super::state::{Flying, RunMode, SIM_SPEED_RANGE, Settings};
@@ -290,12 +290,30 @@ impl App {
     pub fn apply(&mut self, cmd: Command) {
         match cmd {
             Command::SetParam(p, v) => {
-                let base = self.base_legs.clone();
-                self.edit(|s| p.set(s, v, &base));
+                let Some(slider) = p.info().meta.slider else {
+                    return;
+                };
+                if !v.is_finite() {
+                    return;
+                }
+                let v = v.clamp(slider.lo, slider.hi);
+                // The target speed scales the legs as loaded, so passing
+                // through 0 loses nothing of their shape.
+                let base = (p.to_string() == "target.speed").then(|| self.base_legs.clone());
+                self.edit(|s| {
+                    if let Some(legs) = base.filter(|b| b.len() == s.target.legs.len()) {
+                        s.target.legs = legs;
+                    }
+                    if let Err(e) = p.set(s, v) {
+                        debug_assert!(false, "slider {p}: {e}");
+                    }
+                });
             }
-            Command::SetOrbit(o) => self.edit(|s| s.guidance.orbit = o),
-            Command::SetHeadingMode(m) => self.edit(|s| s.vehicle.heading_mode = m),
-            Command::SetLyapunovMode(m) => self.edit(|s| s.guidance.lyapunov_mode = m),
+            Command::SetChoice(path, name) => self.edit(|s| {
+                if let Err(e) = crate::sim::params::set_choice(s, &path, &name) {
+                    debug_assert!(false, "choice {path}: {e}");
+                }
+            }),
             Command::SetLawFlown(law, on) => self.edit(|s| {
                 let mut laws: Vec<_> = crate::field::LawKind::ALL
                     .into_iter()
@@ -317,8 +335,9 @@ impl App {
             }
             Command::AddObstacle { at } => {
                 if at.is_finite() {
-                    let r = (self.scenario.guidance.standoff_radius * 0.6)
-                        .clamp(OBSTACLE_RADIUS_MIN * 10.0, OBSTACLE_RADIUS_MAX / 2.0);
+                    let (lo, hi) = obstacle_radius_range();
+                    let r =
+                        (self.scenario.guidance.standoff_radius * 0.6).clamp(lo * 10.0, hi / 2.0);
                     let like = self.scenario.obstacles.last().copied();
                     self.edit(|s| {
                         s.obstacles.push(Obstacle {
@@ -334,7 +353,8 @@ impl App {
             }
             Command::ResizeObstacle { index, radius } => {
                 if radius.is_finite() {
-                    let r = radius.clamp(OBSTACLE_RADIUS_MIN, OBSTACLE_RADIUS_MAX);
+                    let (lo, hi) = obstacle_radius_range();
+                    let r = radius.clamp(lo, hi);
                     self.edit(|s| {
                         if let Some(o) = s.obstacles.get_mut(index) {
                             o.radius = r;
@@ -343,20 +363,6 @@ impl App {
                     });
                 }
             }
-            Command::SetObstacleWeight { index, weight } => {
-                if weight.is_finite() {
-                    self.edit(|s| {
-                        if let Some(o) = s.obstacles.get_mut(index) {
-                            o.weight = weight.clamp(0.0, 200.0);
-                        }
-                    });
-                }
-            }
-            Command::SetObstacleActivation { index, activation } => self.edit(|s| {
-                if let Some(o) = s.obstacles.get_mut(index) {
-                    o.activation = activation;
-                }
-            }),
             Command::DeleteObstacle { index } => {
                 if index < self.scenario.obstacles.len() {
                     self.edit(|s| {
@@ -624,6 +630,14 @@ impl App {
             }
         }
     }
+}
+
+/// The obstacle radius slider's range (the rim drag keeps to it too).
+pub fn obstacle_radius_range() -> (f64, f64) {
+    crate::sim::params::Param::parse("obstacles[0].radius")
+        .ok()
+        .and_then(|p| p.info().meta.slider)
+        .map_or((0.1, 100.0), |s| (s.lo, s.hi))
 }
 
 /// Writes an egui screenshot as PNG.

@@ -6,11 +6,11 @@
 use eframe::egui;
 use egui::{Color32, RichText};
 
-use crate::field::{Activation, LawKind, LyapunovMode, Orbit, Part};
+use crate::field::{LawKind, Part};
 use crate::presets::SCENARIO_PRESETS;
-use crate::sim::{HeadingMode, Scenario};
+use crate::sim::{Scenario, params};
 
-use super::commands::{Command, ObstacleParam, Param};
+use super::commands::{Command, Param};
 use super::state::{ColorScale, GRID_DENSITY_RANGE, RunMode, SIM_SPEED_RANGE, ViewSettings};
 use super::world_view::{PaletteObstacle, law_color};
 
@@ -172,45 +172,15 @@ pub fn show(
                     cmds.push(Command::Select(if sel { None } else { Some(i) }));
                 }
             }
-            if let Some(i) = input.selected
-                && let Some(o) = s.obstacles.get(i)
-            {
+            if let Some(i) = input.selected.filter(|&i| i < s.obstacles.len()) {
                 ui.separator();
                 ui.label(RichText::new(format!("obstacle {i}")).strong());
-                let mut radius = o.radius;
-                if ui
-                    .add(
-                        egui::Slider::new(&mut radius, ObstacleParam::Radius.range())
-                            .logarithmic(true)
-                            .text(ObstacleParam::Radius.label()),
-                    )
-                    .changed()
-                {
-                    cmds.push(Command::ResizeObstacle { index: i, radius });
-                }
-                let mut weight = o.weight;
-                if ui
-                    .add(
-                        egui::Slider::new(&mut weight, ObstacleParam::Weight.range())
-                            .text(ObstacleParam::Weight.label()),
-                    )
-                    .changed()
-                {
-                    cmds.push(Command::SetObstacleWeight { index: i, weight });
-                }
-                let mut act = o.activation;
-                ui.horizontal(|ui| {
-                    ui.label("activation");
-                    for a in Activation::ALL {
-                        ui.radio_value(&mut act, a, a.name());
+                for key in ["radius", "weight"] {
+                    if let Ok(p) = Param::parse(&format!("obstacles[{i}].{key}")) {
+                        param_slider(ui, s, p, cmds);
                     }
-                });
-                if act != o.activation {
-                    cmds.push(Command::SetObstacleActivation {
-                        index: i,
-                        activation: act,
-                    });
                 }
+                choice_radios(ui, s, &format!("obstacles[{i}].activation"), cmds);
                 if ui.button("Delete obstacle").clicked() {
                     cmds.push(Command::DeleteObstacle { index: i });
                 }
@@ -268,54 +238,28 @@ pub fn show(
             }
         });
 
+        // The declared sliders and choices: the guidance's, then the rest.
+        let sliders = params::sliders();
+        let choices = params::choice_paths();
+        let guidance = |p: &str| p.starts_with("guidance.");
         section(ui, "Guidance", |ui| {
-            for p in [
-                Param::G,
-                Param::H,
-                Param::L,
-                Param::StandoffRadius,
-                Param::PlaneOffset,
-            ] {
-                param_slider(ui, s, p, cmds);
+            for p in sliders.iter().filter(|p| guidance(&p.to_string())) {
+                param_slider(ui, s, p.clone(), cmds);
             }
-            let mut orbit = s.guidance.orbit;
-            ui.horizontal(|ui| {
-                ui.label("orbit");
-                ui.radio_value(&mut orbit, Orbit::Cw, "cw");
-                ui.radio_value(&mut orbit, Orbit::Ccw, "ccw");
-            });
-            if orbit != s.guidance.orbit {
-                cmds.push(Command::SetOrbit(orbit));
-            }
-            let mut lm = s.guidance.lyapunov_mode;
-            ui.horizontal(|ui| {
-                ui.label("Lyapunov moving target");
-                ui.radio_value(&mut lm, LyapunovMode::Add, "add");
-                ui.radio_value(&mut lm, LyapunovMode::Exact, "exact");
-            });
-            if lm != s.guidance.lyapunov_mode {
-                cmds.push(Command::SetLyapunovMode(lm));
+            for path in choices.iter().filter(|p| guidance(p)) {
+                choice_radios(ui, s, path, cmds);
             }
         });
 
         section(ui, "Vehicle, target, wind", |ui| {
-            for p in [
-                Param::VehicleSpeed,
-                Param::TurnRateDegS,
-                Param::TargetSpeed,
-                Param::WindSpeed,
-                Param::WindDirectionDeg,
-            ] {
-                param_slider(ui, s, p, cmds);
+            for p in sliders.iter().filter(|p| !guidance(&p.to_string())) {
+                param_slider(ui, s, p.clone(), cmds);
             }
-            let mut hm = s.vehicle.heading_mode;
-            ui.horizontal(|ui| {
-                ui.label("heading");
-                ui.radio_value(&mut hm, HeadingMode::BangBang, "bang-bang");
-                ui.radio_value(&mut hm, HeadingMode::RateLimited, "rate-limited");
-            });
-            if hm != s.vehicle.heading_mode {
-                cmds.push(Command::SetHeadingMode(hm));
+            for path in choices
+                .iter()
+                .filter(|p| !guidance(p) && !p.contains("[i]"))
+            {
+                choice_radios(ui, s, path, cmds);
             }
             ui.label("laws flown");
             ui.horizontal_wrapped(|ui| {
@@ -345,15 +289,38 @@ fn section(ui: &mut egui::Ui, title: &str, body: impl FnOnce(&mut egui::Ui)) {
         .show(ui, body);
 }
 
+/// A parameter's declared slider (label, range, scale).
 fn param_slider(ui: &mut egui::Ui, s: &Scenario, p: Param, cmds: &mut Vec<Command>) {
-    let mut v = p.get(s);
-    let r = ui.add(
-        egui::Slider::new(&mut v, p.range())
-            .logarithmic(p.logarithmic())
-            .clamping(egui::SliderClamping::Always)
-            .text(p.label()),
-    );
+    let (Some(slider), Ok(mut v)) = (p.info().meta.slider, p.get(s)) else {
+        return;
+    };
+    let r = ui
+        .add(
+            egui::Slider::new(&mut v, slider.lo..=slider.hi)
+                .logarithmic(slider.log)
+                .clamping(egui::SliderClamping::Always)
+                .text(slider.label),
+        )
+        .on_hover_text(p.info().meta.doc);
     if r.changed() {
         cmds.push(Command::SetParam(p, v));
+    }
+}
+
+/// A declared choice as radio buttons, labelled by its key.
+fn choice_radios(ui: &mut egui::Ui, s: &Scenario, path: &str, cmds: &mut Vec<Command>) {
+    let Ok((now, names)) = params::choice(s, path) else {
+        return;
+    };
+    let key = path.rsplit('.').next().unwrap_or(path).replace('_', " ");
+    let mut picked = now;
+    ui.horizontal(|ui| {
+        ui.label(key);
+        for n in names {
+            ui.radio_value(&mut picked, n, n);
+        }
+    });
+    if picked != now {
+        cmds.push(Command::SetChoice(path.to_owned(), picked.to_owned()));
     }
 }

@@ -4,7 +4,7 @@
 //! - [`app`]: the [`App`] (state, the frame loop, applying commands,
 //!   persistence, screenshots, the frame benchmark).
 //! - [`commands`]: what widgets ask for ([`Command`]) and the table of
-//!   scenario sliders with their ranges ([`Param`]).
+//!   scenario values by their declared paths ([`Param`]).
 //! - [`state`]: saved settings apart from runtime state (world, bounded
 //!   trails and plot history).
 //! - [`controls`], [`world_view`], [`plots`]: the three panels.

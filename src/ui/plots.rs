@@ -6,7 +6,8 @@ use eframe::egui;
 use egui::{Color32, RichText};
 use egui_plot::{Axis, Legend, Line, LineStyle, Plot, Span, VLine};
 
-use crate::sim::{LawMetrics, Scenario};
+use crate::decl::Metrics as _;
+use crate::sim::{LawMetrics, ObstacleClearance, Scenario};
 
 use super::state::Flying;
 use super::world_view::law_color;
@@ -113,54 +114,9 @@ fn error_plot(
         });
 }
 
+/// Every declared metric, its label and precision, "—" where it does not
+/// exist yet; then each obstacle's clearance.
 fn metrics_table(ui: &mut egui::Ui, scenario: &Scenario, metrics: &[LawMetrics]) {
-    let opt = |v: Option<f64>, p: usize| v.map_or("—".to_owned(), |x| format!("{x:.p$}"));
-    let num = |v: f64, p: usize| format!("{v:.p$}");
-    type Row<'a> = (&'a str, Box<dyn Fn(&LawMetrics) -> String + 'a>);
-    let rows: Vec<Row<'_>> = vec![
-        (
-            "first entry (s)",
-            Box::new(move |m| opt(m.first_entry_time_s, 1)),
-        ),
-        (
-            "convergence (s)",
-            Box::new(move |m| opt(m.convergence_time_s, 1)),
-        ),
-        (
-            "rms err after conv.",
-            Box::new(move |m| opt(m.rms_error_after_convergence, 4)),
-        ),
-        (
-            "max err after conv.",
-            Box::new(move |m| opt(m.max_error_after_convergence, 4)),
-        ),
-        (
-            "steady rms error",
-            Box::new(move |m| num(m.steady_rms_error, 4)),
-        ),
-        (
-            "steady max error",
-            Box::new(move |m| num(m.steady_max_error, 4)),
-        ),
-        (
-            "turn-rate TV (rad/s²)",
-            Box::new(move |m| num(m.turn_rate_total_variation_per_s, 3)),
-        ),
-        (
-            "sign flips (1/s)",
-            Box::new(move |m| num(m.turn_rate_sign_flips_per_s, 3)),
-        ),
-        (
-            "saturated fraction",
-            Box::new(move |m| num(m.saturated_fraction, 3)),
-        ),
-        ("peak |error|", Box::new(move |m| num(m.peak_abs_error, 3))),
-        ("path length", Box::new(move |m| num(m.path_length, 1))),
-        (
-            "exact fallback frac.",
-            Box::new(move |m| opt(m.exact_fallback_fraction, 3)),
-        ),
-    ];
     egui::Grid::new("metrics")
         .striped(true)
         .num_columns(metrics.len() + 1)
@@ -170,26 +126,27 @@ fn metrics_table(ui: &mut egui::Ui, scenario: &Scenario, metrics: &[LawMetrics])
                 ui.label(RichText::new(&m.law).strong().color(law_color(*law)));
             }
             ui.end_row();
-            for (label, f) in &rows {
-                ui.label(*label);
+            for d in LawMetrics::METRICS {
+                ui.label(d.label).on_hover_text(d.doc);
                 for m in metrics {
-                    ui.monospace(f(m));
+                    ui.monospace(d.show(m));
                 }
                 ui.end_row();
             }
             let n_obs = metrics.first().map_or(0, |m| m.obstacles.len());
             for i in 0..n_obs {
-                ui.label(format!("obst. {i} min dist / R"));
-                for m in metrics {
-                    match m.obstacles.get(i) {
-                        Some(o) => ui.monospace(format!(
-                            "{:.2} / {:.2}",
-                            o.min_distance, o.min_distance_over_radius
-                        )),
-                        None => ui.monospace("—"),
-                    };
+                for d in ObstacleClearance::METRICS {
+                    ui.label(format!("obst. {i} {}", d.label))
+                        .on_hover_text(d.doc);
+                    for m in metrics {
+                        ui.monospace(
+                            m.obstacles
+                                .get(i)
+                                .map_or_else(|| "—".to_owned(), |o| d.show(o)),
+                        );
+                    }
+                    ui.end_row();
                 }
-                ui.end_row();
             }
         });
 }
