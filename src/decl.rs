@@ -120,7 +120,7 @@ pub struct Meta {
     pub unit: &'static str,
     /// Whether the file holds it in degrees (memory: radians).
     pub degrees: bool,
-    /// Default.
+    /// What an absent key means.
     pub default: Default,
     /// Valid values (numbers, in the file's units).
     pub rule: Rule,
@@ -420,45 +420,35 @@ pub trait Value: Sized + Clone {
     /// The file's value (`None`: leave the key out).
     fn write(&self, meta: &Meta) -> Option<Self::File>;
     /// Checks the rule; `at` is the key path.
-    fn check(&self, meta: &Meta, at: &str) -> Result<(), Invalid> {
-        let _unused = (meta, at);
+    fn check(&self, _meta: &Meta, _at: &str) -> Result<(), Invalid> {
         Ok(())
     }
     /// The number at `rest` inside this value, in the file's units.
-    fn get_at(&self, meta: &Meta, rest: &[Seg<'_>]) -> Result<f64, String> {
-        let _unused = (meta, rest);
+    fn get_at(&self, _meta: &Meta, _rest: &[Seg<'_>]) -> Result<f64, String> {
         Err("is not a number".to_owned())
     }
     /// Sets the number at `rest` (file units).
-    fn set_at(&mut self, meta: &Meta, rest: &[Seg<'_>], v: f64) -> Result<(), String> {
-        let _unused = (meta, rest, v);
+    fn set_at(&mut self, _meta: &Meta, _rest: &[Seg<'_>], _v: f64) -> Result<(), String> {
         Err("is not a number".to_owned())
     }
     /// What is declared about the number at `rest` (checked on the type
     /// alone, so a path can be checked before any scenario exists).
-    fn info(meta: &Meta, rest: &[Seg<'_>]) -> Result<Info, String> {
-        let _unused = (meta, rest);
+    fn info(_meta: &Meta, _rest: &[Seg<'_>]) -> Result<Info, String> {
         Err("is not a number".to_owned())
     }
     /// Every number path inside a value of this type, below `prefix`.
-    fn paths(prefix: &str, out: &mut Vec<String>) {
-        let _unused = (prefix, out);
-    }
+    fn paths(_prefix: &str, _out: &mut Vec<String>) {}
     /// The choice at `rest` inside this value: its current name and every
     /// name it can take.
-    fn choice_at(&self, rest: &[Seg<'_>]) -> Result<(&'static str, Vec<&'static str>), String> {
-        let _unused = rest;
+    fn choice_at(&self, _rest: &[Seg<'_>]) -> Result<(&'static str, Vec<&'static str>), String> {
         Err("is not a choice".to_owned())
     }
     /// Sets the choice at `rest` by name.
-    fn set_choice_at(&mut self, rest: &[Seg<'_>], name: &str) -> Result<(), String> {
-        let _unused = (rest, name);
+    fn set_choice_at(&mut self, _rest: &[Seg<'_>], _name: &str) -> Result<(), String> {
         Err("is not a choice".to_owned())
     }
     /// Every choice path inside a value of this type, below `prefix`.
-    fn choice_paths(prefix: &str, out: &mut Vec<String>) {
-        let _unused = (prefix, out);
-    }
+    fn choice_paths(_prefix: &str, _out: &mut Vec<String>) {}
     /// The README rows for this field (`key`) inside section `section`.
     fn rows(section: &str, key: &str, meta: &Meta, out: &mut Vec<Row>) {
         let field = if section.is_empty() {
@@ -1044,8 +1034,7 @@ pub trait Section: SectionFields {
         None
     }
     /// Rules between fields (beyond each field's own rule).
-    fn check_more(&self, at: &At) -> Result<(), Invalid> {
-        let _unused = at;
+    fn check_more(&self, _at: &At) -> Result<(), Invalid> {
         Ok(())
     }
     /// Every field's rule, then [`Section::check_more`].

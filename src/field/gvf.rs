@@ -26,17 +26,6 @@ pub enum GvfMode {
     Normalized,
 }
 
-/// One of the three GVF parts.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum GvfPart {
-    /// `V_conv`, towards the circle from both sides.
-    Convergence,
-    /// `V_circ`, along the circle in the orbit direction.
-    Circulation,
-    /// `V_tv`, the radial part of the target's velocity.
-    TimeVarying,
-}
-
 /// The three raw parts at one point (horizontal components, plus the
 /// convergence part's vertical one, which the normalized mode needs).
 #[derive(Clone, Copy, Debug)]

@@ -219,8 +219,7 @@ pub trait GuidanceLaw: Send + Sync {
 
     /// Whether the law can fall back (Lyapunov `exact`), so the metrics
     /// report `exact_fallback_fraction`.
-    fn reports_exact_fallback(&self, config: &FieldConfig) -> bool {
-        let _ = config;
+    fn reports_exact_fallback(&self, _config: &FieldConfig) -> bool {
         false
     }
 }

@@ -20,7 +20,7 @@ crate::decl::choice! {
 /// The vehicle's state.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Vehicle {
-    /// Position.
+    /// Position in the world frame.
     pub position: DVec2,
     /// Heading in radians, wrapped to [−π, π).
     pub heading: f64,

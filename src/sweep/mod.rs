@@ -128,9 +128,9 @@ pub struct Link {
     pub param: Param,
     /// The parameter read.
     pub from: Param,
-    /// Factor.
+    /// `scale` in `param = offset + scale · from`.
     pub scale: f64,
-    /// Offset.
+    /// `offset` in `param = offset + scale · from`.
     pub offset: f64,
 }
 
