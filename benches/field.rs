@@ -45,7 +45,7 @@ fn bench(c: &mut Criterion) {
             let spec = BatchSpec {
                 config: &config,
                 target,
-                law,
+                law: law.law(),
                 part,
             };
             g.bench_function(format!("{}/{}", law.name(), part.name()), |b| {
@@ -66,7 +66,7 @@ fn bench(c: &mut Criterion) {
     let spec = BatchSpec {
         config: &config,
         target,
-        law: LawKind::GvfSum,
+        law: LawKind::GvfSum.law(),
         part: Part::Law,
     };
     g.bench_function("gvf-sum/law", |b| {

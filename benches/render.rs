@@ -34,7 +34,7 @@ fn figure(n: u32) -> Figure {
     let spec = BatchSpec {
         config: &config,
         target: TargetState::default(),
-        law: LawKind::GvfSum,
+        law: LawKind::GvfSum.law(),
         part: Part::Law,
     };
     let style = QuiverStyle {

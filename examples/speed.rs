@@ -142,7 +142,7 @@ fn main() -> anyhow::Result<()> {
             let spec = BatchSpec {
                 config: &config,
                 target,
-                law,
+                law: law.law(),
                 part: Part::Law,
             };
             laws[i].push(

@@ -97,7 +97,7 @@ fn check_against_f64(kernel: Kernel) -> f64 {
             let spec = BatchSpec {
                 config: cfg,
                 target: *target,
-                law: LawKind::GvfSum,
+                law: LawKind::GvfSum.law(),
                 part,
             };
             let (fx, fy) = eval32(&spec, kernel, xs, ys, true);
@@ -106,15 +106,15 @@ fn check_against_f64(kernel: Kernel) -> f64 {
                 // The f64 field at the f32 point: only the evaluation differs.
                 let p = DVec2::new(f64::from(xs[i]), f64::from(ys[i]));
                 let exact = cfg
-                    .part(LawKind::GvfSum, part, target, p)
+                    .part(LawKind::GvfSum.law(), part, target, p)
                     .unwrap_or_default();
                 let law = cfg
-                    .part(LawKind::GvfSum, Part::Law, target, p)
+                    .part(LawKind::GvfSum.law(), Part::Law, target, p)
                     .unwrap_or_default();
                 let terms: f64 = [Part::Convergence, Part::Circulation, Part::TimeVarying]
                     .iter()
                     .map(|&q| {
-                        cfg.part(LawKind::GvfSum, q, target, p)
+                        cfg.part(LawKind::GvfSum.law(), q, target, p)
                             .unwrap_or_default()
                             .length()
                     })
@@ -167,7 +167,7 @@ fn the_avx2_fma_kernel_points_within_a_milliradian() {
     let spec = BatchSpec {
         config: cfg,
         target: *target,
-        law: LawKind::GvfSum,
+        law: LawKind::GvfSum.law(),
         part: Part::Law,
     };
     let auto = eval32(&spec, Kernel::Auto, xs, ys, false);
@@ -202,7 +202,7 @@ fn the_switch_changes_nothing_where_there_is_no_kernel() {
             let spec = BatchSpec {
                 config: &cfg,
                 target,
-                law,
+                law: law.law(),
                 part,
             };
             let mut outs = Vec::new();
@@ -241,7 +241,7 @@ fn the_switch_changes_nothing_where_there_is_no_kernel() {
     let spec = BatchSpec {
         config: &cfg,
         target,
-        law: LawKind::GvfSum,
+        law: LawKind::GvfSum.law(),
         part: Part::Total,
     };
     let a = eval32(&spec, Kernel::Auto, &xs, &ys, true);

@@ -38,7 +38,7 @@ fn batch_f64_equals_scalar_and_parallel_equals_serial() {
             let spec = BatchSpec {
                 config: &cfg,
                 target,
-                law,
+                law: law.law(),
                 part,
             };
             let (mut ox, mut oy) = (vec![0.0; n], vec![0.0; n]);
@@ -49,7 +49,7 @@ fn batch_f64_equals_scalar_and_parallel_equals_serial() {
                 .unwrap_or_else(|e| panic!("{e}"));
             for i in 0..n {
                 let p = DVec2::new(xs[i], ys[i]);
-                let want = cfg.part(law, part, &target, p).unwrap_or_default();
+                let want = cfg.part(law.law(), part, &target, p).unwrap_or_default();
                 assert_eq!(
                     (ox[i].to_bits(), oy[i].to_bits()),
                     (want.x.to_bits(), want.y.to_bits()),
@@ -76,7 +76,7 @@ fn batch_f32_points_within_a_milliradian() {
             let spec = BatchSpec {
                 config: &cfg,
                 target,
-                law,
+                law: law.law(),
                 part,
             };
             let (mut fx, mut fy) = (vec![0.0f32; n], vec![0.0f32; n]);
@@ -86,7 +86,7 @@ fn batch_f32_points_within_a_milliradian() {
                 .map(|i| {
                     // The f64 field at the f32 point: isolates evaluation error.
                     let p = DVec2::new(xs32[i] as f64, ys32[i] as f64);
-                    cfg.part(law, part, &target, p).unwrap_or_default()
+                    cfg.part(law.law(), part, &target, p).unwrap_or_default()
                 })
                 .collect();
             for i in 0..n {
@@ -119,14 +119,14 @@ fn term_scale(cfg: &FieldConfig, t: &TargetState, law: LawKind, part: Part, p: D
         LawKind::Lyapunov => cfg.vehicle_speed + (t.velocity - cfg.wind).length(),
         _ => [Part::Convergence, Part::Circulation, Part::TimeVarying]
             .iter()
-            .map(|&q| cfg.part(law, q, t, p).unwrap_or_default().length())
+            .map(|&q| cfg.part(law.law(), q, t, p).unwrap_or_default().length())
             .sum(),
     };
     match part {
         Part::Total => 1.0 + obstacles,
         Part::Repulsion => obstacles,
         Part::Law => law_terms(),
-        _ => cfg.part(law, part, t, p).unwrap_or_default().length(),
+        _ => cfg.part(law.law(), part, t, p).unwrap_or_default().length(),
     }
 }
 
@@ -136,7 +136,7 @@ fn batch_rejects_mismatched_slices_and_missing_parts() {
     let spec = BatchSpec {
         config: &cfg,
         target,
-        law: LawKind::GvfSum,
+        law: LawKind::GvfSum.law(),
         part: Part::Law,
     };
     let (mut ox, mut oy) = (vec![0.0; 3], vec![0.0; xs.len()]);
@@ -145,7 +145,7 @@ fn batch_rejects_mismatched_slices_and_missing_parts() {
         Err(BatchError::LengthMismatch { .. })
     ));
     let lyap = BatchSpec {
-        law: LawKind::Lyapunov,
+        law: LawKind::Lyapunov.law(),
         part: Part::Circulation,
         ..spec
     };
@@ -179,7 +179,7 @@ fn batch_f32_holds_near_a_fast_target() {
             let spec = BatchSpec {
                 config: &cfg,
                 target,
-                law,
+                law: law.law(),
                 part,
             };
             let (mut fx, mut fy) = (vec![0.0f32; n], vec![0.0f32; n]);
@@ -187,7 +187,7 @@ fn batch_f32_holds_near_a_fast_target() {
                 .unwrap_or_else(|e| panic!("{e}"));
             for i in 0..n {
                 let p = DVec2::new(xs32[i] as f64, ys32[i] as f64);
-                let exact = cfg.part(law, part, &target, p).unwrap_or_default();
+                let exact = cfg.part(law.law(), part, &target, p).unwrap_or_default();
                 if exact.length() < 1e-3 * term_scale(&cfg, &target, law, part, p) {
                     continue;
                 }

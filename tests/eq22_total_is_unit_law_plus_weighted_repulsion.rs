@@ -112,7 +112,7 @@ fn hand_values_with_the_lyapunov_law() {
     assert_vec(total, unit_law + DVec2::new(1.5, -2.0), "two obstacles");
     // The part `total` of the batch/picture code is the same sum.
     let part = two
-        .part(LawKind::Lyapunov, Part::Total, &STILL, P)
+        .part(LawKind::Lyapunov.law(), Part::Total, &STILL, P)
         .unwrap_or_default();
     assert_vec(part, unit_law + DVec2::new(1.5, -2.0), "part total");
 }

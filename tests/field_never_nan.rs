@@ -41,7 +41,7 @@ fn check(cfg: &FieldConfig, target: TargetState, points: &[DVec2]) {
             let spec = BatchSpec {
                 config: cfg,
                 target,
-                law,
+                law: law.law(),
                 part,
             };
             let (mut ox, mut oy) = (vec![0.0; xs.len()], vec![0.0; xs.len()]);
@@ -65,7 +65,7 @@ fn check(cfg: &FieldConfig, target: TargetState, points: &[DVec2]) {
                 );
             }
             for &p in points {
-                let v = cfg.part(law, part, &target, p).unwrap_or_default();
+                let v = cfg.part(law.law(), part, &target, p).unwrap_or_default();
                 assert!(v.is_finite(), "{law} {part:?} at {p}: {v}");
             }
         }

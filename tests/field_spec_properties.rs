@@ -206,14 +206,16 @@ fn normalized_mode_drops_zero_length_parts() {
     let still = TargetState::default();
     let p = DVec2::new(0.0, 2.0); // on the circle: V_conv = 0 with Δz = 0
     let law = LawKind::GvfNormalized;
-    let conv = cfg.part(law, Part::Convergence, &still, p);
-    let tv = cfg.part(law, Part::TimeVarying, &still, p);
-    let circ = cfg.part(law, Part::Circulation, &still, p);
+    let conv = cfg.part(law.law(), Part::Convergence, &still, p);
+    let tv = cfg.part(law.law(), Part::TimeVarying, &still, p);
+    let circ = cfg.part(law.law(), Part::Circulation, &still, p);
     assert_eq!(conv, Some(DVec2::ZERO));
     assert_eq!(tv, Some(DVec2::ZERO));
     let circ = circ.unwrap_or_default();
     assert_close(circ.length(), 1.0, 1e-15, "û(V_circ)");
-    let v = cfg.part(law, Part::Law, &still, p).unwrap_or_default();
+    let v = cfg
+        .part(law.law(), Part::Law, &still, p)
+        .unwrap_or_default();
     assert_eq!(v, circ, "the law is the circulation part alone");
     // Tangential target motion: V_tv = 0 too.
     let tangential = TargetState {
@@ -221,12 +223,12 @@ fn normalized_mode_drops_zero_length_parts() {
         velocity: DVec2::new(1.0, 0.0),
     };
     assert_eq!(
-        cfg.part(law, Part::TimeVarying, &tangential, p),
+        cfg.part(law.law(), Part::TimeVarying, &tangential, p),
         Some(DVec2::ZERO)
     );
     // GVF parts do not exist for Lyapunov.
     assert_eq!(
-        cfg.part(LawKind::Lyapunov, Part::Convergence, &still, p),
+        cfg.part(LawKind::Lyapunov.law(), Part::Convergence, &still, p),
         None
     );
 }
@@ -245,7 +247,7 @@ fn the_centre_is_a_zero_of_every_gvf_part() {
     for law in [LawKind::GvfSum, LawKind::GvfNormalized] {
         for part in Part::ALL {
             assert_eq!(
-                cfg.part(law, part, &moving, moving.position),
+                cfg.part(law.law(), part, &moving, moving.position),
                 Some(DVec2::ZERO),
                 "{law} {part:?}"
             );

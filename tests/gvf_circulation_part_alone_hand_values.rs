@@ -113,7 +113,7 @@ fn both_gvf_laws_add_it_on_the_cpu_in_f64_and_f32() {
                 // The scalar code.
                 for (i, &p) in points.iter().enumerate() {
                     let got = cfg
-                        .part(law, Part::Circulation, &target, p)
+                        .part(law.law(), Part::Circulation, &target, p)
                         .unwrap_or_default();
                     assert_vec(got, want[i], 1e-15, &what(i));
                 }
@@ -121,7 +121,7 @@ fn both_gvf_laws_add_it_on_the_cpu_in_f64_and_f32() {
                 let spec = BatchSpec {
                     config: &cfg,
                     target,
-                    law,
+                    law: law.law(),
                     part: Part::Circulation,
                 };
                 for kernel in [Kernel::Auto, Kernel::Generic] {

@@ -33,7 +33,7 @@ const TARGET: TargetState = TargetState {
 
 fn conv(cfg: &FieldConfig, d: DVec2) -> DVec2 {
     cfg.part(
-        LawKind::GvfNormalized,
+        LawKind::GvfNormalized.law(),
         Part::Convergence,
         &TARGET,
         TARGET.position + d,
@@ -141,7 +141,7 @@ fn the_law_adds_the_unit_parts() {
     let cfg = config(1.0, 1.0, 1.0);
     let p = TARGET.position + DVec2::new(0.0, -0.5);
     let law = cfg
-        .part(LawKind::GvfNormalized, Part::Law, &TARGET, p)
+        .part(LawKind::GvfNormalized.law(), Part::Law, &TARGET, p)
         .unwrap_or_default();
     assert_vec(law, DVec2::new(-1.0, -0.6), "law");
 }

@@ -108,7 +108,7 @@ fn gvf_sum_gives_the_hand_values_on_every_code_path() {
         };
         let p = target.position + c.d;
         let law = cfg
-            .part(LawKind::GvfSum, Part::Law, &target, p)
+            .part(LawKind::GvfSum.law(), Part::Law, &target, p)
             .unwrap_or_default();
         assert!(
             (law - c.want).length() <= 1e-12 * c.want.length(),
@@ -122,7 +122,7 @@ fn gvf_sum_gives_the_hand_values_on_every_code_path() {
             let spec = BatchSpec {
                 config: &cfg,
                 target,
-                law: LawKind::GvfSum,
+                law: LawKind::GvfSum.law(),
                 part,
             };
             for kernel in [Kernel::Auto, Kernel::Generic] {

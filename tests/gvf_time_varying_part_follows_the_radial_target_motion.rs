@@ -108,17 +108,17 @@ fn both_gvf_laws_add_it_with_its_gain() {
             position: DVec2::new(1.0, -1.0),
             velocity: c.cdot,
         };
-        let part = |law| {
+        let part = |law: &dyn circumnav::field::GuidanceLaw| {
             cfg.part(law, Part::TimeVarying, &target, p)
-                .unwrap_or_else(|| panic!("{law} has a time-varying part"))
+                .unwrap_or_else(|| panic!("{} has a time-varying part", law.name()))
         };
         assert_vec(
-            part(LawKind::GvfSum),
+            part(LawKind::GvfSum.law()),
             2.0 * c.tv,
             &format!("gvf-sum, {}", c.what),
         );
         assert_vec(
-            part(LawKind::GvfNormalized),
+            part(LawKind::GvfNormalized.law()),
             2.0 * c.unit,
             &format!("gvf-normalized, {}", c.what),
         );
@@ -138,9 +138,9 @@ fn the_wind_does_not_enter_it() {
         position: DVec2::ZERO,
         velocity: DVec2::new(0.6, 0.8),
     };
-    let calm = cfg.part(LawKind::GvfSum, Part::TimeVarying, &target, D);
+    let calm = cfg.part(LawKind::GvfSum.law(), Part::TimeVarying, &target, D);
     cfg.wind = DVec2::new(-0.5, 0.25);
-    let windy = cfg.part(LawKind::GvfSum, Part::TimeVarying, &target, D);
+    let windy = cfg.part(LawKind::GvfSum.law(), Part::TimeVarying, &target, D);
     assert_eq!(calm, windy);
     assert_vec(windy.unwrap_or_default(), DVec2::new(0.6, 0.8), "with wind");
 }

@@ -155,7 +155,7 @@ fn the_builtin_law_gives_the_hand_values_around_a_still_target() {
             assert_vec(s.vector, want, &what);
             assert!(!s.exact_fallback, "{what}: add mode never falls back");
             let part = cfg
-                .part(LawKind::Lyapunov, Part::Law, &target, p)
+                .part(LawKind::Lyapunov.law(), Part::Law, &target, p)
                 .unwrap_or_else(|| panic!("{what}: no law part"));
             assert_vec(part, want, &what);
         }

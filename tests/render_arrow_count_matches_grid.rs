@@ -68,7 +68,7 @@ fn arrows_drawn_equal_grid_points() {
         let spec = BatchSpec {
             config: &config,
             target: TargetState::default(),
-            law,
+            law: law.law(),
             part,
         };
         let style = QuiverStyle {

@@ -17,7 +17,7 @@ fn frame(n: u32) -> WorldFrame {
     let spec = BatchSpec {
         config: &config,
         target: TargetState::default(),
-        law: LawKind::Lyapunov,
+        law: LawKind::Lyapunov.law(),
         part: Part::Law,
     };
     let quiver = Quiver::compute(

@@ -36,7 +36,7 @@ fn check(orbit: Orbit, scale: ColorScale) {
     let spec = BatchSpec {
         config: &config,
         target,
-        law: LawKind::GvfSum,
+        law: LawKind::GvfSum.law(),
         part: Part::Circulation,
     };
     let quiver = Quiver::compute(&spec, &grid, &style).expect("quiver");
@@ -56,7 +56,7 @@ fn check(orbit: Orbit, scale: ColorScale) {
             let p = grid.point(i, j);
             // The f64 field, straight from src/field.
             let v = config
-                .part(LawKind::GvfSum, Part::Circulation, &target, p)
+                .part(LawKind::GvfSum.law(), Part::Circulation, &target, p)
                 .expect("circulation exists for gvf-sum");
             // Circulation: (2 d_y, −2 d_x) clockwise, its negative ccw.
             let sign = if orbit == Orbit::Cw { 1.0 } else { -1.0 };

@@ -25,7 +25,7 @@ fn arrows_are_the_field() {
             let spec = circumnav::field::batch::BatchSpec {
                 config: &config,
                 target,
-                law,
+                law: law.law(),
                 part,
             };
             let q = Quiver::compute(&spec, &grid, &QuiverStyle::default());
@@ -42,7 +42,9 @@ fn arrows_are_the_field() {
                     let p = grid.point(i, j);
                     assert!((f64::from(a.position[0]) - p.x).abs() < 1e-5);
                     assert!((f64::from(a.position[1]) - p.y).abs() < 1e-5);
-                    let v = config.part(law, part, &target, p).expect("part exists");
+                    let v = config
+                        .part(law.law(), part, &target, p)
+                        .expect("part exists");
                     let got = DVec2::new(f64::from(a.vector[0]), f64::from(a.vector[1]));
                     assert!(
                         (f64::from(a.magnitude) - got.length()).abs()

@@ -32,7 +32,7 @@ fn lod_levels_and_splat_colours() {
     let spec = BatchSpec {
         config: &config,
         target: TargetState::default(),
-        law: LawKind::GvfSum,
+        law: LawKind::GvfSum.law(),
         part: Part::Circulation,
     };
     for (n, lod) in [(64u32, 0u32), (128, 1), (1024, 2)] {

@@ -22,7 +22,7 @@
 
 use rayon::prelude::*;
 
-use super::law::{FieldConfig, LawKind, Part, Prepared, TargetState};
+use super::law::{FieldConfig, GuidanceLaw, LawKind, Part, Prepared, TargetState};
 use super::obstacle::Obstacle;
 use super::real::{Real, V2};
 
@@ -45,7 +45,7 @@ pub enum BatchError {
     #[error("part `{part}` does not exist for law `{law}` (only the GVF laws have parts)")]
     PartNotForLaw {
         /// The law's name.
-        law: &'static str,
+        law: String,
         /// The part's name.
         part: &'static str,
     },
@@ -87,25 +87,27 @@ pub fn hand_kernel_available() -> bool {
 /// enough to balance two cores.
 const CHUNK: usize = 1 << 14;
 
-/// What to evaluate: a built-in law's part with the field's constants at one
-/// instant.
-#[derive(Clone, Copy, Debug)]
+/// What to evaluate: a law's part with the field's constants at one
+/// instant. Any [`GuidanceLaw`] works; the built-in ones
+/// ([`LawKind::law`]) take their vectorised paths, any other is evaluated
+/// point by point in f64 through [`FieldConfig::part`].
+#[derive(Clone, Copy)]
 pub struct BatchSpec<'a> {
     /// Parameters and obstacles.
     pub config: &'a FieldConfig,
     /// The target's state.
     pub target: TargetState,
     /// Which law.
-    pub law: LawKind,
+    pub law: &'a dyn GuidanceLaw,
     /// Which part.
     pub part: Part,
 }
 
 impl BatchSpec<'_> {
     fn check<T>(&self, xs: &[T], ys: &[T], ox: &[T], oy: &[T]) -> Result<(), BatchError> {
-        if !self.part.applies_to(self.law) {
+        if !self.law.has_part(self.part) {
             return Err(BatchError::PartNotForLaw {
-                law: self.law.name(),
+                law: self.law.name().to_owned(),
                 part: self.part.name(),
             });
         }
@@ -142,11 +144,15 @@ impl BatchSpec<'_> {
         out_y: &mut [T],
     ) -> Result<(), BatchError> {
         self.check(xs, ys, out_x, out_y)?;
+        let Some(kind) = self.law.builtin() else {
+            self.point_by_point(xs, ys, out_x, out_y);
+            return Ok(());
+        };
         let prep = Prepared::<T>::new(self.config, &self.target);
         dispatch(
             &prep,
             kernel,
-            self.law,
+            kind,
             self.part,
             &self.config.obstacles,
             xs,
@@ -180,17 +186,35 @@ impl BatchSpec<'_> {
         out_y: &mut [T],
     ) -> Result<(), BatchError> {
         self.check(xs, ys, out_x, out_y)?;
-        let prep = Prepared::<T>::new(self.config, &self.target);
-        let obstacles = &self.config.obstacles[..];
-        let (law, part) = (self.law, self.part);
-        xs.par_chunks(CHUNK)
+        let chunks = xs
+            .par_chunks(CHUNK)
             .zip(ys.par_chunks(CHUNK))
             .zip(out_x.par_chunks_mut(CHUNK))
-            .zip(out_y.par_chunks_mut(CHUNK))
-            .for_each(|(((x, y), ox), oy)| {
-                dispatch(&prep, kernel, law, part, obstacles, x, y, ox, oy)
-            });
+            .zip(out_y.par_chunks_mut(CHUNK));
+        let Some(kind) = self.law.builtin() else {
+            chunks.for_each(|(((x, y), ox), oy)| self.point_by_point(x, y, ox, oy));
+            return Ok(());
+        };
+        let prep = Prepared::<T>::new(self.config, &self.target);
+        let obstacles = &self.config.obstacles[..];
+        let part = self.part;
+        chunks.for_each(|(((x, y), ox), oy)| {
+            dispatch(&prep, kernel, kind, part, obstacles, x, y, ox, oy)
+        });
         Ok(())
+    }
+
+    /// Any law, one point at a time, in f64 (a law of one's own).
+    fn point_by_point<T: Real>(&self, xs: &[T], ys: &[T], ox: &mut [T], oy: &mut [T]) {
+        for (((x, y), ox), oy) in xs.iter().zip(ys).zip(ox).zip(oy) {
+            let p = glam::DVec2::new(x.to_f64(), y.to_f64());
+            let v = self
+                .config
+                .part(self.law, self.part, &self.target, p)
+                .unwrap_or_default();
+            *ox = T::from_f64(v.x);
+            *oy = T::from_f64(v.y);
+        }
     }
 }
 

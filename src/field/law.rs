@@ -222,13 +222,50 @@ pub trait GuidanceLaw: Send + Sync {
     fn reports_exact_fallback(&self, _config: &FieldConfig) -> bool {
         false
     }
+
+    /// The built-in law this is, if it is one (the batch evaluator then
+    /// takes that law's vectorised path; any other law is evaluated point
+    /// by point through [`GuidanceLaw::law_vector`]).
+    fn builtin(&self) -> Option<LawKind> {
+        None
+    }
+
+    /// Whether a picture can show `part` of this law: `total`, `law` and
+    /// `repulsion` for every law, the three GVF parts for the GVF laws.
+    fn has_part(&self, part: Part) -> bool {
+        match self.builtin() {
+            Some(kind) => part.applies_to(kind),
+            None => matches!(part, Part::Total | Part::Law | Part::Repulsion),
+        }
+    }
 }
 
 /// One of the three built-in laws as a [`GuidanceLaw`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct BuiltinLaw(pub LawKind);
 
+impl LawKind {
+    /// The built-in law as a [`GuidanceLaw`] (for the batch evaluator and
+    /// anything else that takes any law).
+    pub fn law(self) -> &'static dyn GuidanceLaw {
+        const LAWS: [BuiltinLaw; 3] = [
+            BuiltinLaw(LawKind::GvfSum),
+            BuiltinLaw(LawKind::GvfNormalized),
+            BuiltinLaw(LawKind::Lyapunov),
+        ];
+        match self {
+            Self::GvfSum => &LAWS[0],
+            Self::GvfNormalized => &LAWS[1],
+            Self::Lyapunov => &LAWS[2],
+        }
+    }
+}
+
 impl GuidanceLaw for BuiltinLaw {
+    fn builtin(&self) -> Option<LawKind> {
+        Some(self.0)
+    }
+
     fn name(&self) -> &str {
         self.0.name()
     }
@@ -269,17 +306,28 @@ impl FieldConfig {
         (total, s)
     }
 
-    /// One part of a built-in law at `p` (see [`Part`]); `None` when the part
+    /// One part of any law at `p` (see [`Part`]); `None` when the part
     /// does not exist for the law.
-    pub fn part(&self, law: LawKind, part: Part, target: &TargetState, p: DVec2) -> Option<DVec2> {
-        if !part.applies_to(law) {
+    pub fn part(
+        &self,
+        law: &dyn GuidanceLaw,
+        part: Part,
+        target: &TargetState,
+        p: DVec2,
+    ) -> Option<DVec2> {
+        if !law.has_part(part) {
             return None;
         }
-        let prep = Prepared::<f64>::new(self, target);
-        Some(
-            prep.eval(law, part, &self.obstacles, V2::from_glam(p))
+        Some(match law.builtin() {
+            Some(kind) => Prepared::<f64>::new(self, target)
+                .eval(kind, part, &self.obstacles, V2::from_glam(p))
                 .to_glam(),
-        )
+            None => match part {
+                Part::Law => law.law_vector(self, target, p).vector.finite_or_zero(),
+                Part::Repulsion => self.repulsion(p),
+                _ => self.total(law, target, p).0,
+            },
+        })
     }
 }
 

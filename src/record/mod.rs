@@ -602,7 +602,7 @@ fn log_field(
     BatchSpec {
         config: world.field_config(),
         target,
-        law: field.law,
+        law: field.law.law(),
         part: field.part,
     }
     .eval::<f64>(&xs, &ys, &mut ox, &mut oy)

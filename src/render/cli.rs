@@ -278,7 +278,7 @@ pub fn run(args: &FieldArgs) -> Result<FieldSummary, FieldError> {
         let spec = BatchSpec {
             config: world.field_config(),
             target,
-            law,
+            law: law.law(),
             part,
         };
         let quiver = Quiver::compute(&spec, &QuiverGrid::covering(&view, args.grid), &style)?;

@@ -19,4 +19,4 @@ pub use metrics::{LawMetrics, ObstacleClearance};
 pub use scenario::{Scenario, ScenarioError, VehicleConfig, Wind};
 pub use target::{AfterLastLeg, Leg, TargetPath, TargetTrack};
 pub use vehicle::{HeadingMode, Vehicle};
-pub use world::{Flight, Sample, World};
+pub use world::{Flight, FlightId, Sample, World};

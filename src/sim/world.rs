@@ -32,8 +32,21 @@ pub struct Sample {
     pub saturated: bool,
 }
 
+/// Which flight: the law's place among the scenario's laws, and the
+/// vehicle's place among that law's vehicles (0 while each law flies one).
+/// Colours, trails and entity paths follow it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
+pub struct FlightId {
+    /// Index of the law in the world's laws.
+    pub law: usize,
+    /// Index of the vehicle among the law's vehicles.
+    pub vehicle: usize,
+}
+
 /// One vehicle flying one law.
 pub struct Flight {
+    /// Which flight this is.
+    pub id: FlightId,
     law: Box<dyn GuidanceLaw>,
     /// The vehicle's state now.
     pub vehicle: Vehicle,
@@ -115,10 +128,12 @@ impl World {
         let config = scenario.field_config();
         let flights = laws
             .into_iter()
-            .map(|law| {
+            .enumerate()
+            .map(|(i, law)| {
                 let mut s = setup.clone();
                 s.reports_fallback = law.reports_exact_fallback(&config);
                 Flight {
+                    id: FlightId { law: i, vehicle: 0 },
                     law,
                     vehicle: Vehicle {
                         position: v.start,

@@ -122,7 +122,7 @@ impl QuiverData {
         let spec = BatchSpec {
             config: world.field_config(),
             target: world.target(),
-            law,
+            law: law.law(),
             part,
         };
         if spec
@@ -729,7 +729,7 @@ fn readout(
     };
     let v = world
         .field_config()
-        .part(view.quiver_law, part, &world.target(), p);
+        .part(view.quiver_law.law(), part, &world.target(), p);
     let field = match v {
         Some(v) => format!(
             "{} {}: ({:.3}, {:.3})  |v| {:.3}  angle {:.1}°",
