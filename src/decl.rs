@@ -20,7 +20,17 @@
 use glam::DVec2;
 use serde::{Serialize, de::DeserializeOwned};
 
-/// What a number must satisfy, in the file's units.
+/// The largest size of any number in a scenario file: beyond it the
+/// simulation's products overflow (a 1e308 coordinate flew to ∞).
+pub const MAX_MAGNITUDE: f64 = 1e9;
+
+/// The smallest value of a number that must be positive (a time step, a
+/// radius, a speed): ratios by it stay finite (a 1e-310 obstacle radius made
+/// `min_distance_over_radius` ∞).
+pub const MIN_POSITIVE: f64 = 1e-9;
+
+/// What a number must satisfy, in the file's units (besides being finite
+/// and at most [`MAX_MAGNITUDE`] in size, which every number must be).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Rule {
     /// Any finite number.
@@ -40,13 +50,23 @@ pub enum Rule {
 impl Rule {
     /// `Ok` when `v` satisfies the rule, else what was expected.
     pub fn check(self, v: f64) -> Result<(), String> {
-        let ok = v.is_finite()
+        self.check_in(v, |b| b)
+    }
+
+    /// The same check on a value held in other units than the file's:
+    /// `unit` converts each bound (e.g. degrees to radians), so a bound the
+    /// file gives exactly passes exactly.
+    pub fn check_in(self, v: f64, unit: impl Fn(f64) -> f64) -> Result<(), String> {
+        let max = unit(MAX_MAGNITUDE);
+        let bounded = v.abs() <= max || matches!(self, Self::Whole(..));
+        let ok = bounded
+            && v.is_finite()
             && match self {
                 Self::Finite => true,
-                Self::Positive => v > 0.0,
+                Self::Positive => v >= unit(MIN_POSITIVE),
                 Self::NonNegative => v >= 0.0,
-                Self::Within(lo, hi) => (lo..=hi).contains(&v),
-                Self::Between(lo, hi) => v > lo && v < hi,
+                Self::Within(lo, hi) => (unit(lo)..=unit(hi)).contains(&v),
+                Self::Between(lo, hi) => v > unit(lo) && v < unit(hi),
                 Self::Whole(lo, hi) => v.fract() == 0.0 && (lo..=hi).contains(&v),
             };
         if ok {
@@ -59,9 +79,9 @@ impl Rule {
     /// The rule in words (`a finite number > 0`).
     pub fn text(self) -> String {
         match self {
-            Self::Finite => "a finite number".to_owned(),
-            Self::Positive => "a finite number > 0".to_owned(),
-            Self::NonNegative => "a finite number ≥ 0".to_owned(),
+            Self::Finite => "a number from -1e9 to 1e9".to_owned(),
+            Self::Positive => "a number from 1e-9 to 1e9".to_owned(),
+            Self::NonNegative => "a number ≥ 0 and at most 1e9".to_owned(),
             Self::Within(lo, hi) => format!("a number from {lo} to {hi}"),
             Self::Between(lo, hi) => format!("a number strictly between {lo} and {hi}"),
             Self::Whole(lo, hi) => format!("a whole number from {lo} to {hi}"),
@@ -285,10 +305,13 @@ impl At {
     }
 }
 
-/// A number as messages and the README show it (`nan` for NaN).
+/// A number as messages and the README show it: `nan` for NaN, exponent
+/// form outside [1e-6, 1e16) so that 1e308 is not 309 digits.
 pub fn fmt_num(v: f64) -> String {
     if v.is_nan() {
         "nan".to_owned()
+    } else if v != 0.0 && v.is_finite() && !(1e-6..1e16).contains(&v.abs()) {
+        format!("{v:e}")
     } else {
         format!("{v}")
     }
@@ -497,10 +520,16 @@ fn from_file(degrees: bool, v: f64) -> f64 {
     if degrees { v.to_radians() } else { v }
 }
 
+/// Checks a number held in memory units (radians for a degree field,
+/// against the rule's bounds converted likewise); the message shows the
+/// file's value.
 fn check_num(meta: &Meta, at: &str, v: f64) -> Result<(), Invalid> {
-    meta.rule
-        .check(v)
-        .map_err(|reason| Invalid::new(at, fmt_num(v), reason))
+    let checked = if meta.degrees {
+        meta.rule.check_in(v, f64::to_radians)
+    } else {
+        meta.rule.check(v)
+    };
+    checked.map_err(|reason| Invalid::new(at, fmt_num(to_file(meta.degrees, v)), reason))
 }
 
 fn leaf(rest: &[Seg<'_>]) -> Result<(), String> {
@@ -526,7 +555,7 @@ impl Value for f64 {
         Some(to_file(meta.degrees, *self))
     }
     fn check(&self, meta: &Meta, at: &str) -> Result<(), Invalid> {
-        check_num(meta, at, to_file(meta.degrees, *self))
+        check_num(meta, at, *self)
     }
     fn get_at(&self, meta: &Meta, rest: &[Seg<'_>]) -> Result<f64, String> {
         leaf(rest)?;
@@ -566,7 +595,7 @@ impl Value for Option<f64> {
         self.map(|v| to_file(meta.degrees, v))
     }
     fn check(&self, meta: &Meta, at: &str) -> Result<(), Invalid> {
-        self.map_or(Ok(()), |v| check_num(meta, at, to_file(meta.degrees, v)))
+        self.map_or(Ok(()), |v| check_num(meta, at, v))
     }
     fn get_at(&self, meta: &Meta, rest: &[Seg<'_>]) -> Result<f64, String> {
         leaf(rest)?;
@@ -665,8 +694,13 @@ impl Value for u64 {
         i64::try_from(*self).ok()
     }
     fn check(&self, meta: &Meta, at: &str) -> Result<(), Invalid> {
-        meta.rule
-            .check(*self as f64)
+        // A whole number without a rule of its own may take any value a
+        // TOML integer can (seeds).
+        let rule = match meta.rule {
+            Rule::Finite => Rule::Whole(0.0, i64::MAX as f64),
+            r => r,
+        };
+        rule.check(*self as f64)
             .map_err(|reason| Invalid::new(at, self.to_string(), reason))
     }
     fn get_at(&self, _: &Meta, rest: &[Seg<'_>]) -> Result<f64, String> {
@@ -1404,7 +1438,13 @@ pub fn read_toml<S: Section>(text: &str) -> Result<S, ReadError> {
         let path = e.path().to_string();
         let inner = e.into_inner();
         let value = lookup(&table, &path).map_or_else(|| "(missing)".to_owned(), describe);
-        let mut reason = inner.message().trim_end().to_owned();
+        // serde's "invalid type: <the value in full>, expected …": the
+        // value is shown already (readably), so keep what was expected.
+        let message = inner.message().trim_end();
+        let mut reason = match message.split_once(", expected ") {
+            Some((found, want)) if found.starts_with("invalid type") => format!("expected {want}"),
+            _ => message.to_owned(),
+        };
         if let Some(span) = inner.span() {
             let (line, col) = line_col(text, span.start);
             reason.push_str(&format!(" (line {line}, column {col})"));
@@ -1581,7 +1621,10 @@ mod tests {
 
     #[test]
     fn rules_say_what_they_want() {
-        assert!(Rule::Positive.check(1e-300).is_ok());
+        assert!(Rule::Positive.check(1e-9).is_ok());
+        assert!(Rule::Positive.check(1e-10).is_err());
+        assert!(Rule::Finite.check(-1e9).is_ok());
+        assert!(Rule::Finite.check(1.000_000_1e9).is_err());
         assert!(Rule::Positive.check(0.0).is_err());
         assert!(Rule::NonNegative.check(-0.0).is_ok());
         assert!(Rule::Finite.check(f64::NAN).is_err());

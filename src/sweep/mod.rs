@@ -18,6 +18,7 @@ use rayon::prelude::*;
 use sha2::{Digest, Sha256};
 
 use crate::decl::{Metric, Metrics as _};
+use crate::decl::{describe, fmt_num};
 use crate::field::LawKind;
 use crate::presets;
 use crate::sim::{
@@ -203,6 +204,14 @@ pub const SWEEP_PRESETS: [(&str, &str); 2] = [
     ),
 ];
 
+/// The most grid points a sweep may have (every point is validated before
+/// any flies, so this bounds that work too).
+pub const MAX_POINTS: f64 = 1e6;
+
+/// The largest estimate seed a point's scenario gets (the largest TOML
+/// integer).
+const MAX_SEED: u64 = i64::MAX as u64;
+
 /// The metrics a sweep can rank by, in CSV order: every declared metric
 /// that sweeps list.
 pub fn metrics() -> impl Iterator<Item = &'static Metric<LawMetrics>> {
@@ -295,7 +304,7 @@ fn axis_values(
                     invalid(
                         file,
                         format!("{field}[{i}]"),
-                        format!("expected a number, found {x}"),
+                        format!("expected a number, found {}", describe(x)),
                     )
                 })
             })
@@ -309,7 +318,7 @@ fn axis_values(
                             invalid(
                                 file,
                                 format!("{field}.{k}"),
-                                format!("expected a number, found {x}"),
+                                format!("expected a number, found {}", describe(x)),
                             )
                         })
                     })
@@ -321,7 +330,7 @@ fn axis_values(
                 return Err(invalid(
                     file,
                     format!("{field}.count"),
-                    format!("{count}: must be a whole number from 1 to 1e6"),
+                    format!("{}: must be a whole number from 1 to 1e6", fmt_num(count)),
                 ));
             }
             let count = count as usize;
@@ -334,7 +343,7 @@ fn axis_values(
                     return Err(invalid(
                         file,
                         format!("{field}.scale"),
-                        format!("{x}: expected \"linear\" or \"log\""),
+                        format!("{}: expected \"linear\" or \"log\"", describe(x)),
                     ));
                 }
             };
@@ -347,7 +356,9 @@ fn axis_values(
                             file,
                             field.clone(),
                             format!(
-                                "a log scale needs start and stop > 0 (start {start}, stop {stop})"
+                                "a log scale needs start and stop > 0 (start {}, stop {})",
+                                fmt_num(start),
+                                fmt_num(stop)
                             ),
                         ));
                     }
@@ -376,7 +387,8 @@ fn axis_values(
                 file,
                 field,
                 format!(
-                    "expected a list of numbers or {{start, stop, count, scale}}, found {other}"
+                    "expected a list of numbers or {{start, stop, count, scale}}, found {}",
+                    describe(other)
                 ),
             ));
         }
@@ -392,7 +404,7 @@ fn axis_values(
         return Err(invalid(
             file,
             format!("{field}[{i}]"),
-            format!("{v}: must be finite"),
+            format!("{}: must be finite", fmt_num(*v)),
         ));
     }
     if *param == Swept::Seed
@@ -403,7 +415,7 @@ fn axis_values(
         return Err(invalid(
             file,
             field,
-            format!("{v}: a seed is a whole number ≥ 0"),
+            format!("{}: a seed is a whole number ≥ 0", fmt_num(*v)),
         ));
     }
     Ok(values)
@@ -443,7 +455,11 @@ impl Sweep {
             match root.get(k) {
                 None => Ok(None),
                 Some(toml::Value::String(s)) => Ok(Some(s.clone())),
-                Some(v) => Err(invalid(file, k, format!("expected a string, found {v}"))),
+                Some(v) => Err(invalid(
+                    file,
+                    k,
+                    format!("expected a string, found {}", describe(v)),
+                )),
             }
         };
         let name = string("name")?.unwrap_or_else(|| default_name.to_owned());
@@ -482,7 +498,7 @@ impl Sweep {
                 return Err(invalid(
                     file,
                     "base",
-                    format!("expected a string or a table, found {v}"),
+                    format!("expected a string or a table, found {}", describe(v)),
                 ));
             }
         };
@@ -491,7 +507,7 @@ impl Sweep {
                 return Err(invalid(
                     file,
                     "laws",
-                    format!("expected a list of law names, found {v}"),
+                    format!("expected a list of law names, found {}", describe(v)),
                 ));
             };
             base.laws = a
@@ -502,7 +518,10 @@ impl Sweep {
                         invalid(
                             file,
                             format!("laws[{i}]"),
-                            format!("{x}: expected one of gvf-sum, gvf-normalized, lyapunov"),
+                            format!(
+                                "{}: expected one of gvf-sum, gvf-normalized, lyapunov",
+                                describe(x)
+                            ),
                         )
                     })
                 })
@@ -530,7 +549,7 @@ impl Sweep {
                 return Err(invalid(
                     file,
                     "axes",
-                    format!("expected [[axes]] tables, found {v}"),
+                    format!("expected [[axes]] tables, found {}", describe(v)),
                 ));
             }
             None => return Err(invalid(file, "axes", "required: one or two [[axes]]")),
@@ -570,6 +589,14 @@ impl Sweep {
             )?;
             axes.push(Axis { param, values });
         }
+        let points: f64 = axes.iter().map(|a| a.values.len() as f64).product();
+        if points > MAX_POINTS {
+            return Err(invalid(
+                file,
+                "axes",
+                format!("{points} grid points: a sweep has at most {MAX_POINTS:e}"),
+            ));
+        }
         if axes.len() == 2 && axes[0].param == axes[1].param {
             return Err(invalid(
                 file,
@@ -604,7 +631,7 @@ impl Sweep {
                             invalid(
                                 file,
                                 format!("{at}.{k}"),
-                                format!("{v}: expected a finite number"),
+                                format!("{}: expected a finite number", describe(v)),
                             )
                         })
                     })
@@ -655,7 +682,10 @@ impl Sweep {
                                 _ => Err(invalid(
                                     file,
                                     format!("{at}.{k}"),
-                                    format!("{v}: expected a number or [lo, hi] with lo ≤ hi"),
+                                    format!(
+                                        "{}: expected a number or [lo, hi] with lo ≤ hi",
+                                        describe(v)
+                                    ),
                                 )),
                             }
                         }
@@ -668,7 +698,7 @@ impl Sweep {
                         return Err(invalid(
                             file,
                             format!("{at}.legs"),
-                            format!("{v}: expected a whole number from 1 to 1000"),
+                            format!("{}: expected a whole number from 1 to 1000", describe(v)),
                         ));
                     }
                 };
@@ -699,7 +729,7 @@ impl Sweep {
                 return Err(invalid(
                     file,
                     "random_target",
-                    format!("expected a table, found {v}"),
+                    format!("expected a table, found {}", describe(v)),
                 ));
             }
         };
@@ -780,9 +810,12 @@ impl Sweep {
                     s.target = rt.path(seed, s.target.start);
                 }
                 if let Some(e) = &mut s.estimate {
+                    // 63 bits: a scenario file's seed is a TOML integer ≥ 0,
+                    // so the point's scenario can be written and read back.
                     e.seed = e
                         .seed
-                        .wrapping_add(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+                        .wrapping_add(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15))
+                        & MAX_SEED;
                 }
             }
             s.validate(&self.source)
@@ -790,7 +823,7 @@ impl Sweep {
                     file: self.source.clone(),
                     axis: k.to_string(),
                     param: param.to_string(),
-                    value: format!("{v}"),
+                    value: fmt_num(v),
                     source: Box::new(source),
                 })?;
         }
@@ -807,7 +840,7 @@ impl Sweep {
                     file: self.source.clone(),
                     axis: format!("links[{k}]"),
                     param: l.param.to_string(),
-                    value: format!("{v}"),
+                    value: fmt_num(v),
                     source: Box::new(source),
                 })?;
         }
