@@ -1,5 +1,10 @@
 //! The world: one vehicle per law, all flying the same scenario side by side,
-//! stepped in the order of maths §5.2.
+//! stepped in the order of maths §5.2: all together one step at a time
+//! ([`World::step`]), or each vehicle on a thread of its own
+//! ([`World::run_parallel`]), with the same numbers to the bit.
+
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use glam::DVec2;
 
@@ -7,7 +12,7 @@ use crate::field::{BuiltinLaw, FieldConfig, GuidanceLaw, TargetState};
 
 use super::estimate::Estimator;
 use super::metrics::{LawMetrics, MetricsAccumulator, MetricsSetup, StepSample};
-use super::scenario::Scenario;
+use super::scenario::{Scenario, VehicleConfig};
 use super::target::TargetTrack;
 use super::vehicle::Vehicle;
 
@@ -76,6 +81,189 @@ impl Flight {
     pub fn series(&self) -> &[Sample] {
         self.series.as_deref().unwrap_or(&[])
     }
+
+    /// One step of maths §5.2 for this vehicle: the command from the field at
+    /// its position with the target as the guidance sees it at `t_{k−1}`
+    /// (`target_before`), the turn and the move, then the sample against
+    /// the true target at `t_k = t` (`target_now`).
+    fn step(
+        &mut self,
+        setup: &StepSetup<'_>,
+        target_before: &TargetState,
+        target_now: &TargetState,
+        t: f64,
+    ) {
+        let (v, dt) = (setup.vehicle, setup.dt_s);
+        // 1. The command from the field at p, target at t_{k−1}.
+        let p0 = self.vehicle.position;
+        let (total, law_sample) = setup.config.total(self.law.as_ref(), target_before, p0);
+        let command = (total != DVec2::ZERO).then(|| total.y.atan2(total.x));
+        // 2–3. Turn, then move.
+        let turn = self.vehicle.step(
+            command,
+            v.heading_mode,
+            v.speed,
+            v.turn_rate_max_rad_s,
+            setup.wind,
+            dt,
+        );
+        // 4. The target is at t_k: sample.
+        let p = self.vehicle.position;
+        let sample = Sample {
+            t,
+            position: p,
+            heading: self.vehicle.heading,
+            turn_rate: turn.increment / dt,
+            commanded_heading: command,
+            target: target_now.position,
+            radial_error: (p - target_now.position).length() - setup.standoff_radius,
+            saturated: turn.saturated,
+        };
+        self.metrics.push(&StepSample {
+            error: sample.radial_error,
+            turn_rate: sample.turn_rate,
+            saturated: turn.saturated,
+            position: p,
+            step_length: (p - p0).length(),
+            exact_fallback: law_sample.exact_fallback,
+        });
+        if let Some(series) = &mut self.series {
+            series.push(sample);
+        }
+        self.last = Some(sample);
+    }
+}
+
+/// What one vehicle's step reads from the world.
+struct StepSetup<'a> {
+    config: &'a FieldConfig,
+    vehicle: VehicleConfig,
+    wind: DVec2,
+    dt_s: f64,
+    standoff_radius: f64,
+}
+
+impl<'a> StepSetup<'a> {
+    fn new(config: &'a FieldConfig, scenario: &Scenario, wind: DVec2) -> Self {
+        Self {
+            config,
+            vehicle: scenario.vehicle,
+            wind,
+            dt_s: scenario.dt_s,
+            standoff_radius: scenario.guidance.standoff_radius,
+        }
+    }
+}
+
+/// Steps of one vehicle a thread of [`World::run_parallel`] flies before it
+/// looks at the interrupt flag and picks a vehicle again: about 3 ms on the
+/// development machine.
+pub const PARALLEL_CHUNK: u64 = 1 << 15;
+
+/// One vehicle of a parallel run.
+struct Lane<'a> {
+    /// The vehicle and its estimator, when no thread is flying it.
+    idle: Option<(&'a mut Flight, Option<Estimator>)>,
+    /// The step it will be at when the chunk being flown ends.
+    committed: u64,
+    /// The step it is at.
+    done: u64,
+}
+
+/// Every vehicle of a parallel run, and where they stop.
+struct Lanes<'a> {
+    lanes: Vec<Lane<'a>>,
+    /// Every vehicle flies to this step: the scenario's end, or after an
+    /// interrupt the furthest one's committed step.
+    stop_at: u64,
+    /// Whether the interrupt has been seen.
+    stopped: bool,
+}
+
+/// What the threads of a parallel run share.
+struct Pool<'a> {
+    setup: StepSetup<'a>,
+    track: &'a TargetTrack,
+    lanes: Mutex<Lanes<'a>>,
+    interrupt: &'a AtomicBool,
+    chunk_steps: u64,
+}
+
+impl Pool<'_> {
+    /// One thread's share: chunks of the vehicle furthest behind, until no
+    /// idle vehicle is short of the stop; `progress` (the calling thread's
+    /// only) hears the steps every vehicle has done.
+    fn work(&self, mut progress: Option<&mut dyn FnMut(u64, f64)>) {
+        let lock = || {
+            self.lanes
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
+        };
+        loop {
+            let job = {
+                let mut plan = lock();
+                if !plan.stopped && self.interrupt.load(Ordering::Relaxed) {
+                    plan.stopped = true;
+                    let furthest = plan.lanes.iter().map(|l| l.committed).max();
+                    plan.stop_at = furthest.unwrap_or(plan.stop_at);
+                }
+                let stop_at = plan.stop_at;
+                plan.lanes
+                    .iter_mut()
+                    .enumerate()
+                    .filter(|(_, l)| l.idle.is_some() && l.committed < stop_at)
+                    .min_by_key(|(_, l)| l.committed)
+                    .and_then(|(i, lane)| {
+                        let (flight, estimator) = lane.idle.take()?;
+                        let from = lane.committed;
+                        lane.committed = stop_at.min(from.saturating_add(self.chunk_steps));
+                        Some((i, flight, estimator, from, lane.committed))
+                    })
+            };
+            let Some((i, flight, mut estimator, from, to)) = job else {
+                return;
+            };
+            self.fly(flight, &mut estimator, from, to);
+            let all_done = {
+                let mut plan = lock();
+                let lane = &mut plan.lanes[i];
+                lane.done = to;
+                lane.idle = Some((flight, estimator));
+                plan.lanes.iter().map(|l| l.done).min().unwrap_or(to)
+            };
+            if let Some(p) = progress.as_mut() {
+                p(all_done, all_done as f64 * self.setup.dt_s);
+            }
+        }
+    }
+
+    /// One vehicle from step `from` to step `to`: the same operations, in
+    /// the same order, as [`World::step`] does for it.
+    fn fly(&self, f: &mut Flight, estimator: &mut Option<Estimator>, from: u64, to: u64) {
+        let dt = self.setup.dt_s;
+        // The world's target at t_from (`World::target` is this same call).
+        let mut before_truth = self.track.state_at(from as f64 * dt);
+        for k in from..to {
+            let target_before = match estimator {
+                Some(e) => e.estimate(self.track, k as f64 * dt),
+                None => before_truth,
+            };
+            let t = (k + 1) as f64 * dt;
+            let now = self.track.state_at(t);
+            f.step(&self.setup, &target_before, &now, t);
+            before_truth = now;
+        }
+    }
+}
+
+/// How [`World::run_parallel`] ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RunEnd {
+    /// The scenario's duration was flown.
+    Finished,
+    /// The interrupt flag stopped it; every vehicle is at the same step
+    /// ([`World::step_index`]).
+    Interrupted,
 }
 
 /// All vehicles, the target and the clock.
@@ -161,7 +349,10 @@ impl World {
 
     /// Keeps every sample in memory from now on (for CSV and plots).
     pub fn record_series(&mut self) {
-        let cap = (self.n - self.k.min(self.n)) as usize;
+        // Reserve the rest of the scenario, up to a bound: a very long run
+        // that is interrupted early must not have claimed all of it.
+        const RESERVE_MAX: u64 = 1 << 20;
+        let cap = (self.n - self.k.min(self.n)).min(RESERVE_MAX) as usize;
         for f in &mut self.flights {
             f.series.get_or_insert_with(|| Vec::with_capacity(cap));
         }
@@ -211,8 +402,8 @@ impl World {
     /// scenario's duration (the app's "continue").
     pub fn step(&mut self) {
         let dt = self.scenario.dt_s;
-        let v = self.scenario.vehicle;
-        // What the guidance sees: the truth, or the sensor's estimate of it.
+        // What the guidance sees: the truth, or the sensor's estimate of it
+        // (one draw per step, shared by every vehicle).
         let target_before = match &mut self.estimator {
             Some(e) => e.estimate(&self.track, self.k as f64 * dt),
             None => self.target,
@@ -220,45 +411,118 @@ impl World {
         self.k += 1;
         let t = self.k as f64 * dt;
         self.target = self.track.state_at(t);
-        let r = self.scenario.guidance.standoff_radius;
+        let setup = StepSetup::new(&self.config, &self.scenario, self.wind);
         for f in &mut self.flights {
-            // 1. The command from the field at p, target at t_{k−1}.
-            let p0 = f.vehicle.position;
-            let (total, law_sample) = self.config.total(f.law.as_ref(), &target_before, p0);
-            let command = (total != DVec2::ZERO).then(|| total.y.atan2(total.x));
-            // 2–3. Turn, then move.
-            let turn = f.vehicle.step(
-                command,
-                v.heading_mode,
-                v.speed,
-                v.turn_rate_max_rad_s,
-                self.wind,
-                dt,
-            );
-            // 4. The target is at t_k: sample.
-            let p = f.vehicle.position;
-            let sample = Sample {
-                t,
-                position: p,
-                heading: f.vehicle.heading,
-                turn_rate: turn.increment / dt,
-                commanded_heading: command,
-                target: self.target.position,
-                radial_error: (p - self.target.position).length() - r,
-                saturated: turn.saturated,
-            };
-            f.metrics.push(&StepSample {
-                error: sample.radial_error,
-                turn_rate: sample.turn_rate,
-                saturated: turn.saturated,
-                position: p,
-                step_length: (p - p0).length(),
-                exact_fallback: law_sample.exact_fallback,
-            });
-            if let Some(series) = &mut f.series {
-                series.push(sample);
+            f.step(&setup, &target_before, &self.target, t);
+        }
+    }
+
+    /// Flies the rest of the scenario with the vehicles on up to `threads`
+    /// threads (0 counts as 1), a chunk of [`PARALLEL_CHUNK`] steps of one
+    /// vehicle at a time: each thread takes the vehicle furthest behind
+    /// that no other thread is flying, so no thread waits while there is
+    /// work and the vehicles stay within a chunk or two of each other. The
+    /// calling thread is one of them; it calls `progress` with the steps
+    /// every vehicle has done and `t_k`.
+    ///
+    /// When `interrupt` is set, no vehicle goes past the furthest one's
+    /// current chunk: those behind catch up, and every vehicle stops at the
+    /// same step `k` ([`World::step_index`]). Every number is then
+    /// bit-identical to `k` calls of [`World::step`], whatever `threads` is.
+    /// Each vehicle has its own copy of the target estimator, which draws
+    /// what the shared one draws in [`World::step`].
+    pub fn run_parallel(
+        &mut self,
+        threads: usize,
+        interrupt: &AtomicBool,
+        progress: &mut dyn FnMut(u64, f64),
+    ) -> RunEnd {
+        self.run_parallel_chunked(threads, PARALLEL_CHUNK, interrupt, progress)
+    }
+
+    /// [`World::run_parallel`] with chunks of `chunk_steps` steps (0 counts
+    /// as 1): smaller chunks answer the interrupt and report progress
+    /// sooner, larger ones take the lock less often. The numbers do not
+    /// depend on it.
+    pub fn run_parallel_chunked(
+        &mut self,
+        threads: usize,
+        chunk_steps: u64,
+        interrupt: &AtomicBool,
+        progress: &mut dyn FnMut(u64, f64),
+    ) -> RunEnd {
+        let chunk_steps = chunk_steps.max(1);
+        let workers = threads.clamp(1, self.flights.len().max(1));
+        if self.flights.is_empty() || workers == 1 {
+            // One thread: the step loop itself, the interrupt seen between
+            // chunks.
+            while !self.is_finished() {
+                if interrupt.load(Ordering::Relaxed) {
+                    return RunEnd::Interrupted;
+                }
+                let to = self.n.min(self.k.saturating_add(chunk_steps));
+                while self.k < to {
+                    self.step();
+                }
+                progress(self.k, self.time());
             }
-            f.last = Some(sample);
+            return RunEnd::Finished;
+        }
+        let (k, estimator, stopped) = {
+            let lanes = Mutex::new(Lanes {
+                lanes: self
+                    .flights
+                    .iter_mut()
+                    .map(|f| Lane {
+                        idle: Some((f, self.estimator.clone())),
+                        committed: self.k,
+                        done: self.k,
+                    })
+                    .collect(),
+                stop_at: self.n,
+                stopped: false,
+            });
+            let pool = Pool {
+                setup: StepSetup::new(&self.config, &self.scenario, self.wind),
+                track: &self.track,
+                lanes,
+                interrupt,
+                chunk_steps,
+            };
+            std::thread::scope(|s| {
+                let pool = &pool;
+                let helpers: Vec<_> = (1..workers)
+                    .map(|_| s.spawn(move || pool.work(None)))
+                    .collect();
+                pool.work(Some(progress));
+                for h in helpers {
+                    if let Err(panic) = h.join() {
+                        std::panic::resume_unwind(panic);
+                    }
+                }
+            });
+            let plan = pool
+                .lanes
+                .into_inner()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            // Every lane is at `stop_at`, its estimator with it; each copy
+            // drew the same numbers, keep the first as the world's.
+            let estimator = plan
+                .lanes
+                .into_iter()
+                .next()
+                .and_then(|l| l.idle)
+                .and_then(|(_, e)| e);
+            (plan.stop_at, estimator, plan.stopped)
+        };
+        self.estimator = estimator;
+        self.k = k;
+        self.target = self.track.state_at(k as f64 * self.scenario.dt_s);
+        progress(self.k, self.time());
+        if stopped && !self.is_finished() {
+            RunEnd::Interrupted
+        } else {
+            RunEnd::Finished
         }
     }
 
