@@ -26,12 +26,15 @@
 //! - [`law`]: the [`GuidanceLaw`] trait, the three built-in laws, the total
 //!   field of Eq. 22 and the parts a picture can show.
 //! - [`batch`]: any law or part on many points at once.
+//! - [`path`]: paths of any shape — implicit, typed and parametric — their
+//!   fields and their geometry (maths §10).
 
 pub mod batch;
 pub mod gvf;
 pub mod law;
 pub mod lyapunov;
 pub mod obstacle;
+pub mod path;
 mod real;
 
 pub use law::{
