@@ -26,6 +26,7 @@ use super::{Path, PathGeometry, Shape, ShapeKind};
 use crate::field::batch::{BatchError, BatchSpec};
 use crate::field::gvf::GvfMode;
 use crate::field::law::{FieldConfig, LawKind, Part, TargetState};
+use crate::field::obstacle::Obstacle;
 use crate::field::real::V2;
 
 /// The laws a path flies.
@@ -307,8 +308,7 @@ unsafe fn dispatch_avx2<T: PathFloat>(
     dispatch_inline(field, mode, part, xs, ys, ox, oy)
 }
 
-/// One loop per (shape, mode, part): every branch on them is outside the
-/// loop.
+/// With no obstacles the repulsion drops out at compile time.
 #[inline(always)]
 fn dispatch_inline<T: PathFloat>(
     field: &ImplicitField<'_, T>,
@@ -319,54 +319,125 @@ fn dispatch_inline<T: PathFloat>(
     ox: &mut [T],
     oy: &mut [T],
 ) -> usize {
+    if field.obstacles.is_empty() {
+        dispatch_shapes(field, mode, part, &[], xs, ys, ox, oy)
+    } else {
+        dispatch_shapes(field, mode, part, field.obstacles, xs, ys, ox, oy)
+    }
+}
+
+/// One loop per (shape, mode, part): every branch on them is outside the
+/// loop.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn dispatch_shapes<T: PathFloat>(
+    field: &ImplicitField<'_, T>,
+    mode: GvfMode,
+    part: Part,
+    obstacles: &[Obstacle],
+    xs: &[T],
+    ys: &[T],
+    ox: &mut [T],
+    oy: &mut [T],
+) -> usize {
     macro_rules! per_part {
         ($phi:expr) => {
             match (mode, part) {
-                (GvfMode::Sum, Part::Law) => {
-                    points(field, GvfMode::Sum, Part::Law, $phi, xs, ys, ox, oy)
-                }
-                (GvfMode::Sum, Part::Total) => {
-                    points(field, GvfMode::Sum, Part::Total, $phi, xs, ys, ox, oy)
-                }
-                (GvfMode::Normalized, Part::Law) => {
-                    points(field, GvfMode::Normalized, Part::Law, $phi, xs, ys, ox, oy)
-                }
-                (GvfMode::Normalized, Part::Total) => points(
+                (GvfMode::Sum, Part::Law) => points(
                     field,
-                    GvfMode::Normalized,
-                    Part::Total,
+                    GvfMode::Sum,
+                    Part::Law,
+                    obstacles,
                     $phi,
                     xs,
                     ys,
                     ox,
                     oy,
                 ),
-                (m, p) => points(field, m, p, $phi, xs, ys, ox, oy),
+                (GvfMode::Sum, Part::Total) => points(
+                    field,
+                    GvfMode::Sum,
+                    Part::Total,
+                    obstacles,
+                    $phi,
+                    xs,
+                    ys,
+                    ox,
+                    oy,
+                ),
+                (GvfMode::Normalized, Part::Law) => points(
+                    field,
+                    GvfMode::Normalized,
+                    Part::Law,
+                    obstacles,
+                    $phi,
+                    xs,
+                    ys,
+                    ox,
+                    oy,
+                ),
+                (GvfMode::Normalized, Part::Total) => points(
+                    field,
+                    GvfMode::Normalized,
+                    Part::Total,
+                    obstacles,
+                    $phi,
+                    xs,
+                    ys,
+                    ox,
+                    oy,
+                ),
+                (m, p) => points(field, m, p, obstacles, $phi, xs, ys, ox, oy),
             }
         };
     }
     match field.shape {
         Implicit::Expr(tape) => match (mode, part) {
-            (GvfMode::Sum, Part::Law) => {
-                blocks(field, tape, GvfMode::Sum, Part::Law, xs, ys, ox, oy)
-            }
-            (GvfMode::Sum, Part::Total) => {
-                blocks(field, tape, GvfMode::Sum, Part::Total, xs, ys, ox, oy)
-            }
-            (GvfMode::Normalized, Part::Law) => {
-                blocks(field, tape, GvfMode::Normalized, Part::Law, xs, ys, ox, oy)
-            }
-            (GvfMode::Normalized, Part::Total) => blocks(
+            (GvfMode::Sum, Part::Law) => blocks(
                 field,
                 tape,
-                GvfMode::Normalized,
-                Part::Total,
+                GvfMode::Sum,
+                Part::Law,
+                obstacles,
                 xs,
                 ys,
                 ox,
                 oy,
             ),
-            (m, p) => blocks(field, tape, m, p, xs, ys, ox, oy),
+            (GvfMode::Sum, Part::Total) => blocks(
+                field,
+                tape,
+                GvfMode::Sum,
+                Part::Total,
+                obstacles,
+                xs,
+                ys,
+                ox,
+                oy,
+            ),
+            (GvfMode::Normalized, Part::Law) => blocks(
+                field,
+                tape,
+                GvfMode::Normalized,
+                Part::Law,
+                obstacles,
+                xs,
+                ys,
+                ox,
+                oy,
+            ),
+            (GvfMode::Normalized, Part::Total) => blocks(
+                field,
+                tape,
+                GvfMode::Normalized,
+                Part::Total,
+                obstacles,
+                xs,
+                ys,
+                ox,
+                oy,
+            ),
+            (m, p) => blocks(field, tape, m, p, obstacles, xs, ys, ox, oy),
         },
         // Each arm rebuilds its own variant inside the closure, so the
         // formula is known at compile time in its loop.
@@ -418,6 +489,7 @@ fn points<T: PathFloat, F: Fn(T, T) -> Grad<T>>(
     field: &ImplicitField<'_, T>,
     mode: GvfMode,
     part: Part,
+    obstacles: &[Obstacle],
     phi: F,
     xs: &[T],
     ys: &[T],
@@ -430,7 +502,7 @@ fn points<T: PathFloat, F: Fn(T, T) -> Grad<T>>(
     for i in 0..n {
         let p = V2::new(xs[i], ys[i]);
         let q = field.local(p);
-        let (v, ok) = field.eval_at(mode, part, p, phi(q.x, q.y));
+        let (v, ok) = field.eval_at(mode, part, obstacles, p, phi(q.x, q.y));
         ox[i] = v.x;
         oy[i] = v.y;
         bad += usize::from(!ok);
@@ -447,6 +519,7 @@ fn blocks<T: PathFloat>(
     tape: &Tape,
     mode: GvfMode,
     part: Part,
+    obstacles: &[Obstacle],
     xs: &[T],
     ys: &[T],
     ox: &mut [T],
@@ -470,7 +543,7 @@ fn blocks<T: PathFloat>(
         let (cx, cy) = (&mut ox[start..start + m], &mut oy[start..start + m]);
         for l in 0..m {
             let p = V2::new(bx[l], by[l]);
-            let (v, ok) = field.eval_at(mode, part, p, (ph[l], gx[l], gy[l]));
+            let (v, ok) = field.eval_at(mode, part, obstacles, p, (ph[l], gx[l], gy[l]));
             cx[l] = v.x;
             cy[l] = v.y;
             bad += usize::from(!ok);

@@ -165,6 +165,37 @@ fn implicit_curvature(g: DVec2, h: [f64; 3]) -> f64 {
     (g.y * g.y * h[0] - 2.0 * g.x * g.y * h[1] + g.x * g.x * h[2]) / (l * l * l)
 }
 
+/// The point of `φ = 0` near `q0` where x' (`axis = 0`) or y' (`axis = 1`)
+/// is extreme: Newton's method on `φ = 0` and `∂φ/∂y' = 0` (resp.
+/// `∂φ/∂x' = 0`); `None` when it does not converge within a few cells.
+fn refine_extreme(shape: &Shape, q0: DVec2, axis: usize, h: f64) -> Option<DVec2> {
+    let mut q = q0;
+    for _ in 0..32 {
+        let (phi, g, hs) = hessian(shape, q.x, q.y)?;
+        let (f2, j21, j22) = if axis == 0 {
+            (g.y, hs[1], hs[2])
+        } else {
+            (g.x, hs[0], hs[1])
+        };
+        let det = g.x * j22 - g.y * j21;
+        if !(det.is_finite() && det != 0.0) {
+            return None;
+        }
+        let step = DVec2::new(
+            -(j22 * phi - g.y * f2) / det,
+            -(-j21 * phi + g.x * f2) / det,
+        );
+        if !step.is_finite() || step.length() > 4.0 * h {
+            return None;
+        }
+        q += step;
+        if step.length() <= 1e-15 * (1.0 + q.length()) {
+            return ((q - q0).length() <= 4.0 * h).then_some(q);
+        }
+    }
+    None
+}
+
 /// Golden-section search for the maximum (`sign = −1`) or minimum
 /// (`sign = +1`) of `f` on `[a, b]`.
 fn golden(mut a: f64, mut b: f64, iters: usize, sign: f64, f: impl Fn(f64) -> f64) -> f64 {
@@ -349,6 +380,11 @@ impl PathGeometry {
                             .then(j.cmp(&i))
                     })
                     .unwrap_or(0);
+                // The origin is the curve's own point of largest x' near
+                // that vertex, not the vertex (which depends on the grid).
+                if let Some(e) = refine_extreme(shape, c.pts[start], 0, h) {
+                    c.pts[start] = e;
+                }
                 c.pts.rotate_left(start);
                 let f = c.pts[0];
                 c.pts.push(f);
@@ -439,14 +475,14 @@ impl PathGeometry {
                 };
                 self.min_radius = Some(1.0 / kmax);
             }
-            Kind::Traced { curve, kappa, .. } => {
+            Kind::Traced { curve, kappa, h } => {
                 let all_closed = curve.closed.iter().all(|c| *c);
                 self.length = if all_closed {
                     curve.s.last().and_then(|s| s.last().copied())
                 } else {
                     None
                 };
-                self.size = all_closed.then(|| curve.bbox_side());
+                self.size = all_closed.then(|| Self::traced_size(self.path.shape(), curve, *h));
                 let mut kmax: f64 = 0.0;
                 for (kap, s) in kappa.iter().zip(&curve.s) {
                     for i in 1..kap.len().saturating_sub(1) {
@@ -470,6 +506,30 @@ impl PathGeometry {
                 self.min_radius = (kmax > 0.0).then(|| 1.0 / kmax);
             }
         }
+    }
+
+    /// The bounding box's larger side, its extremes refined onto the curve.
+    fn traced_size(shape: &Shape, curve: &Curve, h: f64) -> f64 {
+        let mut lo = DVec2::splat(f64::INFINITY);
+        let mut hi = DVec2::splat(f64::NEG_INFINITY);
+        for c in &curve.chains {
+            for p in c {
+                lo = lo.min(*p);
+                hi = hi.max(*p);
+            }
+            for (axis, pick) in [(0, 0usize), (0, 1), (1, 0), (1, 1)] {
+                let key = |p: &DVec2| if axis == 0 { p.x } else { p.y };
+                let v = c.iter().copied().max_by(|a, b| {
+                    let o = key(a).total_cmp(&key(b));
+                    if pick == 0 { o } else { o.reverse() }
+                });
+                if let Some(e) = v.and_then(|v| refine_extreme(shape, v, axis, h)) {
+                    lo = lo.min(e);
+                    hi = hi.max(e);
+                }
+            }
+        }
+        (hi - lo).max_element()
     }
 
     /// The path.
@@ -586,7 +646,9 @@ impl PathGeometry {
                 let near = curve.nearest(q)?;
                 let shape = self.path.shape();
                 let size = curve.bbox_side();
-                let foot = Self::refine_foot(shape, q, near.point, *h, size);
+                let pts = &curve.chains[near.id.chain as usize];
+                let i = near.id.seg as usize;
+                let foot = Self::refine_foot(shape, q, near.point, [pts[i], pts[i + 1]], *h, size);
                 let phi = hessian(shape, q.x, q.y).map_or(0.0, |(p, _, _)| p);
                 let dist = (q - foot).length();
                 let dist = if phi < 0.0 { -dist } else { dist };
@@ -602,9 +664,19 @@ impl PathGeometry {
     }
 
     /// Newton's method on `φ(f) = 0`, `(f − q) × ∇φ(f) = 0` from the
-    /// polyline's foot `f0`; falls back to `f0` when it does not converge
-    /// close by (near singular points of φ).
-    fn refine_foot(shape: &Shape, q: DVec2, f0: DVec2, h: f64, size: f64) -> DVec2 {
+    /// polyline's foot `f0` on the segment `ends` (whose vertices lie on the
+    /// curve). The result is accepted when it converged close by and is no
+    /// farther from `q` than those vertices; otherwise (near singular points
+    /// of φ) the polyline foot moved onto `φ = 0` along the gradient, or the
+    /// nearer vertex.
+    fn refine_foot(
+        shape: &Shape,
+        q: DVec2,
+        f0: DVec2,
+        ends: [DVec2; 2],
+        h: f64,
+        size: f64,
+    ) -> DVec2 {
         let mut f = f0;
         let tol = 1e-15 * size.max(f64::MIN_POSITIVE);
         let mut converged = false;
@@ -638,18 +710,20 @@ impl PathGeometry {
                 break;
             }
         }
-        let near = (f - f0).length() <= 8.0 * h;
-        let no_worse = (f - q).length() <= (f0 - q).length() + 1e-9 * size;
-        if converged && near && no_worse {
-            f
+        let vertex = if (ends[0] - q).length() <= (ends[1] - q).length() {
+            ends[0]
         } else {
-            // One last move onto φ = 0 along the gradient from the polyline.
-            let (g, ok) = newton_onto(shape, f0, 2.0 * h, tol);
-            if ok && (g - q).length() <= (f0 - q).length() + 1e-9 * size {
-                g
-            } else {
-                f0
-            }
+            ends[1]
+        };
+        let bound = (vertex - q).length() + 1e-12 * size;
+        if converged && (f - f0).length() <= 8.0 * h && (f - q).length() <= bound {
+            return f;
+        }
+        let (g, ok) = newton_onto(shape, f0, 2.0 * h, tol);
+        if ok && (g - q).length() <= bound {
+            g
+        } else {
+            vertex
         }
     }
 

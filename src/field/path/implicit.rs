@@ -192,12 +192,14 @@ impl<'a, T: PathFloat> ImplicitField<'a, T> {
         }
     }
 
-    /// Any part at `p` given the path-frame `(φ, ∇φ)` there.
+    /// Any part at `p` given the path-frame `(φ, ∇φ)` there (`obstacles`
+    /// passed in, so a batch with none can say so at compile time).
     #[inline(always)]
     pub(crate) fn eval_at(
         &self,
         mode: GvfMode,
         part: Part,
+        obstacles: &[Obstacle],
         p: V2<T>,
         pg: Grad<T>,
     ) -> (V2<T>, bool) {
@@ -207,12 +209,12 @@ impl<'a, T: PathFloat> ImplicitField<'a, T> {
                 let (v, ok) = self.law_at(mode, p, pg);
                 (
                     v.normalize_or_zero()
-                        .add(repulsion_sum(self.obstacles, p))
+                        .add(repulsion_sum(obstacles, p))
                         .finite_or_zero(),
                     ok,
                 )
             }
-            Part::Repulsion => (repulsion_sum(self.obstacles, p), true),
+            Part::Repulsion => (repulsion_sum(obstacles, p), true),
             Part::Convergence | Part::Circulation | Part::TimeVarying => {
                 let i = match part {
                     Part::Convergence => 0,
@@ -267,7 +269,7 @@ impl ImplicitField<'_, f64> {
     /// One part of the law at `p` (see [`Part`]).
     pub fn part(&self, mode: GvfMode, part: Part, p: DVec2) -> ImplicitSample {
         let p = V2::from_glam(p);
-        let (v, ok) = self.eval_at(mode, part, p, self.phi_at(p));
+        let (v, ok) = self.eval_at(mode, part, self.obstacles, p, self.phi_at(p));
         ImplicitSample {
             vector: v.to_glam(),
             phi_finite: ok,
@@ -324,14 +326,14 @@ mod tests {
                 ] {
                     for part in Part::ALL {
                         let want = prep.eval(law, part, &[], p);
-                        let (got, _) = field.eval_at(mode, part, p, field.phi_at(p));
+                        let (got, _) = field.eval_at(mode, part, &[], p, field.phi_at(p));
                         assert_eq!(
                             (want.x.to_bits(), want.y.to_bits()),
                             (got.x.to_bits(), got.y.to_bits()),
                             "{law:?} {part:?} at {p:?}"
                         );
                         let want = prep32.eval(law, part, &[], p32);
-                        let (got, _) = field32.eval_at(mode, part, p32, field32.phi_at(p32));
+                        let (got, _) = field32.eval_at(mode, part, &[], p32, field32.phi_at(p32));
                         assert_eq!(
                             (want.x.to_bits(), want.y.to_bits()),
                             (got.x.to_bits(), got.y.to_bits()),
