@@ -456,7 +456,8 @@ impl PathGeometry {
                 let (mut best, mut bi) = (f64::NEG_INFINITY, 0);
                 for i in 0..*n {
                     let k = param_curvature(param, i as f64 * dw);
-                    if !(k <= best) {
+                    // NaN or ∞ (a stationary point of f) wins: radius 0.
+                    if k > best || k.is_nan() {
                         best = k;
                         bi = i;
                     }
@@ -603,29 +604,34 @@ impl PathGeometry {
                 let w0 = (near.id.seg as f64 + near.t) * dw;
                 let dist2 = |w: f64| (param.eval(w).0 - q).length_squared();
                 let mut w = golden(w0 - 1.5 * dw, w0 + 1.5 * dw, 48, 1.0, dist2);
-                // Newton on g(w) = (f − q)·f′, kept only where it helps.
-                for _ in 0..4 {
+                // Newton on g(w) = (f − q)·f′, kept while |g| falls (the
+                // squared distance is too flat near its minimum to tell
+                // w to better than ~1e-8 of a period; g is not).
+                let gof = |w: f64| {
                     let (f, f1, f2) = param.eval(w);
                     let rr = f - q;
-                    let g = rr.dot(f1);
-                    let gp = f1.length_squared() + rr.dot(f2);
-                    if !(gp > 0.0) {
+                    (rr.dot(f1), f1.length_squared() + rr.dot(f2))
+                };
+                let (mut g, mut gp) = gof(w);
+                for _ in 0..6 {
+                    if gp.is_nan() || gp <= 0.0 || g == 0.0 {
                         break;
                     }
                     let next = w - g / gp;
-                    if (next - w).abs() > dw || dist2(next) > dist2(w) {
+                    let (g2, gp2) = gof(next);
+                    if (next - w).abs() > dw || g2.is_nan() || g2.abs() >= g.abs() {
                         break;
                     }
-                    w = next;
+                    (w, g, gp) = (next, g2, gp2);
                 }
                 let w = w.rem_euclid(period);
                 let w = if w >= period { 0.0 } else { w };
                 let foot = param.eval(w).0;
                 let mut dist = (q - foot).length();
-                if let Some(imp) = Implicit::<f64>::new(self.path.shape()) {
-                    if imp.phi_grad(q.x, q.y).0 < 0.0 {
-                        dist = -dist;
-                    }
+                if let Some(imp) = Implicit::<f64>::new(self.path.shape())
+                    && imp.phi_grad(q.x, q.y).0 < 0.0
+                {
+                    dist = -dist;
                 }
                 let i = ((w / dw) as usize).min(*n - 1);
                 let s0 = curve.s[0][i];
@@ -641,7 +647,7 @@ impl PathGeometry {
                     param: Some(w),
                 })
             }
-            Kind::Traced { curve, h, .. } => {
+            Kind::Traced { curve, h, kappa } => {
                 let q = self.path.to_path_frame(d);
                 let near = curve.nearest(q)?;
                 let shape = self.path.shape();
@@ -652,7 +658,7 @@ impl PathGeometry {
                 let phi = hessian(shape, q.x, q.y).map_or(0.0, |(p, _, _)| p);
                 let dist = (q - foot).length();
                 let dist = if phi < 0.0 { -dist } else { dist };
-                let arclength = self.traced_arclength(curve, near.id, foot);
+                let arclength = self.traced_arclength(curve, kappa, near.id, foot);
                 Some(Projection {
                     foot: self.path.from_path_frame(foot),
                     distance: dist,
@@ -727,29 +733,44 @@ impl PathGeometry {
         }
     }
 
-    fn traced_arclength(&self, curve: &Curve, id: super::index::SegId, foot: DVec2) -> Option<f64> {
+    /// The arclength at `foot` (on the curve): the vertex before it plus
+    /// the chord to it, lengthened by the curvature like every chord.
+    fn traced_arclength(
+        &self,
+        curve: &Curve,
+        kappa: &[Vec<f64>],
+        id: super::index::SegId,
+        foot: DVec2,
+    ) -> Option<f64> {
         let c = id.chain as usize;
         if !curve.closed[c] || self.length.is_none() {
             return None;
         }
         let pts = &curve.chains[c];
         let s = &curve.s[c];
+        let kap = &kappa[c];
         let nseg = pts.len() - 1;
-        let mut best = (f64::INFINITY, 0usize, 0.0);
+        let mut best = (f64::INFINITY, 0usize);
         for k in -3i64..=3 {
             let i = (id.seg as i64 + k).rem_euclid(nseg as i64) as usize;
-            let (t, _, d2) = segment_foot(pts[i], pts[i + 1], foot);
+            let (_, _, d2) = segment_foot(pts[i], pts[i + 1], foot);
             if d2 < best.0 {
-                best = (d2, i, t);
+                best = (d2, i);
             }
         }
-        let (_, i, t) = best;
+        let i = best.1;
+        let along = foot - pts[i];
+        let ch = along.length() * (along.dot(pts[i + 1] - pts[i])).signum();
+        let k = 0.5 * (kap[i] + kap[i + 1]);
         let total = self.length?;
-        let mut v = s[i] + t * (s[i + 1] - s[i]);
+        let mut v = s[i] + ch * (1.0 + k * k * ch * ch / 24.0);
         if v >= total {
             v -= total;
         }
-        Some(v.max(0.0))
+        if v < 0.0 {
+            v += total;
+        }
+        Some(v.clamp(0.0, total * (1.0 - f64::EPSILON)))
     }
 
     /// The distance from `d = p − c` to the path (see
@@ -803,10 +824,10 @@ impl PathGeometry {
                 .map(|c| {
                     let step = c.len().div_ceil(max_points - 1).max(1);
                     let mut v: Vec<DVec2> = c.iter().step_by(step).map(|p| world(*p)).collect();
-                    if let Some(l) = c.last() {
-                        if v.last() != Some(&world(*l)) {
-                            v.push(world(*l));
-                        }
+                    if let Some(l) = c.last()
+                        && v.last() != Some(&world(*l))
+                    {
+                        v.push(world(*l));
                     }
                     v
                 })

@@ -146,10 +146,10 @@ impl SegmentIndex {
         let max_ring = self.nx.max(self.ny);
         for k in 0..=max_ring {
             let gap = (k.saturating_sub(1)) as f64 * self.cell;
-            if let Some(b) = &best {
-                if out2 + gap * gap > b.dist2 {
-                    break;
-                }
+            if let Some(b) = &best
+                && out2 + gap * gap > b.dist2
+            {
+                break;
             }
             let (i0, i1) = (ci as isize - k as isize, ci as isize + k as isize);
             let (j0, j1) = (cj as isize - k as isize, cj as isize + k as isize);

@@ -104,7 +104,11 @@ pub(crate) fn trace(shape: &Shape, lo: DVec2, hi: DVec2, res: usize) -> Vec<Chai
     let crossing = |e: usize| -> DVec2 {
         let k = e / 2;
         let (i, j) = (k % w, k / w);
-        let (i2, j2) = if e % 2 == 0 { (i + 1, j) } else { (i, j + 1) };
+        let (i2, j2) = if e.is_multiple_of(2) {
+            (i + 1, j)
+        } else {
+            (i, j + 1)
+        };
         let (a, b) = (val(i, j), val(i2, j2));
         let t = (a / (a - b)).clamp(0.0, 1.0);
         node(i, j).lerp(node(i2, j2), t)
@@ -223,21 +227,29 @@ pub(crate) fn trace(shape: &Shape, lo: DVec2, hi: DVec2, res: usize) -> Vec<Chai
         let pts: Vec<DVec2> = edges.iter().map(|&e| crossing(e)).collect();
         chains.push(Chain { pts, closed });
     }
-    // Onto φ = 0, then drop points that fell together.
+    // Onto φ = 0. Crossings on the two edges beside a grid node can lie
+    // arbitrarily close together (and swap order once projected), so a
+    // point closer than h/4 to the last one kept is dropped: the chords
+    // stay between h/4 and about 1.5 h long.
     let tol = side * 1e-15;
+    let min_gap = 0.25 * h;
     for c in &mut chains {
         let mut pts: Vec<DVec2> = Vec::with_capacity(c.pts.len() + 1);
-        for &q in &c.pts {
+        let last = c.pts.len().saturating_sub(1);
+        for (k, &q) in c.pts.iter().enumerate() {
+            if c.closed && k == last {
+                break; // the repeated first point
+            }
             let (p, _) = newton_onto(shape, q, 2.0 * h, tol);
-            if pts
+            let keep = pts
                 .last()
-                .is_none_or(|l: &DVec2| (*l - p).length() > 1e-9 * h)
-            {
+                .is_none_or(|l: &DVec2| (*l - p).length() >= min_gap);
+            if keep || (!c.closed && k == last) {
                 pts.push(p);
             }
         }
         if c.closed {
-            if pts.len() > 1 && (pts[0] - pts[pts.len() - 1]).length() <= 1e-9 * h {
+            while pts.len() > 2 && (pts[0] - pts[pts.len() - 1]).length() < min_gap {
                 pts.pop();
             }
             if let Some(&f) = pts.first() {
