@@ -598,34 +598,9 @@ impl PathGeometry {
             }
             Kind::Param { param, n, curve } => {
                 let q = self.path.to_path_frame(d);
-                let near = curve.nearest(q)?;
+                let w = Self::param_foot(param, *n, curve, q)?;
                 let period = param.period();
                 let dw = period / *n as f64;
-                let w0 = (near.id.seg as f64 + near.t) * dw;
-                let dist2 = |w: f64| (param.eval(w).0 - q).length_squared();
-                let mut w = golden(w0 - 1.5 * dw, w0 + 1.5 * dw, 48, 1.0, dist2);
-                // Newton on g(w) = (f − q)·f′, kept while |g| falls (the
-                // squared distance is too flat near its minimum to tell
-                // w to better than ~1e-8 of a period; g is not).
-                let gof = |w: f64| {
-                    let (f, f1, f2) = param.eval(w);
-                    let rr = f - q;
-                    (rr.dot(f1), f1.length_squared() + rr.dot(f2))
-                };
-                let (mut g, mut gp) = gof(w);
-                for _ in 0..6 {
-                    if gp.is_nan() || gp <= 0.0 || g == 0.0 {
-                        break;
-                    }
-                    let next = w - g / gp;
-                    let (g2, gp2) = gof(next);
-                    if (next - w).abs() > dw || g2.is_nan() || g2.abs() >= g.abs() {
-                        break;
-                    }
-                    (w, g, gp) = (next, g2, gp2);
-                }
-                let w = w.rem_euclid(period);
-                let w = if w >= period { 0.0 } else { w };
                 let foot = param.eval(w).0;
                 let mut dist = (q - foot).length();
                 if let Some(imp) = Implicit::<f64>::new(self.path.shape())
@@ -667,6 +642,61 @@ impl PathGeometry {
                 })
             }
         }
+    }
+
+    /// The parameter `w ∈ [0, period)` of the point of `f` closest to `q`
+    /// (path frame).
+    fn param_foot(param: &Param, n: usize, curve: &Curve, q: DVec2) -> Option<f64> {
+        let near = curve.nearest(q)?;
+        let period = param.period();
+        let dw = period / n as f64;
+        let w0 = (near.id.seg as f64 + near.t) * dw;
+        let dist2 = |w: f64| (param.eval(w).0 - q).length_squared();
+        // Newton on g(w) = (f − q)·f′ = 0 from the polyline's
+        // foot, inside the neighbouring intervals; where it fails
+        // (g′ ≤ 0, it leaves them, or ends farther than it started),
+        // golden section on |f − q|², then the same Newton polish
+        // (the squared distance is too flat near its minimum to
+        // place w to better than ~1e-8 of a period; g is not).
+        let gof = |w: f64| {
+            let (f, f1, f2) = param.eval(w);
+            let rr = f - q;
+            (rr.dot(f1), f1.length_squared() + rr.dot(f2))
+        };
+        let (lo, hi) = (w0 - 1.5 * dw, w0 + 1.5 * dw);
+        let polish = |mut w: f64, steps: usize| -> Option<f64> {
+            let (mut g, mut gp) = gof(w);
+            for _ in 0..steps {
+                if gp.is_nan() || gp <= 0.0 {
+                    return None;
+                }
+                if g == 0.0 {
+                    return Some(w);
+                }
+                let next = w - g / gp;
+                if !(lo..=hi).contains(&next) {
+                    return None;
+                }
+                let (g2, gp2) = gof(next);
+                if g2.is_nan() || g2.abs() >= g.abs() {
+                    // Converged to rounding.
+                    return Some(w);
+                }
+                (w, g, gp) = (next, g2, gp2);
+            }
+            Some(w)
+        };
+        let d0 = dist2(w0);
+        let w = match polish(w0, 12) {
+            Some(w) if dist2(w) <= d0 * (1.0 + 1e-12) => w,
+            _ => {
+                let w = golden(lo, hi, 48, 1.0, dist2);
+                polish(w, 6).unwrap_or(w)
+            }
+        };
+        let w = w.rem_euclid(period);
+        let w = if w >= period { 0.0 } else { w };
+        Some(w)
     }
 
     /// Newton's method on `φ(f) = 0`, `(f − q) × ∇φ(f) = 0` from the
@@ -838,6 +868,11 @@ impl PathGeometry {
     /// The parameter `w` of the closest path point (see
     /// [`Projection::param`]); `None` for shapes with no parametric form.
     pub fn closest_param(&self, d: DVec2) -> Option<f64> {
-        self.project(d).and_then(|p| p.param)
+        match &self.kind {
+            Kind::Param { param, n, curve } if d.is_finite() => {
+                Self::param_foot(param, *n, curve, self.path.to_path_frame(d))
+            }
+            _ => self.project(d).and_then(|p| p.param),
+        }
     }
 }
