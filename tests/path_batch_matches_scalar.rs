@@ -1,4 +1,4 @@
-//! The path batch (maths §10.5, §7.8): f64 batches equal the one-point
+//! The path batch (maths §10.8): f64 batches equal the one-point
 //! field bit for bit, whatever the thread count; f32 arrows point within
 //! 1e-3 rad of f64's wherever the vector is not near zero (shorter than
 //! 1e-3 of the summed lengths of the parts it adds up).
