@@ -6,7 +6,9 @@ mod common;
 
 use circumnav::field::batch::BatchSpec;
 use circumnav::field::gvf::GvfMode;
-use circumnav::field::path::{ImplicitField, Path, PathBatchSpec, PathGeometry, PathLaw};
+use circumnav::field::path::{
+    ImplicitField, Path, PathBatchSpec, PathGeometry, PathGvfLaw, PathLaw,
+};
 use circumnav::field::{
     Activation, BuiltinLaw, FieldConfig, GuidanceLaw, GuidanceParams, LawKind, Obstacle, Orbit,
     Part, TargetState,
@@ -53,28 +55,47 @@ fn scalar_law_and_parts_are_the_circle_code() {
             position: DVec2::new(2.0, -1.0),
             velocity: DVec2::new(0.2, 0.0),
         };
-        let path = Path::circle(r).expect("valid");
-        let field = ImplicitField::<f64>::new(&path, &cfg, &target).expect("implicit");
-        for p in points(&mut rng, target.position, 5000) {
-            for (law, mode) in [
-                (LawKind::GvfSum, GvfMode::Sum),
-                (LawKind::GvfNormalized, GvfMode::Normalized),
-            ] {
-                let want = BuiltinLaw(law).law_vector(&cfg, &target, p).vector;
-                let got = field.law(mode, p).vector;
-                assert_eq!(
-                    want.to_array().map(f64::to_bits),
-                    got.to_array().map(f64::to_bits),
-                    "{law} at {p}"
-                );
-                for part in Part::ALL {
-                    let want = cfg.part(law, part, &target, p).expect("part");
-                    let got = field.part(mode, part, p).vector;
+        // Turning a circle changes nothing: the circle code never rotates.
+        for psi in [0.0, 1.234] {
+            let path = Path::new(circumnav::field::path::Shape::Circle { r }, psi).expect("valid");
+            let field = ImplicitField::<f64>::new(&path, &cfg, &target).expect("implicit");
+            for p in points(&mut rng, target.position, 5000) {
+                for (law, mode) in [
+                    (LawKind::GvfSum, GvfMode::Sum),
+                    (LawKind::GvfNormalized, GvfMode::Normalized),
+                ] {
+                    let want = BuiltinLaw(law).law_vector(&cfg, &target, p).vector;
+                    let got = field.law(mode, p).vector;
+                    // The same through the GuidanceLaw the world flies, and Eq. 22.
+                    let as_law = PathGvfLaw {
+                        path: path.clone(),
+                        mode,
+                    };
+                    assert_eq!(as_law.name(), law.name());
+                    let (t_want, _) = cfg.total(&BuiltinLaw(law), &target, p);
+                    let (t_got, s) = cfg.total(&as_law, &target, p);
+                    assert_eq!(
+                        s.vector.to_array().map(f64::to_bits),
+                        want.to_array().map(f64::to_bits)
+                    );
+                    assert_eq!(
+                        t_want.to_array().map(f64::to_bits),
+                        t_got.to_array().map(f64::to_bits)
+                    );
                     assert_eq!(
                         want.to_array().map(f64::to_bits),
                         got.to_array().map(f64::to_bits),
-                        "{law} {part:?} at {p}"
+                        "{law} at {p}"
                     );
+                    for part in Part::ALL {
+                        let want = cfg.part(law, part, &target, p).expect("part");
+                        let got = field.part(mode, part, p).vector;
+                        assert_eq!(
+                            want.to_array().map(f64::to_bits),
+                            got.to_array().map(f64::to_bits),
+                            "{law} {part:?} at {p}"
+                        );
+                    }
                 }
             }
         }

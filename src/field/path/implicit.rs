@@ -15,7 +15,7 @@ use super::Path;
 use super::float::PathFloat;
 use super::shapes::{Grad, Implicit};
 use crate::field::gvf::{self, GvfMode, Parts};
-use crate::field::law::{FieldConfig, Part, TargetState, repulsion_sum};
+use crate::field::law::{FieldConfig, GuidanceLaw, LawSample, Part, TargetState, repulsion_sum};
 use crate::field::obstacle::Obstacle;
 use crate::field::real::V2;
 
@@ -280,6 +280,37 @@ impl ImplicitField<'_, f64> {
     pub fn phi_time_derivative(&self, p: DVec2) -> f64 {
         let (_, g) = self.phi_grad(p);
         -g.dot(DVec2::new(self.cdot.x, self.cdot.y))
+    }
+}
+
+/// `gvf-sum` or `gvf-normalized` on a path, as a [`GuidanceLaw`]: what the
+/// world's per-step code can fly beside the built-in laws (on a circle path
+/// it is [`crate::field::BuiltinLaw`]'s GVF to the bit). Where a typed φ is
+/// not finite the vector is zero (hold heading); [`ImplicitField::law`]
+/// says so, for counting.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PathGvfLaw {
+    /// The path.
+    pub path: Path,
+    /// `Sum` (`gvf-sum`) or `Normalized` (`gvf-normalized`).
+    pub mode: GvfMode,
+}
+
+impl GuidanceLaw for PathGvfLaw {
+    fn name(&self) -> &str {
+        match self.mode {
+            GvfMode::Sum => "gvf-sum",
+            GvfMode::Normalized => "gvf-normalized",
+        }
+    }
+
+    fn law_vector(&self, config: &FieldConfig, target: &TargetState, p: DVec2) -> LawSample {
+        let vector = ImplicitField::<f64>::new(&self.path, config, target)
+            .map_or(DVec2::ZERO, |f| f.law(self.mode, p).vector);
+        LawSample {
+            vector,
+            exact_fallback: false,
+        }
     }
 }
 

@@ -23,6 +23,42 @@
 //! [`PathGeometry`] holds what the metrics and the feasibility checks need:
 //! distance by projection, arclength position, length, smallest radius of
 //! curvature, size (maths §10.7).
+//!
+//! # Use
+//! ```
+//! use circumnav::field::path::{
+//!     Expression, GvfMode, ImplicitField, ParametricField, ParametricGains, Path,
+//!     PathGeometry, Shape,
+//! };
+//! use circumnav::field::{FieldConfig, TargetState};
+//! use glam::DVec2;
+//!
+//! // Once per scenario: the path (validated) and its geometry.
+//! let path = Path::new(Shape::Gerono { a: 20.0 }, 0.0)?;
+//! let geometry = PathGeometry::new(&path)?;
+//! let r_feasibility = geometry.min_radius_of_curvature(); // Some(4.175…)
+//!
+//! // Each step: the field at the target's current state.
+//! let config = FieldConfig { vehicle_speed: 1.0, ..Default::default() };
+//! let target = TargetState::default();
+//! let p = DVec2::new(-40.0, 0.0);
+//! let implicit = ImplicitField::<f64>::new(&path, &config, &target).expect("gerono is implicit");
+//! let v = implicit.law(GvfMode::Normalized, p).vector;
+//!
+//! // gvf-parametric carries η: start at the closest path point's.
+//! let gains = ParametricGains::default();
+//! let field = ParametricField::new(&path, &config, gains, &target).expect("and parametric");
+//! let mut eta = field.eta_of_w(geometry.closest_param(p - target.position).expect("closed"));
+//! let w = field.law_vector(p, eta);
+//! eta = field.step_eta(p, eta, 1.0, 0.1);
+//!
+//! // The metrics: signed distance, arclength position.
+//! let e = geometry.distance(p - target.position).expect("finite");
+//! let s = geometry.arclength(p - target.position);
+//! # let _ = (r_feasibility, v, w, eta, e, s);
+//! # let _ = Expression::parse("x^2 + y^2 - 16")?;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 mod batch;
 pub mod expr;
@@ -36,11 +72,12 @@ mod trace;
 
 use glam::DVec2;
 
+pub use crate::field::gvf::GvfMode;
 pub use batch::{PathBatchError, PathBatchSpec, PathBatchStats, PathLaw};
 pub use expr::{ExprError, ExprErrorKind, Expression, TargetSign};
 pub use float::PathFloat;
 pub use geometry::{GeometryError, PathGeometry, Projection};
-pub use implicit::{ImplicitField, ImplicitSample};
+pub use implicit::{ImplicitField, ImplicitSample, PathGvfLaw};
 pub use parametric::{Chi, ParametricField, ParametricGains};
 
 /// A path's shape, in the path frame (lengths in the scenario's units,
