@@ -219,4 +219,11 @@ fn smallest_radius_of_curvature() {
         geo(Shape::Line { offset: 0.0 }, 0.0).min_radius_of_curvature(),
         None
     );
+    // A typed rectangle has corners: no radius of curvature at all, and the
+    // traced chain says so (its corners are resolved to the grid, h ≈ 0.04
+    // here), where the smooth formula alone would see straight sides.
+    let rect = PathGeometry::new(&typed("max(abs(x) - 20, abs(y) - 5)", 0.0)).expect("geometry");
+    let r = rect.min_radius_of_curvature().expect("corners");
+    assert!(r < 0.2, "rectangle corner radius {r}");
+    close(rect.length(), 100.0, 2e-3, "rectangle");
 }

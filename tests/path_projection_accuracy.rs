@@ -191,3 +191,27 @@ fn line_distance_is_signed_offset() {
     assert_eq!(geo.length(), None);
     assert_eq!(geo.size(), None);
 }
+
+#[test]
+fn open_typed_curve_through_the_target() {
+    // x² − y² = 0 is the two diagonals: distance min(|x − y|, |x + y|)/√2,
+    // signed by φ, also far beyond the part traced near the target.
+    let p = typed("x^2 - y^2", 0.0);
+    let geo = PathGeometry::new(&p).expect("geometry");
+    assert_eq!(geo.length(), None);
+    let mut rng = Rng::new(47);
+    for q in random_points(&mut rng, 400.0, 500) {
+        let want = (q.x - q.y).abs().min((q.x + q.y).abs()) / 2f64.sqrt();
+        let got = geo.distance(q).expect("finite");
+        let sign = if q.x * q.x - q.y * q.y < 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
+        assert!(
+            (got - sign * want).abs() <= 1e-9 * (1.0 + want),
+            "at {q}: {got} vs {}",
+            sign * want
+        );
+    }
+}

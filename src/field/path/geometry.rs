@@ -127,6 +127,8 @@ enum Kind {
         h: f64,
         /// `|κ|` at each vertex (0 near singular points of φ).
         kappa: Vec<Vec<f64>>,
+        /// The largest Menger curvature of three consecutive vertices.
+        turning: f64,
     },
 }
 
@@ -194,6 +196,44 @@ fn refine_extreme(shape: &Shape, q0: DVec2, axis: usize, h: f64) -> Option<DVec2
         }
     }
     None
+}
+
+/// Newton's method on `φ(f) = 0`, `(f − q) × ∇φ(f) = 0` (the closest point
+/// conditions) from `f0`, steps at most `step_max` long, with the exact
+/// Hessian; returns the point and whether the last step was within `tol`.
+fn lagrange_newton(shape: &Shape, q: DVec2, f0: DVec2, step_max: f64, tol: f64) -> (DVec2, bool) {
+    let mut f = f0;
+    for _ in 0..24 {
+        let Some((phi, g, hs)) = hessian(shape, f.x, f.y) else {
+            break;
+        };
+        let r = f - q;
+        let f2 = r.x * g.y - r.y * g.x;
+        // Jacobian rows: ∇φ, and ∂/∂f of (f − q) × ∇φ.
+        let (j11, j12) = (g.x, g.y);
+        let j21 = g.y + r.x * hs[1] - r.y * hs[0];
+        let j22 = -g.x + r.x * hs[2] - r.y * hs[1];
+        let det = j11 * j22 - j12 * j21;
+        if !(det.is_finite() && det != 0.0) {
+            break;
+        }
+        let mut step = DVec2::new(
+            -(j22 * phi - j12 * f2) / det,
+            -(-j21 * phi + j11 * f2) / det,
+        );
+        if !step.is_finite() {
+            break;
+        }
+        let len = step.length();
+        if len > step_max {
+            step *= step_max / len;
+        }
+        f += step;
+        if len <= tol {
+            return (f, true);
+        }
+    }
+    (f, false)
 }
 
 /// Golden-section search for the maximum (`sign = −1`) or minimum
@@ -286,53 +326,58 @@ impl PathGeometry {
         }
     }
 
-    /// For a typed φ: the smallest square `[−H, H]²`, `H = 2^k`, whose
-    /// boundary φ = 0 does not cross once it has crossed a smaller one (the
-    /// zero set near the target lies inside). If it crosses up to `2^20`
-    /// the curve is open, and is traced out to 64 times the first `H` that
-    /// it crossed.
+    /// For a typed φ: the smallest square `[−H, H]²`, `H = 2^k` (`k ≥ −10`),
+    /// on whose boundary the finite values of φ have one sign after a smaller
+    /// square's had both (the zero set near the target lies inside), or have
+    /// the sign opposite to the target's (a curve lies between). If every
+    /// square up to `2^20` is crossed the curve is open, and is traced out to
+    /// `64 max(1, 2^k)` for the first `k` that crossed.
     fn search_box(shape: &Shape) -> Result<(DVec2, DVec2, bool), GeometryError> {
         let m = 256;
-        let signs = |hw: f64| -> (bool, bool, bool) {
-            let mut pos = false;
-            let mut neg = false;
-            let mut bad = false;
+        // (some value > 0, some value ≤ 0) among the finite ones.
+        let signs = |hw: f64| -> (bool, bool) {
+            let (mut pos, mut neg) = (false, false);
             let ts: Vec<f64> = (0..=m)
                 .map(|i| -hw + 2.0 * hw * i as f64 / m as f64)
                 .collect();
             let mut row = vec![0.0; m + 1];
+            let mut see = |v: f64| {
+                if v.is_finite() {
+                    pos |= v > 0.0;
+                    neg |= v <= 0.0;
+                }
+            };
             for y in [-hw, hw] {
                 trace::phi_row(shape, &ts, y, &mut row);
-                for v in &row {
-                    bad |= !v.is_finite();
-                    pos |= *v > 0.0;
-                    neg |= *v <= 0.0;
-                }
+                row.iter().for_each(|v| see(*v));
             }
-            for &x in &[-hw, hw] {
+            for x in [-hw, hw] {
                 for &y in &ts {
                     let mut v = [0.0];
                     trace::phi_row(shape, &[x], y, &mut v);
-                    bad |= !v[0].is_finite();
-                    pos |= v[0] > 0.0;
-                    neg |= v[0] <= 0.0;
+                    see(v[0]);
                 }
             }
-            (pos, neg, bad)
+            (pos, neg)
         };
         let mut at0 = [0.0];
         trace::phi_row(shape, &[0.0], 0.0, &mut at0);
         let mut first_cross: Option<i32> = None;
         for k in -10..=20 {
             let hw = 2f64.powi(k);
-            let (pos, neg, bad) = signs(hw);
-            if (pos && neg) || bad {
+            let (pos, neg) = signs(hw);
+            if pos && neg {
                 first_cross.get_or_insert(k);
                 continue;
             }
-            // One sign all round: the curves that crossed smaller squares
-            // are inside, or (none crossed) a curve lies between the target
-            // and this boundary if their signs differ.
+            if !pos && !neg {
+                // Nothing finite on this boundary: no information.
+                if first_cross.is_some() {
+                    let b = DVec2::splat(hw * 1.02);
+                    return Ok((-b, b, true));
+                }
+                continue;
+            }
             let inside_differs = at0[0].is_finite() && ((at0[0] > 0.0) != pos);
             if first_cross.is_some() || inside_differs {
                 let b = DVec2::splat(hw * 1.02);
@@ -341,7 +386,7 @@ impl PathGeometry {
         }
         match first_cross {
             Some(k) => {
-                let b = DVec2::splat(2f64.powi(k + 6));
+                let b = DVec2::splat(2f64.powi(k.max(0) + 6));
                 Ok((-b, b, false))
             }
             None => Err(GeometryError::NoZeroSet),
@@ -396,6 +441,7 @@ impl PathGeometry {
         let regular = Self::regular_threshold(shape, chains.iter().flat_map(|c| c.pts.iter()));
         let mut s_all = Vec::new();
         let mut kap_all = Vec::new();
+        let mut turning: f64 = 0.0;
         let mut offset = 0.0;
         for c in &chains {
             let kap: Vec<f64> = c
@@ -414,6 +460,30 @@ impl PathGeometry {
                 offset += ch * (1.0 + k * k * ch * ch / 24.0);
                 s.push(offset);
             }
+            // The turning of the chain itself (Menger curvature of each
+            // three consecutive vertices), away from singular points: it
+            // sees corners of a φ that is not smooth (`max(|x| − a, |y| − b)`),
+            // where the formula in ∇φ and the Hessian sees straight lines.
+            let n = c.pts.len();
+            for i in 0..n {
+                let (prev, next) = match (i, c.closed) {
+                    (0, true) => (n - 2, 1),
+                    (_, true) if i == n - 1 => continue,
+                    (0, false) => continue,
+                    (_, false) if i == n - 1 => continue,
+                    _ => (i - 1, i + 1),
+                };
+                let (a, b, m) = (c.pts[prev], c.pts[next], c.pts[i]);
+                let regular_here =
+                    hessian(shape, m.x, m.y).is_some_and(|(_, g, _)| g.length() >= regular);
+                if regular_here {
+                    let area2 = (m - a).perp_dot(b - a).abs();
+                    let k = 2.0 * area2 / ((m - a).length() * (b - m).length() * (b - a).length());
+                    if k.is_finite() {
+                        turning = turning.max(k);
+                    }
+                }
+            }
             s_all.push(s);
             kap_all.push(kap);
         }
@@ -423,6 +493,7 @@ impl PathGeometry {
             curve: Curve::new(pts, s_all, closed),
             h,
             kappa: kap_all,
+            turning,
         })
     }
 
@@ -476,7 +547,12 @@ impl PathGeometry {
                 };
                 self.min_radius = Some(1.0 / kmax);
             }
-            Kind::Traced { curve, kappa, h } => {
+            Kind::Traced {
+                curve,
+                kappa,
+                h,
+                turning,
+            } => {
                 let all_closed = curve.closed.iter().all(|c| *c);
                 self.length = if all_closed {
                     curve.s.last().and_then(|s| s.last().copied())
@@ -503,6 +579,12 @@ impl PathGeometry {
                         }
                     }
                     kmax = kmax.max(kap.iter().copied().fold(0.0, f64::max));
+                }
+                // A chain turning much faster than the smooth formula says
+                // has a corner: its radius is the grid's, about h/2 (a
+                // smooth curve's chain turns like its κ, to O(h²)).
+                if *turning > 1.5 * kmax {
+                    kmax = *turning;
                 }
                 self.min_radius = (kmax > 0.0).then(|| 1.0 / kmax);
             }
@@ -622,14 +704,23 @@ impl PathGeometry {
                     param: Some(w),
                 })
             }
-            Kind::Traced { curve, h, kappa } => {
+            Kind::Traced {
+                curve, h, kappa, ..
+            } => {
                 let q = self.path.to_path_frame(d);
                 let near = curve.nearest(q)?;
                 let shape = self.path.shape();
                 let size = curve.bbox_side();
                 let pts = &curve.chains[near.id.chain as usize];
                 let i = near.id.seg as usize;
-                let foot = Self::refine_foot(shape, q, near.point, [pts[i], pts[i + 1]], *h, size);
+                let mut foot =
+                    Self::refine_foot(shape, q, near.point, [pts[i], pts[i + 1]], *h, size);
+                if curve.closed.iter().any(|c| !c)
+                    && let Some(b) = Self::local_foot(shape, q, size)
+                    && (b - q).length() < (foot - q).length()
+                {
+                    foot = b;
+                }
                 let phi = hessian(shape, q.x, q.y).map_or(0.0, |(p, _, _)| p);
                 let dist = (q - foot).length();
                 let dist = if phi < 0.0 { -dist } else { dist };
@@ -713,39 +804,8 @@ impl PathGeometry {
         h: f64,
         size: f64,
     ) -> DVec2 {
-        let mut f = f0;
         let tol = 1e-15 * size.max(f64::MIN_POSITIVE);
-        let mut converged = false;
-        for _ in 0..24 {
-            let Some((phi, g, hs)) = hessian(shape, f.x, f.y) else {
-                break;
-            };
-            let r = f - q;
-            let f1 = phi;
-            let f2 = r.x * g.y - r.y * g.x;
-            // Jacobian rows: ∇φ, and ∂/∂f of (f − q) × ∇φ.
-            let j11 = g.x;
-            let j12 = g.y;
-            let j21 = g.y + r.x * hs[1] - r.y * hs[0];
-            let j22 = -g.x + r.x * hs[2] - r.y * hs[1];
-            let det = j11 * j22 - j12 * j21;
-            if !(det.is_finite() && det != 0.0) {
-                break;
-            }
-            let mut step = DVec2::new(-(j22 * f1 - j12 * f2) / det, -(-j21 * f1 + j11 * f2) / det);
-            if !step.is_finite() {
-                break;
-            }
-            let len = step.length();
-            if len > 2.0 * h {
-                step *= 2.0 * h / len;
-            }
-            f += step;
-            if len <= tol {
-                converged = true;
-                break;
-            }
-        }
+        let (f, converged) = lagrange_newton(shape, q, f0, 2.0 * h, tol);
         let vertex = if (ends[0] - q).length() <= (ends[1] - q).length() {
             ends[0]
         } else {
@@ -761,6 +821,47 @@ impl PathGeometry {
         } else {
             vertex
         }
+    }
+
+    /// For open curves, which may run on beyond the traced part: the
+    /// closest point of `φ = 0` near `q` itself. Newton along `∇φ` from `q`
+    /// reaches the curve; then the point slides along it (a step along the
+    /// tangent towards `q`'s foot, back onto `φ = 0`, halved until it brings
+    /// the point nearer), and the exact conditions polish it where they
+    /// converge close by. `None` if the curve is not reached.
+    fn local_foot(shape: &Shape, q: DVec2, size: f64) -> Option<DVec2> {
+        let tol = 1e-15 * (size + q.length());
+        let (mut f, ok) = newton_onto(shape, q, f64::INFINITY, tol);
+        if !ok {
+            return None;
+        }
+        for _ in 0..200 {
+            let Some((_, g, _)) = hessian(shape, f.x, f.y) else {
+                break;
+            };
+            let t = DVec2::new(-g.y, g.x).normalize_or_zero();
+            let mut step = t * (q - f).dot(t);
+            let mut moved = false;
+            for _ in 0..30 {
+                if step.length() <= tol {
+                    break;
+                }
+                let (next, ok) = newton_onto(shape, f + step, step.length(), tol);
+                if ok && (next - q).length() < (f - q).length() {
+                    f = next;
+                    moved = true;
+                    break;
+                }
+                step *= 0.5;
+            }
+            if !moved {
+                break;
+            }
+        }
+        let d = (f - q).length();
+        let (p, converged) = lagrange_newton(shape, q, f, 1e-3 * d.max(tol), tol);
+        let polished = converged && (p - f).length() <= 1e-3 * d.max(tol) && (p - q).length() <= d;
+        Some(if polished { p } else { f })
     }
 
     /// The arclength at `foot` (on the curve): the vertex before it plus

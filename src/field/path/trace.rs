@@ -58,7 +58,9 @@ fn phi_grad(shape: &Shape, q: DVec2) -> (f64, DVec2) {
 pub(crate) fn newton_onto(shape: &Shape, q0: DVec2, step_max: f64, tol: f64) -> (DVec2, bool) {
     let mut q = q0;
     let (mut phi, mut g) = phi_grad(shape, q);
-    for _ in 0..32 {
+    // From far off (a projection of a distant point onto an open curve) the
+    // steps shrink |φ| by only a few times each until they are close.
+    for _ in 0..100 {
         let g2 = g.length_squared();
         if !(phi.is_finite() && g2 > 0.0 && g2.is_finite()) {
             return (q0, false);
