@@ -184,7 +184,7 @@ impl PathBatchSpec<'_> {
             let spec = BatchSpec {
                 config: &config,
                 target: self.target,
-                law,
+                law: law.law(),
                 part: self.part,
             };
             spec.eval(xs, ys, out_x, out_y)?;
@@ -208,7 +208,7 @@ impl PathBatchSpec<'_> {
             let spec = BatchSpec {
                 config: &config,
                 target: self.target,
-                law,
+                law: law.law(),
                 part: self.part,
             };
             spec.eval_par(xs, ys, out_x, out_y)?;
