@@ -88,7 +88,7 @@ fn scalar_law_and_parts_are_the_circle_code() {
                         "{law} at {p}"
                     );
                     for part in Part::ALL {
-                        let want = cfg.part(law, part, &target, p).expect("part");
+                        let want = cfg.part(law.law(), part, &target, p).expect("part");
                         let got = field.part(mode, part, p).vector;
                         assert_eq!(
                             want.to_array().map(f64::to_bits),
@@ -126,7 +126,7 @@ fn batch_is_the_circle_code_in_f32_and_f64() {
             let old = BatchSpec {
                 config: &cfg,
                 target,
-                law,
+                law: law.law(),
                 part,
             };
             let new = PathBatchSpec {
