@@ -23,7 +23,7 @@ fn points() -> (Vec<f32>, Vec<f32>) {
 fn bench(c: &mut Criterion) {
     let config = FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 20.0,
+            standoff_radius: Some(20.0),
             ..Default::default()
         },
         vehicle_speed: 1.0,

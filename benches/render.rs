@@ -23,7 +23,7 @@ fn figure(n: u32) -> Figure {
     // of a circle of radius 20 on [−50, 50]², coloured by magnitude.
     let config = FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 20.0,
+            standoff_radius: Some(20.0),
             plane_offset: 0.0,
             ..GuidanceParams::default()
         },

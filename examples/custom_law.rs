@@ -29,7 +29,8 @@ impl GuidanceLaw for LookAhead {
         let d = p - target.position;
         let sign = if g.orbit == Orbit::Ccw { 1.0 } else { -1.0 };
         let bearing = d.y.atan2(d.x) + sign * self.lead_rad;
-        let aim = target.position + g.standoff_radius * DVec2::from_angle(bearing);
+        let r = config.circle_radius().unwrap_or(config.vehicle_speed);
+        let aim = target.position + r * DVec2::from_angle(bearing);
         let to_aim = (aim - p).normalize_or_zero() * config.vehicle_speed;
         LawSample {
             vector: to_aim + target.velocity - config.wind,

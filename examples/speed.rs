@@ -108,7 +108,7 @@ fn main() -> anyhow::Result<()> {
     // The baseline's own numbers: r = 20, target at (1, 2) moving (1, 0.5).
     let config = FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 20.0,
+            standoff_radius: Some(20.0),
             ..Default::default()
         },
         vehicle_speed: 1.0,

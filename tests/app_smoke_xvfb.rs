@@ -68,7 +68,7 @@ fn real_window_shows_quiver_and_vehicles() {
     );
 
     // Vehicles and trails: pixels of each law's colour.
-    for law in LawKind::ALL {
+    for law in LawKind::SEED {
         let c = rgb(palette::law_color(law));
         let n = img.pixels().filter(|p| dist2(c, p) < 30.0 * 30.0).count();
         assert!(n >= 15, "{law}: only {n} pixels of its colour");

@@ -43,7 +43,7 @@ fn cases() -> Vec<(FieldConfig, TargetState, Vec<f32>, Vec<f32>)> {
     for (r, g, h, l, cdot, half_width, orbit) in setups {
         let cfg = FieldConfig {
             guidance: GuidanceParams {
-                standoff_radius: r,
+                standoff_radius: Some(r),
                 g,
                 h,
                 l,

@@ -19,7 +19,8 @@ impl GuidanceLaw for HandGvfSum {
     fn law_vector(&self, c: &FieldConfig, t: &TargetState, p: DVec2) -> LawSample {
         let g = &c.guidance;
         let d = p - t.position;
-        let a1 = d.length_squared() - g.standoff_radius * g.standoff_radius;
+        let r = c.circle_radius().unwrap_or(0.0);
+        let a1 = d.length_squared() - r * r;
         let conv = -2.0 * a1 * d;
         let circ = DVec2::new(2.0 * d.y, -2.0 * d.x); // clockwise
         let rho2 = d.length_squared();
@@ -93,10 +94,12 @@ fn a_hand_written_gvf_sum_gives_the_builtin_vectors() {
             let hand = HandGvfSum.law_vector(&cfg, &target, p).vector;
             let d = p - target.position;
             let g = &cfg.guidance;
-            let terms =
-                2.0 * g.g * (d.length_squared() - g.standoff_radius.powi(2)).abs() * d.length()
-                    + 2.0 * g.h * d.length()
-                    + g.l * target.velocity.length();
+            let terms = 2.0
+                * g.g
+                * (d.length_squared() - cfg.circle_radius().unwrap_or(0.0).powi(2)).abs()
+                * d.length()
+                + 2.0 * g.h * d.length()
+                + g.l * target.velocity.length();
             assert!(
                 (builtin - hand).length() <= 1e-13 * terms,
                 "at {p}: built-in {builtin}, hand {hand}"

@@ -49,7 +49,7 @@ fn second(weight: f64) -> Obstacle {
 fn config(obstacles: Vec<Obstacle>) -> FieldConfig {
     FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 1.0,
+            standoff_radius: Some(1.0),
             orbit: Orbit::Ccw,
             ..Default::default()
         },
@@ -168,7 +168,7 @@ fn the_total_is_the_sum_everywhere_and_linear_in_each_weight() {
             },
         ];
         let p = DVec2::new(rng.uniform(-15.0, 15.0), rng.uniform(-15.0, 15.0));
-        let kind = LawKind::ALL[i % 3];
+        let kind = LawKind::SEED[i % 3];
         let cfg = config(obstacles.clone());
         let (total, sample) = cfg.total(&BuiltinLaw(kind), &target, p);
         let want = eq22_by_spec(sample.vector, &obstacles, p);

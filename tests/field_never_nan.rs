@@ -81,7 +81,7 @@ fn dense_grid_through_every_singular_place() {
         for dz in [0.0, 1.0] {
             let cfg = FieldConfig {
                 guidance: GuidanceParams {
-                    standoff_radius: 4.0,
+                    standoff_radius: Some(4.0),
                     plane_offset: dz,
                     orbit,
                     lyapunov_mode: mode,
@@ -90,6 +90,8 @@ fn dense_grid_through_every_singular_place() {
                 vehicle_speed: 1.0,
                 wind: DVec2::new(0.1, 0.0),
                 obstacles: obstacles(),
+                geometry: None,
+                path: None,
             };
             for velocity in [DVec2::ZERO, DVec2::new(0.2, 0.0), DVec2::new(3.0, 0.0)] {
                 let c = DVec2::new(1.0, -1.0);
@@ -128,7 +130,7 @@ fn random_points_and_parameters() {
         let scale = 10f64.powf(rng.uniform(-3.0, 3.0));
         let cfg = FieldConfig {
             guidance: GuidanceParams {
-                standoff_radius: 10f64.powf(rng.uniform(-2.0, 2.0)),
+                standoff_radius: Some(10f64.powf(rng.uniform(-2.0, 2.0))),
                 g: rng.uniform(0.0, 10.0),
                 h: rng.uniform(0.0, 10.0),
                 l: rng.uniform(0.0, 10.0),
@@ -143,10 +145,15 @@ fn random_points_and_parameters() {
                 } else {
                     LyapunovMode::Exact
                 },
+                beta: 1.0,
+                k1: 1.0,
+                k2: 1.0,
             },
             vehicle_speed: rng.uniform(0.1, 10.0),
             wind: DVec2::new(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0)),
             obstacles: obstacles(),
+            geometry: None,
+            path: None,
         };
         let target = TargetState {
             position: DVec2::new(rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0)),

@@ -13,7 +13,7 @@ use glam::DVec2;
 fn config(rng: &mut Rng, orbit: Orbit) -> FieldConfig {
     FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: rng.uniform(0.5, 30.0),
+            standoff_radius: Some(rng.uniform(0.5, 30.0)),
             g: rng.uniform(0.0, 5.0),
             h: rng.uniform(0.0, 5.0),
             l: 1.0,
@@ -24,6 +24,8 @@ fn config(rng: &mut Rng, orbit: Orbit) -> FieldConfig {
         vehicle_speed: rng.uniform(0.5, 20.0),
         wind: DVec2::ZERO,
         obstacles: vec![],
+        geometry: None,
+        path: None,
     }
 }
 
@@ -59,7 +61,7 @@ fn gvf_sum_decays_alpha1_at_the_designed_rate() {
         let p = tgt.position + DVec2::new(rng.uniform(-40.0, 40.0), rng.uniform(-40.0, 40.0));
         let d = p - tgt.position;
         let v = BuiltinLaw(LawKind::GvfSum).law_vector(&cfg, &tgt, p).vector;
-        let r = cfg.guidance.standoff_radius;
+        let r = cfg.circle_radius().expect("a circle");
         let alpha1 = d.length_squared() - r * r;
         let lhs = (2.0 * d).dot(v) + alpha1_time_derivative(d, tgt.velocity);
         let rhs = -4.0 * cfg.guidance.g * d.length_squared() * alpha1;
@@ -87,7 +89,7 @@ fn gvf_normalized_does_not_keep_the_designed_rate() {
         let v = BuiltinLaw(LawKind::GvfNormalized)
             .law_vector(&cfg, &tgt, p)
             .vector;
-        let r = cfg.guidance.standoff_radius;
+        let r = cfg.circle_radius().expect("a circle");
         let alpha1 = d.length_squared() - r * r;
         let lhs = (2.0 * d).dot(v) + alpha1_time_derivative(d, tgt.velocity);
         let rhs = -4.0 * cfg.guidance.g * d.length_squared() * alpha1;
@@ -154,7 +156,7 @@ fn every_law_circulates_the_chosen_way_around_a_still_target() {
                 position: DVec2::new(rng.uniform(-10.0, 10.0), rng.uniform(-10.0, 10.0)),
                 velocity: DVec2::ZERO,
             };
-            let r = cfg.guidance.standoff_radius;
+            let r = cfg.circle_radius().expect("a circle");
             let u = DVec2::from_angle(rng.uniform(0.0, std::f64::consts::TAU));
             let p = tgt.position + u * r;
             for law in LawKind::ALL {
@@ -196,7 +198,7 @@ fn convergence_points_at_the_circle_from_both_sides() {
 fn normalized_mode_drops_zero_length_parts() {
     let cfg = FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 2.0,
+            standoff_radius: Some(2.0),
             plane_offset: 0.0,
             ..Default::default()
         },

@@ -50,7 +50,7 @@ fn the_part_function_gives_the_hand_values() {
 fn configs(orbit: Orbit, h: f64) -> [(FieldConfig, TargetState); 2] {
     let a = FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 1.5,
+            standoff_radius: Some(1.5),
             g: 0.3,
             h,
             l: 2.0,
@@ -63,7 +63,7 @@ fn configs(orbit: Orbit, h: f64) -> [(FieldConfig, TargetState); 2] {
     };
     let b = FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 40.0,
+            standoff_radius: Some(40.0),
             g: 7.0,
             h,
             l: 0.0,

@@ -12,7 +12,7 @@ use glam::DVec2;
 fn config(r: f64, dz: f64, g: f64) -> FieldConfig {
     FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: r,
+            standoff_radius: Some(r),
             g,
             h: 1.0,
             l: 1.0,

@@ -91,7 +91,7 @@ fn gvf_sum_gives_the_hand_values_on_every_code_path() {
     for c in cases() {
         let cfg = FieldConfig {
             guidance: GuidanceParams {
-                standoff_radius: c.r,
+                standoff_radius: Some(c.r),
                 g: c.g,
                 h: c.h,
                 l: c.l,

@@ -95,7 +95,7 @@ fn both_gvf_laws_add_it_with_its_gain() {
     // Target at (1, −1), vehicle at (4, 3): d = (3, 4) exactly. L = 2.
     let cfg = FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 2.0,
+            standoff_radius: Some(2.0),
             l: 2.0,
             ..Default::default()
         },

@@ -137,7 +137,7 @@ fn the_builtin_law_uses_target_velocity_minus_wind() {
     let law = BuiltinLaw(LawKind::Lyapunov);
     let cfg = |wind: DVec2| FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 1.0,
+            standoff_radius: Some(1.0),
             orbit: Orbit::Ccw,
             lyapunov_mode: LyapunovMode::Exact,
             ..Default::default()

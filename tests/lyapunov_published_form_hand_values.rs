@@ -142,7 +142,7 @@ fn the_builtin_law_gives_the_hand_values_around_a_still_target() {
         for (orbit, want) in [(Orbit::Ccw, c.ccw), (Orbit::Cw, c.cw)] {
             let cfg = FieldConfig {
                 guidance: GuidanceParams {
-                    standoff_radius: c.r,
+                    standoff_radius: Some(c.r),
                     orbit,
                     ..Default::default()
                 },

@@ -19,7 +19,7 @@ use glam::DVec2;
 fn config(orbit: Orbit, r: f64) -> FieldConfig {
     FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: r,
+            standoff_radius: Some(r),
             g: 1.3,
             h: 0.8,
             l: 1.1,
@@ -36,6 +36,8 @@ fn config(orbit: Orbit, r: f64) -> FieldConfig {
             inner_radius: 0.01,
             activation: Activation::SeedCode,
         }],
+        geometry: None,
+        path: None,
     }
 }
 

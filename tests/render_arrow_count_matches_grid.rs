@@ -52,7 +52,7 @@ fn blobs(img: &image::RgbaImage) -> usize {
 fn arrows_drawn_equal_grid_points() {
     let config = FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 3.0,
+            standoff_radius: Some(3.0),
             ..GuidanceParams::default()
         },
         vehicle_speed: 1.0,

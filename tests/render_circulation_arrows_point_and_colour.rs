@@ -17,7 +17,7 @@ use render_support::*;
 fn check(orbit: Orbit, scale: ColorScale) {
     let config = FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 4.0,
+            standoff_radius: Some(4.0),
             orbit,
             ..GuidanceParams::default()
         },

@@ -55,7 +55,7 @@ fn scene_without(world: &World, missing: Option<Part>) -> Scene {
             s.obstacle(o);
         }
     }
-    s.standoff(target.position, scenario.guidance.standoff_radius);
+    s.standoff(target.position, scenario.path_scale());
     let target_trail: Vec<DVec2> = if missing == Some(Part::TargetTrail) {
         Vec::new()
     } else {

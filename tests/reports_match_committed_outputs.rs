@@ -2,10 +2,53 @@
 //! scenario presets and `circumnav sweep --csv` of the two sweep presets
 //! print exactly the files committed in `tests/golden/outputs/` (written by
 //! the build before the redesign of the scenario, metric and report code),
-//! apart from the provenance (the build's commit and the scenario's hash).
+//! apart from the provenance (the build's commit and the scenario's hash)
+//! and the metrics added since ([`ADDED_METRICS`]: their keys and columns
+//! are taken out before comparing, every other number must match).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
+
+/// Metrics that did not exist when the files were written.
+const ADDED_METRICS: [&str; 1] = ["coverage"];
+
+/// The JSON report without the lines of the added metrics.
+fn without_added_json(text: &str) -> String {
+    text.lines()
+        .filter(|l| {
+            !ADDED_METRICS
+                .iter()
+                .any(|m| l.trim_start().starts_with(&format!("\"{m}\": ")))
+        })
+        .map(|l| format!("{l}\n"))
+        .collect()
+}
+
+/// A sweep CSV without the columns of the added metrics.
+fn without_added_csv(text: &str) -> String {
+    let mut lines = text.lines();
+    let Some(header) = lines.next() else {
+        return String::new();
+    };
+    let drop: Vec<usize> = header
+        .split(',')
+        .enumerate()
+        .filter(|(_, h)| ADDED_METRICS.contains(h))
+        .map(|(i, _)| i)
+        .collect();
+    std::iter::once(header)
+        .chain(lines)
+        .map(|l| {
+            let cells: Vec<&str> = l
+                .split(',')
+                .enumerate()
+                .filter(|(i, _)| !drop.contains(i))
+                .map(|(_, c)| c)
+                .collect();
+            format!("{}\n", cells.join(","))
+        })
+        .collect()
+}
 
 fn golden(name: &str) -> String {
     let p = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -73,8 +116,8 @@ fn run_reports_are_unchanged() {
         let json = circumnav(&["run", name, "--json", "--csv", &csv.display().to_string()]);
         assert_same(
             &format!("{name} JSON"),
-            without_provenance_json(&json),
-            without_provenance_json(&golden(&format!("{name}.json"))),
+            &without_added_json(without_provenance_json(&json)),
+            &without_added_json(without_provenance_json(&golden(&format!("{name}.json")))),
         );
         let got = std::fs::read_to_string(&csv).unwrap_or_else(|e| panic!("{e}"));
         assert_same(
@@ -95,8 +138,8 @@ fn sweep_csvs_are_unchanged() {
         let got = std::fs::read_to_string(&csv).unwrap_or_else(|e| panic!("{e}"));
         assert_same(
             &format!("{name} CSV"),
-            without_provenance_csv(&got),
-            without_provenance_csv(&golden(&format!("{name}.csv"))),
+            &without_added_csv(without_provenance_csv(&got)),
+            &without_added_csv(without_provenance_csv(&golden(&format!("{name}.csv")))),
         );
     }
     let _ = std::fs::remove_dir_all(&dir);

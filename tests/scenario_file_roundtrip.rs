@@ -21,11 +21,11 @@ fn presets_round_trip_exactly() {
 fn seed_pulse_has_the_spec_numbers() {
     let s = common::preset("seed-pulse");
     assert_eq!(s.vehicle.turn_rate_max_rad_s, 0.35);
-    assert_eq!(s.guidance.standoff_radius, 1.5 / 0.35);
+    assert_eq!(s.guidance.standoff_radius, Some(1.5 / 0.35));
     assert_eq!(s.steps(), 3000);
     assert_eq!(s.target.legs.len(), 4);
     assert_eq!(s.target.stop_time(), Some(200.0));
-    assert_eq!(s.laws, LawKind::ALL.to_vec());
+    assert_eq!(s.laws, LawKind::SEED.to_vec());
     let o = common::preset("seed-obstacles").obstacles;
     assert_eq!(o.len(), 2);
     assert!(
@@ -56,7 +56,7 @@ fn only_the_required_fields_give_the_documented_defaults() {
     let s =
         Scenario::from_toml_str(text, "minimal.toml", "minimal").unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(s.name, "minimal");
-    assert_eq!(s.laws, LawKind::ALL.to_vec());
+    assert_eq!(s.laws, LawKind::SEED.to_vec());
     assert_eq!(
         (
             s.guidance.g,

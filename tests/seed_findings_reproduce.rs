@@ -131,7 +131,7 @@ fn finding_4_obstacles_divert_every_vehicle() {
     // maths §9.4: each obstacle's closest approach is at least twice what it
     // is with W = 0.
     let (with, without) = (obstacles(false), obstacles(true));
-    for k in LawKind::ALL {
+    for k in LawKind::SEED {
         let (a, b) = (&law(with, k).obstacles, &law(without, k).obstacles);
         assert_eq!(a.len(), 2);
         for (a, b) in a.iter().zip(b) {

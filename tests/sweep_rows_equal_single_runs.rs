@@ -41,7 +41,10 @@ fn loiter_ratio_rows_match_single_runs() {
     for point in [0usize, 13, 39] {
         let s = sweep.scenario(point).unwrap_or_else(|e| panic!("{e}"));
         // The start follows the swept radius: x = −35 − r.
-        assert_eq!(s.vehicle.start.x, -35.0 - s.guidance.standoff_radius);
+        assert_eq!(
+            Some(s.vehicle.start.x),
+            s.guidance.standoff_radius.map(|r| -35.0 - r)
+        );
         let file = dir.join(format!("point{point}.toml"));
         std::fs::write(&file, s.to_toml_string()).unwrap_or_else(|e| panic!("{e}"));
         let out = bin()

@@ -24,6 +24,7 @@ use rayon::prelude::*;
 
 use super::law::{FieldConfig, GuidanceLaw, LawKind, Part, Prepared, TargetState};
 use super::obstacle::Obstacle;
+use super::path::{PathBatchError, PathBatchSpec, PathFloat, PathLaw};
 use super::real::{Real, V2};
 
 /// Why a batch could not be evaluated.
@@ -49,7 +50,24 @@ pub enum BatchError {
         /// The part's name.
         part: &'static str,
     },
+    /// The path's batch evaluator refused (a law that does not fly the
+    /// shape, gvf-parametric without the path's geometry).
+    #[error("{0}")]
+    Path(String),
 }
+
+impl From<PathBatchError> for BatchError {
+    fn from(e: PathBatchError) -> Self {
+        match e {
+            PathBatchError::Circle(e) => e,
+            other => Self::Path(other.to_string()),
+        }
+    }
+}
+
+/// What a batch met: the points where a typed φ was not finite (the field
+/// is zero there; always 0 on a circle).
+pub use super::path::PathBatchStats as BatchStats;
 
 /// Which code evaluates a batch.
 ///
@@ -124,30 +142,33 @@ impl BatchSpec<'_> {
     }
 
     /// Evaluates on one thread ([`Kernel::Auto`]).
-    pub fn eval<T: Real>(
+    pub fn eval<T: PathFloat>(
         &self,
         xs: &[T],
         ys: &[T],
         out_x: &mut [T],
         out_y: &mut [T],
-    ) -> Result<(), BatchError> {
+    ) -> Result<BatchStats, BatchError> {
         self.eval_with(Kernel::Auto, xs, ys, out_x, out_y)
     }
 
     /// Evaluates on one thread with the chosen code path.
-    pub fn eval_with<T: Real>(
+    pub fn eval_with<T: PathFloat>(
         &self,
         kernel: Kernel,
         xs: &[T],
         ys: &[T],
         out_x: &mut [T],
         out_y: &mut [T],
-    ) -> Result<(), BatchError> {
+    ) -> Result<BatchStats, BatchError> {
         self.check(xs, ys, out_x, out_y)?;
         let Some(kind) = self.law.builtin() else {
             self.point_by_point(xs, ys, out_x, out_y);
-            return Ok(());
+            return Ok(BatchStats::default());
         };
+        if let Some(law) = self.path_law(kind) {
+            return self.on_path(law, false, xs, ys, out_x, out_y);
+        }
         let prep = Prepared::<T>::new(self.config, &self.target);
         dispatch(
             &prep,
@@ -160,31 +181,31 @@ impl BatchSpec<'_> {
             out_x,
             out_y,
         );
-        Ok(())
+        Ok(BatchStats::default())
     }
 
     /// Evaluates on rayon's thread pool ([`Kernel::Auto`]; identical results
     /// to [`Self::eval`]).
-    pub fn eval_par<T: Real>(
+    pub fn eval_par<T: PathFloat>(
         &self,
         xs: &[T],
         ys: &[T],
         out_x: &mut [T],
         out_y: &mut [T],
-    ) -> Result<(), BatchError> {
+    ) -> Result<BatchStats, BatchError> {
         self.eval_par_with(Kernel::Auto, xs, ys, out_x, out_y)
     }
 
     /// Evaluates on rayon's thread pool with the chosen code path (identical
     /// results to [`Self::eval_with`] with the same `kernel`).
-    pub fn eval_par_with<T: Real>(
+    pub fn eval_par_with<T: PathFloat>(
         &self,
         kernel: Kernel,
         xs: &[T],
         ys: &[T],
         out_x: &mut [T],
         out_y: &mut [T],
-    ) -> Result<(), BatchError> {
+    ) -> Result<BatchStats, BatchError> {
         self.check(xs, ys, out_x, out_y)?;
         let chunks = xs
             .par_chunks(CHUNK)
@@ -193,15 +214,61 @@ impl BatchSpec<'_> {
             .zip(out_y.par_chunks_mut(CHUNK));
         let Some(kind) = self.law.builtin() else {
             chunks.for_each(|(((x, y), ox), oy)| self.point_by_point(x, y, ox, oy));
-            return Ok(());
+            return Ok(BatchStats::default());
         };
+        if let Some(law) = self.path_law(kind) {
+            return self.on_path(law, true, xs, ys, out_x, out_y);
+        }
         let prep = Prepared::<T>::new(self.config, &self.target);
         let obstacles = &self.config.obstacles[..];
         let part = self.part;
         chunks.for_each(|(((x, y), ox), oy)| {
             dispatch(&prep, kernel, kind, part, obstacles, x, y, ox, oy)
         });
-        Ok(())
+        Ok(BatchStats::default())
+    }
+
+    /// A built-in law on a path other than a circle, or gvf-parametric on
+    /// any path: the law for the path's batch evaluator. `None`: the circle
+    /// code.
+    fn path_law(&self, kind: LawKind) -> Option<PathLaw> {
+        match kind {
+            LawKind::GvfParametric => Some(PathLaw::GvfParametric(
+                self.config.guidance.parametric_gains(),
+            )),
+            _ if self.config.circle_radius().is_some() => None,
+            LawKind::GvfSum => Some(PathLaw::GvfSum),
+            LawKind::GvfNormalized => Some(PathLaw::GvfNormalized),
+            // Lyapunov flies circles only; refused by the scenario.
+            LawKind::Lyapunov => None,
+        }
+    }
+
+    /// Evaluates `law` with the path's batch evaluator.
+    fn on_path<T: PathFloat>(
+        &self,
+        law: PathLaw,
+        parallel: bool,
+        xs: &[T],
+        ys: &[T],
+        out_x: &mut [T],
+        out_y: &mut [T],
+    ) -> Result<BatchStats, BatchError> {
+        let path = self.config.path();
+        let spec = PathBatchSpec {
+            config: self.config,
+            target: self.target,
+            path: &path,
+            geometry: self.config.geometry.as_deref(),
+            law,
+            part: self.part,
+        };
+        let stats = if parallel {
+            spec.eval_par(xs, ys, out_x, out_y)
+        } else {
+            spec.eval(xs, ys, out_x, out_y)
+        };
+        stats.map_err(BatchError::from)
     }
 
     /// Any law, one point at a time, in f64 (a law of one's own).
@@ -495,6 +562,11 @@ fn dispatch_inline<T: Real>(
                         oy[i] = v.y;
                     }
                 })*
+                // gvf-parametric carries η: the path batch evaluates it.
+                (LawKind::GvfParametric, _) => {
+                    ox.fill(T::ZERO);
+                    oy.fill(T::ZERO);
+                }
             }
         };
     }

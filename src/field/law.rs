@@ -9,6 +9,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::decl::{Invalid, Meta, Rule};
 
+use super::path::{ImplicitField, ParametricField, ParametricGains, Path, PathGeometry, ShapeKind};
+
 use super::gvf::{self, GvfMode};
 use super::lyapunov;
 use super::obstacle::{self, Obstacle};
@@ -57,15 +59,42 @@ crate::decl::choice! {
         GvfSum = "gvf-sum",
         /// The Gonçalves GVF, parts normalized then weighted (Eq. 11).
         GvfNormalized = "gvf-normalized",
-        /// The Lyapunov field (maths §3).
+        /// The Lyapunov field (maths §3), on circles.
         Lyapunov = "lyapunov",
+        /// The singularity-free parametric GVF (maths §10.6), on parametric
+        /// paths.
+        GvfParametric = "gvf-parametric",
     }
 }
 
 impl LawKind {
-    /// Whether this is one of the two GVF laws (which have parts).
+    /// The seed paper's three laws: what a circle flies when the scenario
+    /// names none.
+    pub const SEED: [Self; 3] = [Self::GvfSum, Self::GvfNormalized, Self::Lyapunov];
+
+    /// Whether this is one of the two Gonçalves GVF laws (which have parts).
     pub fn is_gvf(self) -> bool {
-        !matches!(self, Self::Lyapunov)
+        matches!(self, Self::GvfSum | Self::GvfNormalized)
+    }
+
+    /// The GVF combination mode of the two Gonçalves laws.
+    pub fn gvf_mode(self) -> Option<GvfMode> {
+        match self {
+            Self::GvfSum => Some(GvfMode::Sum),
+            Self::GvfNormalized => Some(GvfMode::Normalized),
+            _ => None,
+        }
+    }
+
+    /// Whether the law flies paths of `kind` (maths §10): the GVF laws
+    /// every implicit shape, `gvf-parametric` every parametric one,
+    /// Lyapunov circles only.
+    pub fn flies(self, kind: ShapeKind) -> bool {
+        match self {
+            Self::GvfSum | Self::GvfNormalized => kind.has_implicit(),
+            Self::GvfParametric => kind.has_parametric(),
+            Self::Lyapunov => kind == ShapeKind::Circle,
+        }
     }
 }
 
@@ -132,9 +161,10 @@ crate::decl::section! {
     /// The guidance parameters shared by the laws (`[guidance]`).
     #[derive(Clone, Copy, Debug, PartialEq)]
     pub struct GuidanceParams, file GuidanceFile {
-        /// Standoff (orbit) radius r.
-        standoff_radius "standoff_radius": f64 = Meta::new()
+        /// Standoff (orbit) radius r of a circle path (other shapes ignore it).
+        standoff_radius "standoff_radius": Option<f64> = Meta::new()
             .unit("length")
+            .derived("required for a circle")
             .rule(Rule::Positive)
             .slider("standoff radius r", 0.2, 50.0, true),
         /// Convergence gain G.
@@ -153,6 +183,23 @@ crate::decl::section! {
         orbit "orbit": Orbit = Meta::new().or_name("cw"),
         /// The Lyapunov law's moving-target mode (maths §3.3).
         lyapunov_mode "lyapunov_mode": LyapunovMode = Meta::new().or_name("add"),
+        /// gvf-parametric's gain k1 (maths §10.6).
+        k1 "k1": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("k1", 0.0, 10.0, false),
+        /// gvf-parametric's gain k2.
+        k2 "k2": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("k2", 0.0, 10.0, false),
+        /// gvf-parametric's parameter scale β: F(η) = f(βη).
+        beta "beta": f64 = Meta::new().or(1.0).rule(Rule::Positive),
+    }
+}
+
+impl GuidanceParams {
+    /// gvf-parametric's gains.
+    pub fn parametric_gains(&self) -> ParametricGains {
+        ParametricGains {
+            k1: self.k1,
+            k2: self.k2,
+            beta: self.beta,
+        }
     }
 }
 
@@ -161,22 +208,31 @@ impl crate::decl::Section for GuidanceParams {}
 impl Default for GuidanceParams {
     fn default() -> Self {
         Self {
-            standoff_radius: 1.0,
+            standoff_radius: None,
             g: 1.0,
             h: 1.0,
             l: 1.0,
             plane_offset: 1.0,
             orbit: Orbit::Cw,
             lyapunov_mode: LyapunovMode::Add,
+            k1: 1.0,
+            k2: 1.0,
+            beta: 1.0,
         }
     }
 }
 
 /// Everything the field needs besides the position and the target's state.
-#[derive(Clone, Debug, PartialEq, Default)]
+#[derive(Clone, Debug, Default)]
 pub struct FieldConfig {
-    /// Law parameters.
+    /// Law parameters (and the circle's radius, `standoff_radius`).
     pub guidance: GuidanceParams,
+    /// The path the laws fly, in the target's frame, when it is not the
+    /// circle of radius `guidance.standoff_radius` (`None`: that circle).
+    pub path: Option<Path>,
+    /// The path's geometry (projections: gvf-parametric's η of a point, the
+    /// metrics' distance); `None` where no one needs it.
+    pub geometry: Option<std::sync::Arc<PathGeometry>>,
     /// The vehicle's airspeed `v` (the Lyapunov field's magnitude).
     pub vehicle_speed: f64,
     /// Constant wind `w`.
@@ -230,6 +286,27 @@ pub trait GuidanceLaw: Send + Sync {
         None
     }
 
+    /// For a law that carries a virtual coordinate along its path
+    /// (gvf-parametric's η, maths §10.6): its value for a vehicle starting
+    /// at `p`. `None`: the law carries none.
+    fn start_eta(&self, _config: &FieldConfig, _target: &TargetState, _p: DVec2) -> Option<f64> {
+        None
+    }
+
+    /// The law's vector at `p` with its virtual coordinate at `eta`, and
+    /// that coordinate's rate for a vehicle moving at `speed` relative to
+    /// the path. A law without one: [`GuidanceLaw::law_vector`] and 0.
+    fn law_vector_with_eta(
+        &self,
+        config: &FieldConfig,
+        target: &TargetState,
+        p: DVec2,
+        _eta: f64,
+        _speed: f64,
+    ) -> (LawSample, f64) {
+        (self.law_vector(config, target, p), 0.0)
+    }
+
     /// Whether a picture can show `part` of this law: `total`, `law` and
     /// `repulsion` for every law, the three GVF parts for the GVF laws.
     fn has_part(&self, part: Part) -> bool {
@@ -248,15 +325,17 @@ impl LawKind {
     /// The built-in law as a [`GuidanceLaw`] (for the batch evaluator and
     /// anything else that takes any law).
     pub fn law(self) -> &'static dyn GuidanceLaw {
-        const LAWS: [BuiltinLaw; 3] = [
+        const LAWS: [BuiltinLaw; 4] = [
             BuiltinLaw(LawKind::GvfSum),
             BuiltinLaw(LawKind::GvfNormalized),
             BuiltinLaw(LawKind::Lyapunov),
+            BuiltinLaw(LawKind::GvfParametric),
         ];
         match self {
             Self::GvfSum => &LAWS[0],
             Self::GvfNormalized => &LAWS[1],
             Self::Lyapunov => &LAWS[2],
+            Self::GvfParametric => &LAWS[3],
         }
     }
 }
@@ -271,20 +350,93 @@ impl GuidanceLaw for BuiltinLaw {
     }
 
     fn law_vector(&self, config: &FieldConfig, target: &TargetState, p: DVec2) -> LawSample {
-        let prep = Prepared::<f64>::new(config, target);
-        let (v, fb) = prep.law(self.0, V2::from_glam(p));
-        LawSample {
-            vector: v.to_glam(),
-            exact_fallback: fb,
+        let circle = config.circle_radius().is_some();
+        match (self.0, self.0.gvf_mode()) {
+            // Pictures of gvf-parametric: each point with the η of its
+            // closest path point (maths §10.6).
+            (LawKind::GvfParametric, _) => {
+                let eta = self.start_eta(config, target, p).unwrap_or(0.0);
+                self.law_vector_with_eta(config, target, p, eta, 0.0).0
+            }
+            (_, Some(mode)) if !circle => LawSample {
+                vector: ImplicitField::<f64>::new(&config.path(), config, target)
+                    .map_or(DVec2::ZERO, |f| f.law(mode, p).vector),
+                exact_fallback: false,
+            },
+            // Lyapunov is defined on circles only (a scenario pairing it
+            // with another shape is refused).
+            (LawKind::Lyapunov, _) if !circle => LawSample::default(),
+            _ => {
+                let prep = Prepared::<f64>::new(config, target);
+                let (v, fb) = prep.law(self.0, V2::from_glam(p));
+                LawSample {
+                    vector: v.to_glam(),
+                    exact_fallback: fb,
+                }
+            }
         }
     }
 
     fn reports_exact_fallback(&self, config: &FieldConfig) -> bool {
         self.0 == LawKind::Lyapunov && config.guidance.lyapunov_mode == LyapunovMode::Exact
     }
+
+    fn start_eta(&self, config: &FieldConfig, target: &TargetState, p: DVec2) -> Option<f64> {
+        if self.0 != LawKind::GvfParametric {
+            return None;
+        }
+        let geometry = config.geometry.as_ref()?;
+        let path = config.path();
+        let field =
+            ParametricField::new(&path, config, config.guidance.parametric_gains(), target)?;
+        Some(field.eta_of_w(geometry.closest_param(p - target.position)?))
+    }
+
+    fn law_vector_with_eta(
+        &self,
+        config: &FieldConfig,
+        target: &TargetState,
+        p: DVec2,
+        eta: f64,
+        speed: f64,
+    ) -> (LawSample, f64) {
+        if self.0 != LawKind::GvfParametric {
+            return (self.law_vector(config, target, p), 0.0);
+        }
+        let gains = config.guidance.parametric_gains();
+        match ParametricField::new(&config.path(), config, gains, target) {
+            Some(field) => (
+                LawSample {
+                    vector: field.law_vector(p, eta),
+                    exact_fallback: false,
+                },
+                field.eta_rate(p, eta, speed),
+            ),
+            None => (LawSample::default(), 0.0),
+        }
+    }
 }
 
 impl FieldConfig {
+    /// The radius when the path is a circle (the laws then run the circle
+    /// code of maths §2–§3).
+    pub fn circle_radius(&self) -> Option<f64> {
+        match &self.path {
+            None => self.guidance.standoff_radius,
+            Some(p) => p.circle_radius(),
+        }
+    }
+
+    /// The path the laws fly.
+    pub fn path(&self) -> std::borrow::Cow<'_, Path> {
+        match &self.path {
+            Some(p) => std::borrow::Cow::Borrowed(p),
+            None => std::borrow::Cow::Owned(
+                Path::circle(self.guidance.standoff_radius.unwrap_or(1.0)).unwrap_or_default(),
+            ),
+        }
+    }
+
     /// `Σ W·P(ρ_o)·û(repulsion)` at `p` (the part `repulsion`).
     pub fn repulsion(&self, p: DVec2) -> DVec2 {
         repulsion_sum(&self.obstacles, V2::from_glam(p)).to_glam()
@@ -298,7 +450,12 @@ impl FieldConfig {
         target: &TargetState,
         p: DVec2,
     ) -> (DVec2, LawSample) {
-        let mut s = law.law_vector(self, target, p);
+        self.total_of(law.law_vector(self, target, p), p)
+    }
+
+    /// Eq. 22 around a law's sample already taken at `p` (a law that
+    /// carries η takes it with [`GuidanceLaw::law_vector_with_eta`]).
+    pub fn total_of(&self, mut s: LawSample, p: DVec2) -> (DVec2, LawSample) {
         if !s.vector.is_finite() {
             s.vector = DVec2::ZERO;
         }
@@ -318,11 +475,19 @@ impl FieldConfig {
         if !law.has_part(part) {
             return None;
         }
-        Some(match law.builtin() {
-            Some(kind) => Prepared::<f64>::new(self, target)
+        let circle_code = law
+            .builtin()
+            .filter(|&k| k != LawKind::GvfParametric && self.circle_radius().is_some());
+        let mode = law.builtin().and_then(LawKind::gvf_mode);
+        Some(match (circle_code, mode, part) {
+            (Some(kind), _, _) => Prepared::<f64>::new(self, target)
                 .eval(kind, part, &self.obstacles, V2::from_glam(p))
                 .to_glam(),
-            None => match part {
+            (None, Some(mode), Part::Convergence | Part::Circulation | Part::TimeVarying) => {
+                ImplicitField::<f64>::new(&self.path(), self, target)
+                    .map_or(DVec2::ZERO, |f| f.part(mode, part, p).vector)
+            }
+            _ => match part {
                 Part::Law => law.law_vector(self, target, p).vector.finite_or_zero(),
                 Part::Repulsion => self.repulsion(p),
                 _ => self.total(law, target, p).0,
@@ -368,12 +533,14 @@ impl<T: Real> Prepared<T> {
         let f = T::from_f64;
         let gp = &config.guidance;
         let c_rel = target.velocity - config.wind;
+        // The circle's radius (other paths do not come here).
+        let r = config.circle_radius().unwrap_or(0.0);
         Self {
             center: V2::new(f(target.position.x), f(target.position.y)),
             cdot: V2::new(f(target.velocity.x), f(target.velocity.y)),
             c_rel: V2::new(f(c_rel.x), f(c_rel.y)),
-            r: f(gp.standoff_radius),
-            r2: f(gp.standoff_radius * gp.standoff_radius),
+            r: f(r),
+            r2: f(r * r),
             dz: f(gp.plane_offset),
             ccw_sign: gp.orbit.ccw_sign(),
             g: f(gp.g),
@@ -413,6 +580,8 @@ impl<T: Real> Prepared<T> {
                 let (v, fb) = lyapunov::moving(vl, self.c_rel, self.speed, self.lyapunov_mode);
                 (v.finite_or_zero(), fb)
             }
+            // It carries η: the path code evaluates it, never this one.
+            LawKind::GvfParametric => (V2::ZERO, false),
         }
     }
 
@@ -421,10 +590,8 @@ impl<T: Real> Prepared<T> {
     #[inline(always)]
     pub fn eval(&self, law: LawKind, part: Part, obstacles: &[Obstacle], p: V2<T>) -> V2<T> {
         let gvf_part = |i: usize| {
-            let mode = match law {
-                LawKind::GvfSum => GvfMode::Sum,
-                LawKind::GvfNormalized => GvfMode::Normalized,
-                LawKind::Lyapunov => return V2::ZERO,
+            let Some(mode) = law.gvf_mode() else {
+                return V2::ZERO;
             };
             self.gvf_weighted(mode, p)[i].finite_or_zero()
         };

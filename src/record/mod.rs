@@ -505,7 +505,7 @@ fn log_static(
                 .with_colors([rerun::Color::from_rgb(150, 150, 150)]),
         )?;
     }
-    let r = scenario.guidance.standoff_radius;
+    let r = scenario.path_scale();
     let marker = (0.04 * r) as f32;
     rec.log_static(
         paths::STANDOFF,
@@ -594,7 +594,7 @@ fn log_field(
 ) -> Result<(), RecordError> {
     let target = world.target();
     let n = field.grid;
-    let half = 3.0 * world.scenario().guidance.standoff_radius;
+    let half = 3.0 * world.scenario().path_scale();
     let spacing = 2.0 * half / n as f64;
     let mut xs = Vec::with_capacity(n * n);
     let mut ys = Vec::with_capacity(n * n);
@@ -654,7 +654,7 @@ fn fly_logged(
     let dt = scenario.dt_s;
     let total = world.total_steps();
     let obstacles = scenario.obstacles.clone();
-    let arrow_len = 0.5 * scenario.guidance.standoff_radius;
+    let arrow_len = 0.5 * scenario.path_scale();
     let mut laws: Vec<LawLog> = world
         .flights()
         .iter()

@@ -311,7 +311,7 @@ fn build_figure(args: &FieldArgs, checked: &Checked) -> Result<(Figure, usize), 
         for o in &scenario.obstacles {
             scene.obstacle(o);
         }
-        scene.standoff(target.position, scenario.guidance.standoff_radius);
+        scene.standoff(target.position, scenario.path_scale());
         scene.target(target.position, &[]);
     }
     let [x0, x1, y0, y1] = match checked.extent {
@@ -365,7 +365,7 @@ fn build_figure(args: &FieldArgs, checked: &Checked) -> Result<(Figure, usize), 
 pub fn default_extent(world: &World, trajectory: bool) -> [f64; 4] {
     let c = world.target().position;
     let s = world.scenario();
-    let mut half = 2.0 * s.guidance.standoff_radius;
+    let mut half = 2.0 * s.path_scale();
     for o in &s.obstacles {
         half = half.max((o.center - c).abs().max_element() + o.radius);
     }

@@ -28,6 +28,7 @@ pub fn law_color(law: LawKind) -> [f32; 4] {
         LawKind::GvfSum => [0.89, 0.10, 0.11, 1.0],
         LawKind::GvfNormalized => [0.90, 0.45, 0.00, 1.0],
         LawKind::Lyapunov => [0.80, 0.15, 0.75, 1.0],
+        LawKind::GvfParametric => [0.10, 0.55, 0.30, 1.0],
     }
 }
 

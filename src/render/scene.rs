@@ -204,7 +204,7 @@ impl Scene {
         for o in &scenario.obstacles {
             s.obstacle(o);
         }
-        s.standoff(target.position, scenario.guidance.standoff_radius);
+        s.standoff(target.position, scenario.path_scale());
         let target_trail: Vec<DVec2> = if trails {
             world
                 .flights()

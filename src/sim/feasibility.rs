@@ -1,7 +1,12 @@
-//! The three feasibility warnings of maths §5.4: a scenario that cannot be flown
-//! is said to be so, not quietly flown.
+//! The feasibility warnings of maths §5.4 (on any path, with the path's
+//! smallest radius of curvature in place of r, maths §10.7): a scenario
+//! that cannot be flown is said to be so, not quietly flown. Also the
+//! warnings about the path itself (a radius given and ignored, a typed φ
+//! negated).
 
 use serde::Serialize;
+
+use crate::field::path::{PathGeometry, Shape, ShapeKind, TargetSign};
 
 use super::scenario::Scenario;
 
@@ -16,6 +21,11 @@ pub enum WarningKind {
     /// `r < (v + |c|)² / (v ω_max)`: holding the orbit around the moving
     /// target needs more than `ω_max` somewhere on it.
     MovingOrbitNeedsMoreTurnRate,
+    /// `[guidance] standoff_radius` given for a path that is not a circle.
+    StandoffRadiusIgnored,
+    /// A typed φ that is positive at the target was negated, so that `cw`
+    /// means clockwise (maths §10.4).
+    PhiNegated,
 }
 
 /// One warning, with a message that gives the numbers.
@@ -28,25 +38,39 @@ pub struct Warning {
 }
 
 /// Checks the three bounds, with `c = ċ − w` over every velocity the target
-/// takes (each leg, and standing still after the last when it stops).
+/// takes (each leg, and standing still after the last when it stops), and
+/// the path (builds its geometry: see [`feasibility_warnings_on`]).
 pub fn feasibility_warnings(s: &Scenario) -> Vec<Warning> {
+    feasibility_warnings_on(s, &s.geometry())
+}
+
+/// [`feasibility_warnings`] with the path's geometry at hand.
+pub fn feasibility_warnings_on(s: &Scenario, geometry: &PathGeometry) -> Vec<Warning> {
     let v = s.vehicle.speed;
     let omega = s.vehicle.turn_rate_max_rad_s;
-    let r = s.guidance.standoff_radius;
     let r_min = v / omega;
+    let circle = geometry.path().circle_radius();
+    // A line has no curvature: nothing to turn for.
+    let curvature = circle.or_else(|| geometry.min_radius_of_curvature());
+    let what = |r: f64| match circle {
+        Some(_) => format!("standoff radius r = {r:.4}"),
+        None => format!("the path's smallest radius of curvature {r:.4}"),
+    };
     let w = s.wind.vector();
     let max_c = s
         .target
         .velocities()
         .map(|cdot| (cdot - w).length())
         .fold(0.0, f64::max);
-    let mut out = Vec::new();
-    if r < r_min {
+    let mut out = path_warnings(s, geometry);
+    if let Some(r) = curvature.filter(|&r| r < r_min) {
         out.push(Warning {
             code: WarningKind::OrbitBelowMinTurnRadius,
             message: format!(
-                "standoff radius r = {r:.4} is below the minimum turn radius R_min = v/ω_max = {r_min:.4}: \
-                 the orbit cannot be flown even around a still target"
+                "{} is below the minimum turn radius R_min = v/ω_max = {r_min:.4}: \
+                 the {} cannot be flown even around a still target",
+                what(r),
+                if circle.is_some() { "orbit" } else { "path" }
             ),
         });
     }
@@ -60,13 +84,51 @@ pub fn feasibility_warnings(s: &Scenario) -> Vec<Warning> {
         });
     }
     let needed = (v + max_c).powi(2) / (v * omega);
-    if max_c > 0.0 && r < needed {
+    if let Some(r) = curvature.filter(|&r| max_c > 0.0 && r < needed) {
         out.push(Warning {
             code: WarningKind::MovingOrbitNeedsMoreTurnRate,
+            message: match circle {
+                Some(_) => format!(
+                    "holding r = {r:.4} around a target moving at {max_c:.4} needs r ≥ (v + |c|)²/(v ω_max) = \
+                     {needed:.4} ({:.3} R_min): the turn-rate limit is exceeded somewhere on the orbit",
+                    needed / r_min
+                ),
+                None => format!(
+                    "holding {} around a target moving at {max_c:.4} needs at least (v + |c|)²/(v ω_max) = \
+                     {needed:.4} ({:.3} R_min): the turn-rate limit is exceeded somewhere on the path",
+                    what(r),
+                    needed / r_min
+                ),
+            },
+        });
+    }
+    out
+}
+
+/// What the path itself deserves a word about.
+fn path_warnings(s: &Scenario, geometry: &PathGeometry) -> Vec<Warning> {
+    let mut out = Vec::new();
+    if let (Some(r), false) = (
+        s.guidance.standoff_radius,
+        s.path.shape == ShapeKind::Circle,
+    ) {
+        out.push(Warning {
+            code: WarningKind::StandoffRadiusIgnored,
             message: format!(
-                "holding r = {r:.4} around a target moving at {max_c:.4} needs r ≥ (v + |c|)²/(v ω_max) = \
-                 {needed:.4} ({:.3} R_min): the turn-rate limit is exceeded somewhere on the orbit",
-                needed / r_min
+                "[guidance] standoff_radius = {r} is ignored: the path is a {}, not a circle",
+                s.path.shape.name()
+            ),
+        });
+    }
+    if let Shape::Expression(e) = geometry.path().shape()
+        && e.target_sign() == TargetSign::Negated
+    {
+        out.push(Warning {
+            code: WarningKind::PhiNegated,
+            message: format!(
+                "the typed φ = {} is positive at the target; it is negated so that φ < 0 inside \
+                 and `cw` flies clockwise",
+                e.text()
             ),
         });
     }

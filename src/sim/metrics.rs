@@ -21,6 +21,9 @@ pub struct StepSample {
     pub step_length: f64,
     /// Lyapunov `exact` fell back to `add` this step.
     pub exact_fallback: bool,
+    /// Arclength position of the sample's projection on the path (closed
+    /// paths; `None` elsewhere), for the coverage metric.
+    pub arclength: Option<f64>,
 }
 
 /// What the accumulator needs to know about the run.
@@ -40,6 +43,8 @@ pub struct MetricsSetup {
     pub obstacles: Vec<(DVec2, f64)>,
     /// Whether `exact_fallback_fraction` is reported (Lyapunov `exact`).
     pub reports_fallback: bool,
+    /// The path's length (closed paths; `None`: no coverage, a line).
+    pub path_length: Option<f64>,
 }
 
 impl MetricsSetup {
@@ -179,6 +184,8 @@ crate::decl::metrics! {
         path_length: "path length", "length", 2, "", sweeps: true,
         /// Lyapunov `exact` mode: the share of steps that fell back to `add`.
         exact_fallback_fraction: "exact fallback frac.", "1", 3, "the law is not Lyapunov in `exact` mode", sweeps: true,
+        /// The share of the path (360 bins of equal arclength) passed within ε during the steady window (maths §10.8).
+        coverage: "coverage", "1", 3, "the path is a line, or the steady window has not started", sweeps: true,
         ---
         /// Clearance of each obstacle.
         obstacles: Vec<ObstacleClearance>,
@@ -203,6 +210,55 @@ pub struct MetricsAccumulator {
     inside_steps: Vec<u64>,
     path_length: f64,
     fallbacks: u64,
+    coverage: Coverage,
+}
+
+/// The path cut into [`COVERAGE_BINS`] bins of equal arclength, and which
+/// of them the vehicle passed within ε in the steady window (maths §10.8).
+#[derive(Clone, Debug)]
+struct Coverage {
+    covered: Vec<bool>,
+    /// The previous sample's arclength, if it was in the steady window and
+    /// within ε.
+    last: Option<f64>,
+}
+
+/// How many bins the coverage metric cuts a path into.
+pub const COVERAGE_BINS: usize = 360;
+
+impl Coverage {
+    fn new() -> Self {
+        Self {
+            covered: vec![false; COVERAGE_BINS],
+            last: None,
+        }
+    }
+
+    /// A sample at arclength `s` (`None`: not within ε, or outside the
+    /// window) on a path of length `length`.
+    fn push(&mut self, s: Option<f64>, length: f64) {
+        if let (Some(a), Some(b)) = (self.last, s) {
+            // The shorter way round from a to b.
+            let mut delta = (b - a).rem_euclid(length);
+            if delta > 0.5 * length {
+                delta -= length;
+            }
+            let (lo, hi) = if delta >= 0.0 {
+                (a, a + delta)
+            } else {
+                (a + delta, a)
+            };
+            let bin = |x: f64| (x / length * COVERAGE_BINS as f64).floor() as i64;
+            for i in bin(lo)..=bin(hi) {
+                self.covered[i.rem_euclid(COVERAGE_BINS as i64) as usize] = true;
+            }
+        }
+        self.last = s.filter(|x| x.is_finite());
+    }
+
+    fn share(&self) -> f64 {
+        self.covered.iter().filter(|&&c| c).count() as f64 / COVERAGE_BINS as f64
+    }
 }
 
 impl MetricsAccumulator {
@@ -223,6 +279,7 @@ impl MetricsAccumulator {
             inside_steps: vec![0; n],
             path_length: 0.0,
             fallbacks: 0,
+            coverage: Coverage::new(),
         }
     }
 
@@ -258,6 +315,9 @@ impl MetricsAccumulator {
         if k >= self.setup.steady_start_k {
             self.steady.push(s.turn_rate, s.saturated);
             self.steady_errors.push(s.error);
+            if let Some(length) = self.setup.path_length {
+                self.coverage.push(s.arclength.filter(|_| in_band), length);
+            }
         }
         if t >= self.setup.peak_after_s {
             self.peak_abs_error = self.peak_abs_error.max(s.error.abs());
@@ -311,6 +371,11 @@ impl MetricsAccumulator {
                 .setup
                 .reports_fallback
                 .then(|| self.fallbacks as f64 / n),
+            coverage: self
+                .setup
+                .path_length
+                .filter(|_| steady)
+                .map(|_| self.coverage.share()),
             obstacles: self
                 .setup
                 .obstacles
@@ -340,6 +405,7 @@ mod tests {
             peak_after_s: 1.0,
             obstacles: vec![],
             reports_fallback: false,
+            path_length: None,
         }
     }
 
@@ -352,6 +418,7 @@ mod tests {
                 position: DVec2::ZERO,
                 step_length: 1.0,
                 exact_fallback: false,
+                arclength: None,
             });
         }
     }

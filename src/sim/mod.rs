@@ -8,13 +8,14 @@ pub mod estimate;
 pub mod feasibility;
 pub mod metrics;
 pub mod params;
+pub mod path;
 pub mod scenario;
 pub mod target;
 pub mod vehicle;
 pub mod world;
 
 pub use estimate::{EstimateConfig, SplitMix64};
-pub use feasibility::{Warning, WarningKind, feasibility_warnings};
+pub use feasibility::{Warning, WarningKind, feasibility_warnings, feasibility_warnings_on};
 pub use metrics::{LawMetrics, ObstacleClearance};
 pub use scenario::{Scenario, ScenarioError, VehicleConfig, Wind};
 pub use target::{AfterLastLeg, Leg, TargetPath, TargetTrack};

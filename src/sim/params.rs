@@ -35,8 +35,8 @@ pub const DERIVED: [Derived; 2] = [
         meta: Meta::new()
             .with_doc("the standoff radius over R_min = v/ω_max")
             .rule(Rule::Positive),
-        get: |s| s.guidance.standoff_radius / s.vehicle.min_turn_radius(),
-        set: |s, v| s.guidance.standoff_radius = v * s.vehicle.min_turn_radius(),
+        get: |s| s.guidance.standoff_radius.unwrap_or(f64::NAN) / s.vehicle.min_turn_radius(),
+        set: |s, v| s.guidance.standoff_radius = Some(v * s.vehicle.min_turn_radius()),
     },
     Derived {
         path: "target.speed",

@@ -10,7 +10,12 @@ use std::path::Path;
 use glam::DVec2;
 
 use crate::decl::{At, Invalid, Meta, Rule, fmt_num};
+use std::sync::Arc;
+
+use crate::field::path::{Path as PathCurve, PathGeometry, ShapeKind};
 use crate::field::{FieldConfig, GuidanceParams, LawKind, Obstacle};
+
+use super::path::PathSpec;
 
 use super::estimate::EstimateConfig;
 use super::target::TargetPath;
@@ -147,7 +152,8 @@ crate::decl::section! {
         /// Duration T; the run has N = round(T/dt) steps (at most 1e8).
         duration_s "duration_s": f64 = Meta::new().unit("s").rule(Rule::Positive),
         /// Which built-in laws fly, side by side, no repeats.
-        laws "laws": Vec<LawKind> = Meta::new().derived("all three"),
+        laws "laws": Vec<LawKind> = Meta::new()
+            .derived("a circle: the seed's three; another path: every law that flies it"),
         /// Tracking band ε of the metrics.
         epsilon "epsilon": Option<f64> = Meta::new()
             .unit("length")
@@ -157,6 +163,8 @@ crate::decl::section! {
         peak_after_s "peak_after_s": f64 = Meta::new().unit("s").or(0.0).rule(Rule::NonNegative),
         /// The laws' parameters.
         guidance "guidance": GuidanceParams = Meta::new(),
+        /// The path the vehicles circle (absent: the circle of radius `standoff_radius`).
+        path "path": PathSpec = Meta::new().derived("a circle"),
         /// The vehicle.
         vehicle "vehicle": VehicleConfig = Meta::new(),
         /// The wind.
@@ -181,7 +189,15 @@ impl crate::decl::Section for Scenario {
         }
         let mut s = <Self as crate::decl::SectionFields>::read_fields(file, at)?;
         if s.laws.is_empty() {
-            s.laws = LawKind::ALL.to_vec();
+            let shape = s.path.shape;
+            s.laws = if shape == ShapeKind::Circle {
+                LawKind::SEED.to_vec()
+            } else {
+                LawKind::ALL
+                    .into_iter()
+                    .filter(|l| l.flies(shape))
+                    .collect()
+            };
         }
         Ok(s)
     }
@@ -201,6 +217,25 @@ impl crate::decl::Section for Scenario {
         if steps > MAX_STEPS {
             return bad(format!("asks for more than {MAX_STEPS:e} steps of dt_s"));
         }
+        self.path
+            .build(self.guidance.standoff_radius, &at.sub("path"))?;
+        let shape = self.path.shape;
+        for (i, law) in self.laws.iter().enumerate() {
+            if !law.flies(shape) {
+                let flies = match law {
+                    LawKind::Lyapunov => "circles only",
+                    LawKind::GvfParametric => {
+                        "parametric paths only (circle, ellipse, gerono, lissajous, trefoil)"
+                    }
+                    _ => "implicit paths only (every shape but lissajous and trefoil)",
+                };
+                return Err(Invalid::new(
+                    at.key(&format!("laws[{i}]")),
+                    format!("\"{law}\""),
+                    format!("`{law}` flies {flies}, and the path is a {}", shape.name()),
+                ));
+            }
+        }
         Ok(())
     }
 }
@@ -211,15 +246,69 @@ impl Scenario {
         (self.duration_s / self.dt_s).round() as u64
     }
 
-    /// `ε`, defaulting to `0.1 r`.
-    pub fn epsilon(&self) -> f64 {
-        self.epsilon.unwrap_or(0.1 * self.guidance.standoff_radius)
+    /// The path (the scenario is validated, so it builds; an invalid one
+    /// gives the unit circle).
+    pub fn path(&self) -> PathCurve {
+        self.path
+            .build(self.guidance.standoff_radius, &At("path".to_owned()))
+            .unwrap_or_default()
     }
 
-    /// The field's constants for this scenario.
+    /// The path and its geometry (projections, length, curvature): built
+    /// once per world, it costs up to tens of ms for a typed curve.
+    pub fn geometry(&self) -> Arc<PathGeometry> {
+        let path = self.path();
+        Arc::new(PathGeometry::new(&path).unwrap_or_else(|_| {
+            // A validated scenario's path always has a geometry; the unit
+            // circle keeps callers total.
+            PathGeometry::new(&PathCurve::default()).unwrap_or_else(|_| unreachable!())
+        }))
+    }
+
+    /// A length that says how big the path is, for views, markers and
+    /// arrows: the circle's radius, half the size of another bounded path,
+    /// `R_min` for a line. (Builds the geometry for a path other than a
+    /// circle; a world has it at hand: [`crate::sim::World::geometry`].)
+    pub fn path_scale(&self) -> f64 {
+        match (self.path.shape, self.guidance.standoff_radius) {
+            (ShapeKind::Circle, Some(r)) => r,
+            _ => self
+                .geometry()
+                .size()
+                .map_or(self.vehicle.min_turn_radius(), |size| 0.5 * size),
+        }
+    }
+
+    /// `ε` given the path's geometry: the scenario's, else `0.1 r` on a
+    /// circle, `0.05 ×` the path's size on another closed or bounded path
+    /// (the same as 0.1 r for a circle), `0.1 R_min` on a line.
+    pub fn epsilon_on(&self, geometry: &PathGeometry) -> f64 {
+        self.epsilon
+            .unwrap_or_else(|| match geometry.path().circle_radius() {
+                Some(r) => 0.1 * r,
+                None => geometry
+                    .size()
+                    .map_or(0.1 * self.vehicle.min_turn_radius(), |size| 0.05 * size),
+            })
+    }
+
+    /// `ε` (see [`Scenario::epsilon_on`]; builds the geometry for a path
+    /// other than a circle).
+    pub fn epsilon(&self) -> f64 {
+        match (self.epsilon, self.path.shape, self.guidance.standoff_radius) {
+            (Some(e), _, _) => e,
+            (None, ShapeKind::Circle, Some(r)) => 0.1 * r,
+            _ => self.epsilon_on(&self.geometry()),
+        }
+    }
+
+    /// The field's constants for this scenario, with the path's geometry.
     pub fn field_config(&self) -> FieldConfig {
+        let geometry = self.geometry();
         FieldConfig {
             guidance: self.guidance,
+            path: (self.path.shape != ShapeKind::Circle).then(|| geometry.path().clone()),
+            geometry: Some(geometry),
             vehicle_speed: self.vehicle.speed,
             wind: self.wind.vector(),
             obstacles: self.obstacles.clone(),

@@ -3,11 +3,12 @@
 //! ([`World::step`]), or each vehicle on a thread of its own
 //! ([`World::run_parallel`]), with the same numbers to the bit.
 
-use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
 
 use glam::DVec2;
 
+use crate::field::path::PathGeometry;
 use crate::field::{BuiltinLaw, FieldConfig, GuidanceLaw, TargetState};
 
 use super::estimate::Estimator;
@@ -59,6 +60,9 @@ pub struct Flight {
     pub last: Option<Sample>,
     metrics: MetricsAccumulator,
     series: Option<Vec<Sample>>,
+    /// The law's virtual coordinate along the path (gvf-parametric's η,
+    /// maths §10.6); `None` for a law without one.
+    pub eta: Option<f64>,
 }
 
 impl Flight {
@@ -94,9 +98,22 @@ impl Flight {
         t: f64,
     ) {
         let (v, dt) = (setup.vehicle, setup.dt_s);
-        // 1. The command from the field at p, target at t_{k−1}.
+        // 1. The command from the field at p, target at t_{k−1} (a law that
+        // carries η reads it there and moves it on, maths §10.6).
         let p0 = self.vehicle.position;
-        let (total, law_sample) = setup.config.total(self.law.as_ref(), target_before, p0);
+        let law_sample = match self.eta {
+            None => self.law.law_vector(setup.config, target_before, p0),
+            Some(eta) => {
+                let ground = v.speed * DVec2::from_angle(self.vehicle.heading) + setup.wind;
+                let u = (ground - target_before.velocity).length();
+                let (sample, rate) =
+                    self.law
+                        .law_vector_with_eta(setup.config, target_before, p0, eta, u);
+                self.eta = Some(eta + rate * dt);
+                sample
+            }
+        };
+        let (total, law_sample) = setup.config.total_of(law_sample, p0);
         let command = (total != DVec2::ZERO).then(|| total.y.atan2(total.x));
         // 2–3. Turn, then move.
         let turn = self.vehicle.step(
@@ -116,7 +133,10 @@ impl Flight {
             turn_rate: turn.increment / dt,
             commanded_heading: command,
             target: target_now.position,
-            radial_error: (p - target_now.position).length() - setup.standoff_radius,
+            radial_error: setup
+                .geometry
+                .distance(p - target_now.position)
+                .unwrap_or(f64::NAN),
             saturated: turn.saturated,
         };
         self.metrics.push(&StepSample {
@@ -126,6 +146,10 @@ impl Flight {
             position: p,
             step_length: (p - p0).length(),
             exact_fallback: law_sample.exact_fallback,
+            arclength: setup
+                .tracks_coverage
+                .then(|| setup.geometry.arclength(p - target_now.position))
+                .flatten(),
         });
         if let Some(series) = &mut self.series {
             series.push(sample);
@@ -137,20 +161,29 @@ impl Flight {
 /// What one vehicle's step reads from the world.
 struct StepSetup<'a> {
     config: &'a FieldConfig,
+    geometry: &'a PathGeometry,
     vehicle: VehicleConfig,
     wind: DVec2,
     dt_s: f64,
-    standoff_radius: f64,
+    /// Whether samples need their arclength along the path (the coverage
+    /// metric: closed paths only).
+    tracks_coverage: bool,
 }
 
 impl<'a> StepSetup<'a> {
-    fn new(config: &'a FieldConfig, scenario: &Scenario, wind: DVec2) -> Self {
+    fn new(
+        config: &'a FieldConfig,
+        geometry: &'a PathGeometry,
+        scenario: &Scenario,
+        wind: DVec2,
+    ) -> Self {
         Self {
             config,
+            geometry,
             vehicle: scenario.vehicle,
             wind,
             dt_s: scenario.dt_s,
-            standoff_radius: scenario.guidance.standoff_radius,
+            tracks_coverage: geometry.length().is_some(),
         }
     }
 }
@@ -270,6 +303,7 @@ pub enum RunEnd {
 pub struct World {
     scenario: Scenario,
     config: FieldConfig,
+    geometry: Arc<PathGeometry>,
     track: TargetTrack,
     target: TargetState,
     wind: DVec2,
@@ -294,12 +328,23 @@ impl World {
     pub fn with_laws(scenario: &Scenario, laws: Vec<Box<dyn GuidanceLaw>>) -> Self {
         let n = scenario.steps();
         let v = &scenario.vehicle;
+        let config = scenario.field_config();
+        let geometry = config
+            .geometry
+            .clone()
+            .unwrap_or_else(|| scenario.geometry());
+        // One traversal of the path (maths §7.2, §10.8): 2πr on a circle,
+        // the path's length on another closed path, 2π R_min on a line.
+        let traversal = match (geometry.path().circle_radius(), geometry.length()) {
+            (Some(r), _) => 2.0 * std::f64::consts::PI * r,
+            (None, Some(length)) => length,
+            (None, None) => 2.0 * std::f64::consts::PI * v.min_turn_radius(),
+        };
         let setup = MetricsSetup {
             dt_s: scenario.dt_s,
-            epsilon: scenario.epsilon(),
-            orbit_steps: (2.0 * std::f64::consts::PI * scenario.guidance.standoff_radius
-                / (v.speed * scenario.dt_s))
-                .ceil() as u64,
+            epsilon: scenario.epsilon_on(&geometry),
+            orbit_steps: (traversal / (v.speed * scenario.dt_s)).ceil() as u64,
+            path_length: geometry.length(),
             steady_start_k: MetricsSetup::steady_start(
                 n,
                 scenario.dt_s,
@@ -313,13 +358,16 @@ impl World {
                 .collect(),
             reports_fallback: false,
         };
-        let config = scenario.field_config();
+        let target0 = TargetTrack::new(&scenario.target).state_at(0.0);
         let flights = laws
             .into_iter()
             .enumerate()
             .map(|(i, law)| {
                 let mut s = setup.clone();
                 s.reports_fallback = law.reports_exact_fallback(&config);
+                let eta = law
+                    .start_eta(&config, &target0, v.start)
+                    .map(|eta| scenario.path.eta0.unwrap_or(eta));
                 Flight {
                     id: FlightId { law: i, vehicle: 0 },
                     law,
@@ -330,12 +378,14 @@ impl World {
                     last: None,
                     metrics: MetricsAccumulator::new(s),
                     series: None,
+                    eta,
                 }
             })
             .collect();
         let track = TargetTrack::new(&scenario.target);
         Self {
             config,
+            geometry,
             target: track.state_at(0.0),
             track,
             wind: scenario.wind.vector(),
@@ -366,6 +416,11 @@ impl World {
     /// The field's constants.
     pub fn field_config(&self) -> &FieldConfig {
         &self.config
+    }
+
+    /// The path's geometry (projections, length, outline).
+    pub fn geometry(&self) -> &PathGeometry {
+        &self.geometry
     }
 
     /// Steps taken so far, `k`.
@@ -411,7 +466,7 @@ impl World {
         self.k += 1;
         let t = self.k as f64 * dt;
         self.target = self.track.state_at(t);
-        let setup = StepSetup::new(&self.config, &self.scenario, self.wind);
+        let setup = StepSetup::new(&self.config, &self.geometry, &self.scenario, self.wind);
         for f in &mut self.flights {
             f.step(&setup, &target_before, &self.target, t);
         }
@@ -483,7 +538,7 @@ impl World {
                 stopped: false,
             });
             let pool = Pool {
-                setup: StepSetup::new(&self.config, &self.scenario, self.wind),
+                setup: StepSetup::new(&self.config, &self.geometry, &self.scenario, self.wind),
                 track: &self.track,
                 lanes,
                 interrupt,

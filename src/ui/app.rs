@@ -343,8 +343,7 @@ impl App {
             Command::AddObstacle { at } => {
                 if at.is_finite() {
                     let (lo, hi) = obstacle_radius_range();
-                    let r =
-                        (self.scenario.guidance.standoff_radius * 0.6).clamp(lo * 10.0, hi / 2.0);
+                    let r = (self.scenario.path_scale() * 0.6).clamp(lo * 10.0, hi / 2.0);
                     let like = self.scenario.obstacles.last().copied();
                     self.edit(|s| {
                         s.obstacles.push(Obstacle {

@@ -263,7 +263,7 @@ pub fn show(
             }
             ui.label("laws flown");
             ui.horizontal_wrapped(|ui| {
-                for law in LawKind::ALL {
+                for law in LawKind::ALL.into_iter().filter(|l| l.flies(s.path.shape)) {
                     let flown = s.laws.contains(&law);
                     let mut on = flown;
                     let only = flown && s.laws.len() == 1;

@@ -204,7 +204,7 @@ pub fn scenario_extent(s: &Scenario) -> (DVec2, DVec2) {
         lo = lo.min(p);
         hi = hi.max(p);
     }
-    let r = s.guidance.standoff_radius;
+    let r = s.path_scale();
     lo -= DVec2::splat(r * 1.3);
     hi += DVec2::splat(r * 1.3);
     for o in &s.obstacles {
@@ -468,7 +468,7 @@ fn draw(
         .map(|tr| decimated(tr.points(), t))
         .collect();
     let c = world.target().position;
-    let r = s.guidance.standoff_radius;
+    let r = s.path_scale();
 
     state.gpu_quiver = input.gpu;
     if input.gpu {
@@ -596,7 +596,7 @@ fn painter_scene(
 ) {
     let world = &flying.world;
     let c = world.target().position;
-    let r = s.guidance.standoff_radius;
+    let r = s.path_scale();
     let dark = palette::to_color32(palette::STANDOFF);
     painter.circle_stroke(
         t.to_screen(c),

@@ -73,7 +73,7 @@ pub fn implicit_paths() -> Vec<(&'static str, Path)> {
 pub fn config(g: f64, h: f64, l: f64, dz: f64, orbit: Orbit) -> FieldConfig {
     FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 4.0,
+            standoff_radius: Some(4.0),
             g,
             h,
             l,

@@ -733,7 +733,7 @@ pub fn numbers(s: &Scenario) -> Vec<(String, f64)> {
         ("peak_after_s".to_owned(), s.peak_after_s),
         (
             "guidance.standoff_radius".to_owned(),
-            s.guidance.standoff_radius,
+            s.guidance.standoff_radius.unwrap_or(1.0),
         ),
         ("guidance.g".to_owned(), s.guidance.g),
         ("guidance.h".to_owned(), s.guidance.h),

@@ -167,7 +167,8 @@ impl PathBatchSpec<'_> {
             PathLaw::GvfParametric(_) => return None,
         };
         let mut config = self.config.clone();
-        config.guidance.standoff_radius = r;
+        config.path = None;
+        config.guidance.standoff_radius = Some(r);
         Some((config, law))
     }
 

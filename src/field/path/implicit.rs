@@ -326,7 +326,7 @@ mod tests {
         for orbit in [Orbit::Cw, Orbit::Ccw] {
             let config = FieldConfig {
                 guidance: GuidanceParams {
-                    standoff_radius: 4.285714285714286,
+                    standoff_radius: Some(4.285714285714286),
                     g: 1.3,
                     h: 0.7,
                     l: 0.9,
@@ -341,7 +341,8 @@ mod tests {
                 position: DVec2::new(1.5, -2.0),
                 velocity: DVec2::new(0.2, 0.1),
             };
-            let path = Path::circle(config.guidance.standoff_radius).expect("valid");
+            let path =
+                Path::circle(config.guidance.standoff_radius.expect("a radius")).expect("valid");
             let prep = Prepared::<f64>::new(&config, &target);
             let field = ImplicitField::<f64>::new(&path, &config, &target).expect("implicit");
             let prep32 = Prepared::<f32>::new(&config, &target);

@@ -389,7 +389,7 @@ impl Shape {
 }
 
 /// A shape with its orientation: the path the vehicle flies, in the
-/// target's frame.
+/// target's frame (the default: the unit circle).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Path {
     shape: Shape,
@@ -397,6 +397,17 @@ pub struct Path {
     /// `cos ψ`, `sin ψ`.
     cos: f64,
     sin: f64,
+}
+
+impl Default for Path {
+    fn default() -> Self {
+        Self {
+            shape: Shape::Circle { r: 1.0 },
+            orientation_rad: 0.0,
+            cos: 1.0,
+            sin: 0.0,
+        }
+    }
 }
 
 impl Path {
@@ -422,6 +433,15 @@ impl Path {
     /// The shape.
     pub fn shape(&self) -> &Shape {
         &self.shape
+    }
+
+    /// The radius, when the path is a circle (the laws then run today's
+    /// circle code).
+    pub fn circle_radius(&self) -> Option<f64> {
+        match self.shape {
+            Shape::Circle { r } => Some(r),
+            _ => None,
+        }
     }
 
     /// The shape's kind.

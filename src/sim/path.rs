@@ -1,0 +1,251 @@
+//! The scenario's `[path]` table (maths §10): which curve the vehicles
+//! circle, in the target's frame. The circle (the default) takes its radius
+//! from `[guidance] standoff_radius`; every other shape has keys of its own
+//! here, declared once with the shapes they belong to.
+
+use crate::decl::{At, Invalid, Meta, fmt_num};
+use crate::field::path::{Expression, Path, Shape, ShapeError, ShapeKind};
+
+impl crate::decl::Choice for ShapeKind {
+    const ALL: &'static [Self] = &ShapeKind::ALL;
+    fn name(self) -> &'static str {
+        ShapeKind::name(self)
+    }
+}
+
+impl serde::Serialize for ShapeKind {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for ShapeKind {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(d)?;
+        ShapeKind::from_name(&name).ok_or_else(|| {
+            let names: Vec<&str> = ShapeKind::ALL.iter().map(|k| k.name()).collect();
+            serde::de::Error::custom(format!(
+                "unknown shape `{name}`, expected one of {}",
+                names.join(", ")
+            ))
+        })
+    }
+}
+
+crate::decl::section! {
+    /// The path the vehicles circle, drawn in the target's frame and moving
+    /// with it (`[path]`).
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct PathSpec, file PathFile {
+        /// The curve's shape.
+        shape "shape": ShapeKind = Meta::new().or_name("circle"),
+        /// Rotation of the shape, counter-clockwise.
+        orientation_rad "orientation_deg": f64 = Meta::new()
+            .degrees()
+            .or(0.0)
+            .slider("path orientation (°)", -180.0, 180.0, false),
+        /// Semi-axis or half-width along x' (ellipse, superellipse, Gerono); half the foci's distance (Cassini).
+        a "a": Option<f64> = Meta::new()
+            .unit("length")
+            .derived("required")
+            .only_for(&["ellipse", "superellipse", "cassini", "gerono"])
+            .slider("path a", 0.5, 200.0, true),
+        /// Semi-axis or half-width along y'; b² is the product of the distances to the foci (Cassini).
+        b "b": Option<f64> = Meta::new()
+            .unit("length")
+            .derived("required")
+            .only_for(&["ellipse", "superellipse", "cassini"])
+            .slider("path b", 0.5, 200.0, true),
+        /// The superellipse's exponent (2: an ellipse; large: a racetrack).
+        n "n": Option<f64> = Meta::new()
+            .derived("4")
+            .only_for(&["superellipse"])
+            .slider("path n", 2.0, 20.0, false),
+        /// The line's distance from the target, along y'.
+        offset "offset": Option<f64> = Meta::new()
+            .unit("length")
+            .derived("0")
+            .only_for(&["line"])
+            .slider("path offset", -100.0, 100.0, false),
+        /// Lissajous amplitude along x'.
+        ax "ax": Option<f64> = Meta::new()
+            .unit("length")
+            .derived("required")
+            .only_for(&["lissajous"])
+            .slider("path ax", 0.5, 200.0, true),
+        /// Lissajous amplitude along y'.
+        ay "ay": Option<f64> = Meta::new()
+            .unit("length")
+            .derived("required")
+            .only_for(&["lissajous"])
+            .slider("path ay", 0.5, 200.0, true),
+        /// Lissajous frequency along x' (fx/fy a ratio of small whole numbers).
+        fx "fx": Option<f64> = Meta::new()
+            .derived("required")
+            .only_for(&["lissajous"]),
+        /// Lissajous frequency along y'.
+        fy "fy": Option<f64> = Meta::new()
+            .derived("required")
+            .only_for(&["lissajous"]),
+        /// Lissajous phase δ.
+        phase_rad "phase_deg": Option<f64> = Meta::new()
+            .degrees()
+            .derived("0")
+            .only_for(&["lissajous"]),
+        /// Trefoil's R.
+        big_r "big_r": Option<f64> = Meta::new()
+            .unit("length")
+            .derived("required")
+            .only_for(&["trefoil"])
+            .slider("path R", 0.5, 200.0, true),
+        /// Trefoil's r.
+        small_r "small_r": Option<f64> = Meta::new()
+            .unit("length")
+            .derived("required")
+            .only_for(&["trefoil"])
+            .slider("path r", 0.5, 200.0, true),
+        /// Trefoil's ω1 (Paparazzi's default 0.02).
+        w1 "w1": Option<f64> = Meta::new()
+            .derived("0.02")
+            .only_for(&["trefoil"]),
+        /// Trefoil's ω2 (Paparazzi's default 0.03; w2/w1 a ratio of small whole numbers).
+        w2 "w2": Option<f64> = Meta::new()
+            .derived("0.03")
+            .only_for(&["trefoil"]),
+        /// A typed φ(x, y) in the target frame, zero on the path.
+        phi "phi": String = Meta::new()
+            .derived("required")
+            .only_for(&["expression"]),
+        /// gvf-parametric's first η (absent: the closest path point's to the start).
+        eta0 "eta0": Option<f64> = Meta::new().derived("the start's closest path point"),
+    }
+}
+
+impl Default for PathSpec {
+    fn default() -> Self {
+        Self {
+            shape: ShapeKind::Circle,
+            orientation_rad: 0.0,
+            a: None,
+            b: None,
+            n: None,
+            offset: None,
+            ax: None,
+            ay: None,
+            fx: None,
+            fy: None,
+            phase_rad: None,
+            big_r: None,
+            small_r: None,
+            w1: None,
+            w2: None,
+            phi: String::new(),
+            eta0: None,
+        }
+    }
+}
+
+impl crate::decl::Section for PathSpec {
+    fn variant(&self) -> Option<&'static str> {
+        Some(self.shape.name())
+    }
+
+    fn check_more(&self, at: &At) -> Result<(), Invalid> {
+        // A key of another shape is a mistake, not something to ignore.
+        for e in <Self as crate::decl::SectionFields>::entries() {
+            let only = e.meta().only_for;
+            let given = e.get_at(self, &[]).is_ok() || (e.key() == "phi" && !self.phi.is_empty());
+            if !only.is_empty() && given && !only.contains(&self.shape.name()) {
+                return Err(Invalid::new(
+                    at.key(e.key()),
+                    e.get_at(self, &[])
+                        .map_or_else(|_| format!("\"{}\"", self.phi), fmt_num),
+                    format!(
+                        "is not a parameter of shape `{}` (it belongs to {})",
+                        self.shape.name(),
+                        only.join(", ")
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Why a path could not be built from a scenario.
+fn missing(at: &At, key: &str, shape: ShapeKind) -> Invalid {
+    Invalid::new(
+        at.key(key),
+        "(missing)",
+        format!("required for shape `{}`", shape.name()),
+    )
+}
+
+impl PathSpec {
+    /// The path this table describes, with `standoff_radius` for a circle;
+    /// `at` is the table's key path (`path`), and an out-of-range value is
+    /// named by its key there (the circle's radius by
+    /// `guidance.standoff_radius`).
+    pub fn build(&self, standoff_radius: Option<f64>, at: &At) -> Result<Path, Invalid> {
+        let need = |v: Option<f64>, key: &str| v.ok_or_else(|| missing(at, key, self.shape));
+        let shape = match self.shape {
+            ShapeKind::Circle => Shape::Circle {
+                r: standoff_radius.ok_or_else(|| {
+                    Invalid::new(
+                        "guidance.standoff_radius",
+                        "(missing)",
+                        "required: the circle's radius",
+                    )
+                })?,
+            },
+            ShapeKind::Ellipse => Shape::Ellipse {
+                a: need(self.a, "a")?,
+                b: need(self.b, "b")?,
+            },
+            ShapeKind::Superellipse => Shape::Superellipse {
+                a: need(self.a, "a")?,
+                b: need(self.b, "b")?,
+                n: self.n.unwrap_or(4.0),
+            },
+            ShapeKind::Cassini => Shape::Cassini {
+                a: need(self.a, "a")?,
+                b: need(self.b, "b")?,
+            },
+            ShapeKind::Gerono => Shape::Gerono {
+                a: need(self.a, "a")?,
+            },
+            ShapeKind::Line => Shape::Line {
+                offset: self.offset.unwrap_or(0.0),
+            },
+            ShapeKind::Lissajous => Shape::Lissajous {
+                ax: need(self.ax, "ax")?,
+                ay: need(self.ay, "ay")?,
+                fx: need(self.fx, "fx")?,
+                fy: need(self.fy, "fy")?,
+                phase_rad: self.phase_rad.unwrap_or(0.0),
+            },
+            ShapeKind::Trefoil => Shape::Trefoil {
+                big_r: need(self.big_r, "big_r")?,
+                small_r: need(self.small_r, "small_r")?,
+                w1: self.w1.unwrap_or(0.02),
+                w2: self.w2.unwrap_or(0.03),
+            },
+            ShapeKind::Expression => {
+                if self.phi.is_empty() {
+                    return Err(missing(at, "phi", self.shape));
+                }
+                Shape::Expression(Expression::parse(&self.phi).map_err(|e| {
+                    Invalid::new(at.key("phi"), format!("\"{}\"", self.phi), e.to_string())
+                })?)
+            }
+        };
+        Path::new(shape, self.orientation_rad).map_err(|e: ShapeError| {
+            let field = if e.key == "r" {
+                "guidance.standoff_radius".to_owned()
+            } else {
+                at.key(e.key)
+            };
+            Invalid::new(field, fmt_num(e.value), e.reason)
+        })
+    }
+}
