@@ -7,7 +7,7 @@ use crate::sim::{Scenario, ScenarioError};
 
 /// `(name, TOML text)` of every scenario preset, in the order `presets` lists
 /// them.
-pub const SCENARIO_PRESETS: [(&str, &str); 3] = [
+pub const SCENARIO_PRESETS: [(&str, &str); 7] = [
     (
         "seed-pulse",
         include_str!("../assets/scenarios/seed-pulse.toml"),
@@ -20,6 +20,13 @@ pub const SCENARIO_PRESETS: [(&str, &str); 3] = [
         "seed-text",
         include_str!("../assets/scenarios/seed-text.toml"),
     ),
+    ("figure8", include_str!("../assets/scenarios/figure8.toml")),
+    (
+        "ellipse-convoy",
+        include_str!("../assets/scenarios/ellipse-convoy.toml"),
+    ),
+    ("trefoil", include_str!("../assets/scenarios/trefoil.toml")),
+    ("racetrack", include_str!("../assets/scenarios/racetrack.toml")),
 ];
 
 /// A scenario and where it came from.

@@ -21,9 +21,19 @@ pub struct StepSample {
     pub step_length: f64,
     /// Lyapunov `exact` fell back to `add` this step.
     pub exact_fallback: bool,
-    /// Arclength position of the sample's projection on the path (closed
-    /// paths; `None` elsewhere), for the coverage metric.
-    pub arclength: Option<f64>,
+    /// Where the sample projects on the path (closed paths; `None`
+    /// elsewhere), for the coverage metric.
+    pub on_path: Option<OnPath>,
+}
+
+/// A sample's place on a closed path, for the coverage metric.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OnPath {
+    /// Arclength of the sample's projection on the path.
+    pub arclength: f64,
+    /// The vehicle's position relative to the target (the path's frame
+    /// origin), `p_k − c_k`.
+    pub relative: DVec2,
 }
 
 /// What the accumulator needs to know about the run.
@@ -218,9 +228,8 @@ pub struct MetricsAccumulator {
 #[derive(Clone, Debug)]
 struct Coverage {
     covered: Vec<bool>,
-    /// The previous sample's arclength, if it was in the steady window and
-    /// within ε.
-    last: Option<f64>,
+    /// The previous sample, if it was in the steady window and within ε.
+    last: Option<OnPath>,
 }
 
 /// How many bins the coverage metric cuts a path into.
@@ -234,26 +243,32 @@ impl Coverage {
         }
     }
 
-    /// A sample at arclength `s` (`None`: not within ε, or outside the
-    /// window) on a path of length `length`.
-    fn push(&mut self, s: Option<f64>, length: f64) {
+    /// A sample (`None`: not within ε, or outside the window) on a path of
+    /// length `length` with band `epsilon`. Two consecutive samples cover
+    /// the shorter arc between their projections, unless that arc is longer
+    /// than the vehicle could have moved along the path (its motion relative
+    /// to the path plus 2ε): then the projection jumped from one branch to
+    /// another (at a figure-8's crossing), and the pair covers nothing.
+    fn push(&mut self, s: Option<OnPath>, length: f64, epsilon: f64) {
         if let (Some(a), Some(b)) = (self.last, s) {
-            // The shorter way round from a to b.
-            let mut delta = (b - a).rem_euclid(length);
+            let mut delta = (b.arclength - a.arclength).rem_euclid(length);
             if delta > 0.5 * length {
                 delta -= length;
             }
-            let (lo, hi) = if delta >= 0.0 {
-                (a, a + delta)
-            } else {
-                (a + delta, a)
-            };
-            let bin = |x: f64| (x / length * COVERAGE_BINS as f64).floor() as i64;
-            for i in bin(lo)..=bin(hi) {
-                self.covered[i.rem_euclid(COVERAGE_BINS as i64) as usize] = true;
+            let reach = (b.relative - a.relative).length() + 2.0 * epsilon;
+            if delta.abs() <= reach {
+                let (lo, hi) = if delta >= 0.0 {
+                    (a.arclength, a.arclength + delta)
+                } else {
+                    (a.arclength + delta, a.arclength)
+                };
+                let bin = |x: f64| (x / length * COVERAGE_BINS as f64).floor() as i64;
+                for i in bin(lo)..=bin(hi) {
+                    self.covered[i.rem_euclid(COVERAGE_BINS as i64) as usize] = true;
+                }
             }
         }
-        self.last = s.filter(|x| x.is_finite());
+        self.last = s.filter(|x| x.arclength.is_finite());
     }
 
     fn share(&self) -> f64 {
@@ -316,7 +331,8 @@ impl MetricsAccumulator {
             self.steady.push(s.turn_rate, s.saturated);
             self.steady_errors.push(s.error);
             if let Some(length) = self.setup.path_length {
-                self.coverage.push(s.arclength.filter(|_| in_band), length);
+                self.coverage
+                    .push(s.on_path.filter(|_| in_band), length, self.setup.epsilon);
             }
         }
         if t >= self.setup.peak_after_s {
@@ -418,7 +434,7 @@ mod tests {
                 position: DVec2::ZERO,
                 step_length: 1.0,
                 exact_fallback: false,
-                arclength: None,
+                on_path: None,
             });
         }
     }
@@ -477,5 +493,31 @@ mod tests {
         assert_eq!(MetricsSetup::steady_start(3000, 0.1, None), 2251);
         assert_eq!(MetricsSetup::steady_start(3000, 0.1, Some(400.0)), 2251);
         assert_eq!(MetricsSetup::steady_start(8, 1.0, None), 7);
+    }
+
+    /// Coverage by hand: a path of length 36 (bins of 0.1), samples 0.1
+    /// apart along it from arclength 1.05 to 2.05 cover bins 10..=20 (11);
+    /// a jump from 2.05 to 20.05 between samples 0.1 apart in space (a
+    /// figure-8's crossing, where the projection changes branch) covers
+    /// nothing more; the step after it (to 20.15) covers bins 200 and 201.
+    #[test]
+    fn coverage_follows_the_vehicle_not_a_jumping_projection() {
+        let mut c = Coverage::new();
+        let at = |s: f64, x: f64| {
+            Some(OnPath {
+                arclength: s,
+                relative: DVec2::new(x, 0.0),
+            })
+        };
+        for i in 0..=10 {
+            let s = 1.05 + 0.1 * i as f64;
+            c.push(at(s, s), 36.0, 0.01);
+        }
+        let covered = |c: &Coverage| c.covered.iter().filter(|&&b| b).count();
+        assert_eq!(covered(&c), 11);
+        c.push(at(20.05, 2.15), 36.0, 0.01);
+        assert_eq!(covered(&c), 11, "a jump across branches covers nothing");
+        c.push(at(20.15, 2.25), 36.0, 0.01);
+        assert_eq!(covered(&c), 13);
     }
 }

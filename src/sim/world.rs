@@ -12,7 +12,7 @@ use crate::field::path::PathGeometry;
 use crate::field::{BuiltinLaw, FieldConfig, GuidanceLaw, TargetState};
 
 use super::estimate::Estimator;
-use super::metrics::{LawMetrics, MetricsAccumulator, MetricsSetup, StepSample};
+use super::metrics::{LawMetrics, MetricsAccumulator, MetricsSetup, OnPath, StepSample};
 use super::scenario::{Scenario, VehicleConfig};
 use super::target::TargetTrack;
 use super::vehicle::Vehicle;
@@ -146,9 +146,15 @@ impl Flight {
             position: p,
             step_length: (p - p0).length(),
             exact_fallback: law_sample.exact_fallback,
-            arclength: setup
+            on_path: setup
                 .tracks_coverage
-                .then(|| setup.geometry.arclength(p - target_now.position))
+                .then(|| {
+                    let relative = p - target_now.position;
+                    setup.geometry.arclength(relative).map(|arclength| OnPath {
+                        arclength,
+                        relative,
+                    })
+                })
                 .flatten(),
         });
         if let Some(series) = &mut self.series {
