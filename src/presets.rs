@@ -26,7 +26,10 @@ pub const SCENARIO_PRESETS: [(&str, &str); 7] = [
         include_str!("../assets/scenarios/ellipse-convoy.toml"),
     ),
     ("trefoil", include_str!("../assets/scenarios/trefoil.toml")),
-    ("racetrack", include_str!("../assets/scenarios/racetrack.toml")),
+    (
+        "racetrack",
+        include_str!("../assets/scenarios/racetrack.toml"),
+    ),
 ];
 
 /// A scenario and where it came from.
