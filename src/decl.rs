@@ -1498,8 +1498,26 @@ pub struct Metric<M> {
     pub doc: &'static str,
     /// Whether sweeps list it (a column of their CSV, a metric to rank by).
     pub in_sweeps: bool,
+    /// Whether a larger value is better (a sweep's "best" point): `coverage`;
+    /// for errors, times and chattering a smaller one is.
+    pub higher_is_better: bool,
     /// Its value in a report (`None`: null).
     pub get: fn(&M) -> Option<f64>,
+}
+
+/// Reads a metric's optional `best: highest` (`best: lowest`, or nothing, is
+/// the default).
+#[doc(hidden)]
+pub const fn higher_is_better(best: &[&str]) -> bool {
+    match best {
+        [] => false,
+        [b] => match b.as_bytes() {
+            b"highest" => true,
+            b"lowest" => false,
+            _ => panic!("`best:` is `highest` or `lowest`"),
+        },
+        _ => panic!("one `best:` per metric"),
+    }
 }
 
 impl<M> Metric<M> {
@@ -1527,8 +1545,8 @@ pub trait Metrics: Sized + 'static {
 /// form (fields and metrics in declaration order, null as `null`).
 ///
 /// Each metric is written
-/// `key: "label", "unit", precision, "null when", sweeps: bool`
-/// after its doc comment.
+/// `key: "label", "unit", precision, "null when", sweeps: bool` (and
+/// `; best: highest` where a larger value is better) after its doc comment.
 #[macro_export]
 macro_rules! metrics {
     (
@@ -1542,6 +1560,7 @@ macro_rules! metrics {
             $(
                 $(#[doc = $doc:literal])*
                 $key:ident : $label:literal, $unit:literal, $prec:literal, $null:literal, sweeps: $sweeps:literal
+                $(; best: $best:ident)?
             ),+ $(,)?
             ---
             $(
@@ -1577,6 +1596,7 @@ macro_rules! metrics {
                         null_when: $null,
                         doc: concat!($($doc),*).trim_ascii(),
                         in_sweeps: $sweeps,
+                        higher_is_better: $crate::decl::higher_is_better(&[$(stringify!($best)),*]),
                         get: |m| m.$key,
                     },
                 )+

@@ -195,7 +195,7 @@ crate::decl::metrics! {
         /// Lyapunov `exact` mode: the share of steps that fell back to `add`.
         exact_fallback_fraction: "exact fallback frac.", "1", 3, "the law is not Lyapunov in `exact` mode", sweeps: true,
         /// The share of the path (360 bins of equal arclength) passed within ε during the steady window (maths §10.8).
-        coverage: "coverage", "1", 3, "the path is a line, or the steady window has not started", sweeps: true,
+        coverage: "coverage", "1", 3, "the path is a line, or the steady window has not started", sweeps: true; best: highest,
         ---
         /// Clearance of each obstacle.
         obstacles: Vec<ObstacleClearance>,

@@ -184,7 +184,7 @@ pub struct Sweep {
     pub links: Vec<Link>,
     /// For a `seed` axis.
     pub random_target: Option<RandomTarget>,
-    /// The metric the summary ranks by (lower is better).
+    /// The metric the summary ranks by (lower is better, or higher where its declaration says `best: highest`, as for `coverage`).
     pub metric: String,
     /// SHA-256 of the sweep file's text (provenance).
     pub source_sha256: String,
@@ -1081,17 +1081,19 @@ pub fn percentile(sorted: &[f64], q: f64) -> f64 {
     sorted[lo] + (sorted[hi] - sorted[lo]) * (pos - lo as f64)
 }
 
-/// The terminal summary: the best point per law for `metric` (lower is
-/// better, null worst); with a `seed` axis, p5/p50/p95 of every metric over
+/// The terminal summary: the best point per law for `metric` (the smallest,
+/// or the largest where the metric's declaration says so; null worst); with a `seed` axis, p5/p50/p95 of every metric over
 /// the seeds per law (and per value of the other axis).
 pub fn summary(sweep: &Sweep, results: &[PointResult], metric: &str) -> String {
     let mut out = String::new();
+    let higher = metrics().any(|m| m.key == metric && m.higher_is_better);
     let _ = writeln!(
         out,
-        "sweep {}: {} points × {} laws, metric {metric} (lower is better)",
+        "sweep {}: {} points × {} laws, metric {metric} ({} is better)",
         sweep.name,
         results.len(),
-        sweep.base.laws.len()
+        sweep.base.laws.len(),
+        if higher { "higher" } else { "lower" }
     );
     let seed_axis = sweep.axes.iter().position(|a| a.param == Swept::Seed);
     let fmt_point = |r: &PointResult| {
@@ -1108,6 +1110,7 @@ pub fn summary(sweep: &Sweep, results: &[PointResult], metric: &str) -> String {
             .iter()
             .filter_map(|r| r.laws.get(li).map(|m| (r, metric_value(m, metric))))
             .min_by(|a, b| match (a.1, b.1) {
+                (Some(x), Some(y)) if higher => y.total_cmp(&x),
                 (Some(x), Some(y)) => x.total_cmp(&y),
                 (Some(_), None) => std::cmp::Ordering::Less,
                 (None, Some(_)) => std::cmp::Ordering::Greater,
