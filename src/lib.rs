@@ -3,16 +3,51 @@
 //!
 //! The maths is the seed paper's, corrected and set out in `docs/maths.md`;
 //! a comment citing `maths §N` (or `maths §N.M`) means section N (or
-//! subsection N.M) of that document. Dependencies point one way: [`field`] ←
-//! [`sim`] ← everything that does I/O.
+//! subsection N.M) of that document.
+//!
+//! # A newcomer's path
+//! Dependencies point one way, each layer knowing only those below it:
+//!
+//! ```text
+//!  field  ←  sim  ←  sweep, report                ←  cli  ←  main.rs
+//!                 ←  render (GPU, feature `app`)  ←  ui (feature `app`)
+//!                 ←  record (rerun, feature `record`)
+//! ```
+//!
+//! - Declared once: a scenario parameter in [`sim::params`] (key path,
+//!   unit, default, range, doc; the TOML reader and writer, the validation,
+//!   the sweep's paths and the app's sliders come from it, with the
+//!   machinery in [`decl`]); a metric in [`sim::metrics`] (JSON, CSV, the
+//!   tables, the recording's series).
+//! - Data flows one way: a [`sim::Scenario`] (TOML, [`presets`]) builds a
+//!   [`sim::World`]; [`sim::World::step`] flies every law's vehicle with
+//!   the fields of [`field`] and feeds the metrics; from the world come the
+//!   reports ([`report`]: table, JSON, CSV), the app's window ([`ui`],
+//!   drawn by [`render`]), the PNG figures ([`render::cli`]) and the
+//!   recordings ([`record`]). A sweep ([`sweep`]) flies many scenarios.
+//! - The command line ([`cli`]) parses the arguments into plain options
+//!   for those libraries and maps their errors to exit codes; `main.rs`
+//!   only does what is process-wide (the Ctrl-C handler).
+//!
+//! # Features
+//! `app` (eframe, egui, wgpu: the app, the GPU renderer, `circumnav field`,
+//! `sweep --png`) and `record` (rerun: `--rrd`, `--connect`, `--spawn`) are
+//! on by default. `cargo build --no-default-features` builds the field, the
+//! simulation, the sweeps and the headless commands (`run`, `sweep`,
+//! `merge`, `presets`) without any of them.
 
+pub mod cli;
 pub mod decl;
 pub mod field;
 pub mod output;
 pub mod presets;
+pub mod progress;
+#[cfg(feature = "record")]
 pub mod record;
+#[cfg(feature = "app")]
 pub mod render;
 pub mod report;
 pub mod sim;
 pub mod sweep;
+#[cfg(feature = "app")]
 pub mod ui;

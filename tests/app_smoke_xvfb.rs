@@ -1,7 +1,8 @@
 //! Smoke test of the real binary in a real X window: under Xvfb on Mesa's
 //! lavapipe (Vulkan), `circumnav --exit-after 3 --screenshot out.png
 //! --no-persist` must exit 0 and its own screenshot must show the quiver
-//! (viridis-coloured arrows) and the three vehicles (their law colours).
+//! (viridis-coloured arrows) and the three vehicles (their law colours),
+//! and stderr must say once that the window draws on a software rasterizer.
 //! `--exit-after 3` flies to t = 3 s of simulated time and stops there
 //! before the screenshot, so the picture is the same however fast the
 //! machine draws frames (`app_exit_after_stops_at_sim_time.rs` pins that).
@@ -58,6 +59,13 @@ fn real_window_shows_quiver_and_vehicles() {
         out.status.code(),
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr)
+    );
+    // lavapipe is a software rasterizer: said once, with what to do.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        stderr.matches("running on a software rasterizer").count(),
+        1,
+        "stderr:\n{stderr}"
     );
     let img = image::open(&png).expect("a PNG screenshot").to_rgba8();
     assert!(

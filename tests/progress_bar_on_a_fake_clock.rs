@@ -8,7 +8,7 @@ use std::io::Write;
 use std::rc::Rc;
 use std::time::Duration;
 
-use circumnav::record::progress::{Clock, Progress, REDRAW_EVERY, SHOW_AFTER, render};
+use circumnav::progress::{Clock, Progress, REDRAW_EVERY, SHOW_AFTER, render};
 
 /// A clock the test sets by hand.
 #[derive(Clone, Default)]

@@ -14,9 +14,7 @@
 //! never a broken recording: not on an error, not on Ctrl-C.
 
 pub mod blueprint;
-pub mod cli;
 pub mod paths;
-pub mod progress;
 pub mod sweep;
 
 use std::path::{Path, PathBuf};
@@ -31,10 +29,9 @@ use crate::decl::Metrics as _;
 use crate::field::batch::BatchSpec;
 use crate::field::{LawKind, Part, wrap_angle};
 use crate::output::AtomicFile;
+use crate::progress;
 use crate::report::{Provenance, RunReport};
 use crate::sim::{LawMetrics, Scenario, World, feasibility_warnings};
-
-pub use cli::RecordArgs;
 
 /// The application id recordings are filed under in the viewer.
 pub const APPLICATION_ID: &str = "circumnav";

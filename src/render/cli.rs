@@ -1,11 +1,6 @@
-//! `circumnav field`: the field picture of a scenario as a PNG. The
-//! argument struct and the whole command live here so the binary only
-//! dispatches and tests can reach everything.
-//!
-//! Defaults: grid 32 (arrows a side), size 800x800, log colour scale,
-//! T = 0, unit arrows off (scaled), the extent centred on the target at T
-//! and wide enough for the orbit and the obstacles (and the flown paths with
-//! `--trajectory`).
+//! `circumnav field`: the field picture of a scenario as a PNG, from plain
+//! options ([`FieldArgs`]); the command line that fills them (and its
+//! defaults) is `src/cli/field.rs`.
 
 use std::path::PathBuf;
 
@@ -27,59 +22,47 @@ use super::{ColorScale, RenderError, WorldFrame, WorldView, palette};
 /// (which may allow less).
 pub const MAX_SIZE: u32 = 65536;
 
-/// `circumnav field` arguments.
-#[derive(Clone, Debug, clap::Args)]
+/// What `circumnav field` draws, and where (the command line's
+/// `src/cli/field.rs` fills it; every field is checked by [`run`]).
+#[derive(Clone, Debug)]
 pub struct FieldArgs {
-    /// A scenario file (TOML) or a preset name (see `circumnav presets`).
+    /// A scenario file (TOML) or a preset name.
     pub scenario: String,
-    /// Which law: gvf-sum, gvf-normalized or lyapunov.
-    #[arg(long, value_name = "LAW", required_unless_present = "activation")]
-    pub law: Option<String>,
-    /// Which part: total (Eq. 22, with obstacles), law, convergence,
-    /// circulation, time-varying (these three for the GVF laws only) or
-    /// repulsion.
-    #[arg(long, value_name = "PART", required_unless_present = "activation")]
-    pub part: Option<String>,
-    /// Draw every arrow the same length (colour still shows the magnitude);
-    /// default: length by magnitude, clamped.
-    #[arg(long)]
+    /// The law whose field is drawn.
+    pub law: LawKind,
+    /// The part of it (the three GVF parts exist only for the GVF laws).
+    pub part: Part,
+    /// Every arrow the same length (colour still shows the magnitude);
+    /// `false`: length by magnitude, clamped.
     pub unit_arrows: bool,
-    /// Arrows a side (1 to 2048).
-    #[arg(long, value_name = "N", default_value_t = 32)]
+    /// Arrows a side (1 to [`MAX_GRID`]).
     pub grid: u32,
-    /// Image size in pixels, WxH.
-    #[arg(long, value_name = "WxH", default_value = "800x800")]
-    pub size: String,
-    /// World extent x0,x1,y0,y1 (default: centred on the target at T, wide
-    /// enough for the orbit and the obstacles).
-    #[arg(long, value_name = "x0,x1,y0,y1", allow_hyphen_values = true)]
-    pub extent: Option<String>,
-    /// Colour scale of the magnitude: linear or log.
-    #[arg(long, value_name = "SCALE", default_value = "log")]
-    pub color_scale: String,
-    /// Fly the scenario to this time (seconds) first; the field is drawn
-    /// for the target's state then.
-    #[arg(long, value_name = "T", default_value_t = 0.0)]
+    /// Image width and height in pixels (1 to [`MAX_SIZE`], and what the
+    /// adapter allows).
+    pub size: [u32; 2],
+    /// World extent `[x0, x1, y0, y1]` (finite, `x0 < x1`, `y0 < y1`);
+    /// `None`: [`default_extent`].
+    pub extent: Option<[f64; 4]>,
+    /// How magnitudes map onto the colours.
+    pub color_scale: ColorScale,
+    /// The scenario is flown to this time (s, ≥ 0) first; the field is
+    /// drawn for the target's state then.
     pub time: f64,
-    /// Overlay every law's flown path (and the target's) up to T.
-    #[arg(long)]
+    /// Overlay every law's flown path (and the target's) up to `time`.
     pub trajectory: bool,
-    /// Draw the obstacle activation curves P(ρ_o/R) of both shapes (the
-    /// paper's Fig. 11) instead of a field.
-    #[arg(long)]
+    /// Draw the obstacle activation curves (the paper's Fig. 11) instead
+    /// of a field.
     pub activation: bool,
-    /// The picture's title (default: scenario, law, part, arrows, time).
-    #[arg(long, value_name = "TEXT")]
+    /// The picture's title (`None`: scenario, law, part, arrows, time).
     pub title: Option<String>,
     /// The PNG to write.
-    #[arg(long, value_name = "FILE")]
     pub png: PathBuf,
 }
 
 /// Why `circumnav field` failed.
 #[derive(Debug, thiserror::Error)]
 pub enum FieldError {
-    /// Bad input (exit code 2).
+    /// Bad input (the command line exits 2).
     #[error("{0}")]
     Input(String),
     /// Rendering failed.
@@ -93,20 +76,6 @@ pub enum FieldError {
         /// The cause.
         source: std::io::Error,
     },
-}
-
-impl FieldError {
-    /// 2 for bad input (including a size the adapter does not allow), 1
-    /// otherwise.
-    pub fn exit_code(&self) -> u8 {
-        match self {
-            Self::Input(_) => 2,
-            Self::Render(
-                RenderError::BadSize { .. } | RenderError::BadGrid(_) | RenderError::Batch(_),
-            ) => 2,
-            Self::Render(_) | Self::Io { .. } => 1,
-        }
-    }
 }
 
 fn input(msg: impl Into<String>) -> FieldError {
@@ -124,71 +93,6 @@ pub struct FieldSummary {
     pub adapter: String,
 }
 
-/// Parses `WxH`.
-pub fn parse_size(s: &str) -> Result<[u32; 2], FieldError> {
-    let bad = || {
-        input(format!(
-            "--size {s:?}: expected WxH, each side 1 to {MAX_SIZE} pixels (e.g. 800x800)"
-        ))
-    };
-    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
-    let w: u32 = w.trim().parse().map_err(|_| bad())?;
-    let h: u32 = h.trim().parse().map_err(|_| bad())?;
-    if w == 0 || h == 0 || w > MAX_SIZE || h > MAX_SIZE {
-        return Err(bad());
-    }
-    Ok([w, h])
-}
-
-/// Parses `x0,x1,y0,y1` (finite, x0 < x1, y0 < y1).
-pub fn parse_extent(s: &str) -> Result<[f64; 4], FieldError> {
-    let bad = || {
-        input(format!(
-            "--extent {s:?}: expected x0,x1,y0,y1 with x0 < x1 and y0 < y1 (e.g. -20,20,-20,20)"
-        ))
-    };
-    let v: Vec<f64> = s
-        .split(',')
-        .map(|p| p.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| bad())?;
-    match v[..] {
-        [x0, x1, y0, y1] if v.iter().all(|x| x.is_finite()) && x0 < x1 && y0 < y1 => {
-            Ok([x0, x1, y0, y1])
-        }
-        _ => Err(bad()),
-    }
-}
-
-/// Parses a law name.
-pub fn parse_law(s: &str) -> Result<LawKind, FieldError> {
-    LawKind::from_name(s).ok_or_else(|| {
-        input(format!(
-            "unknown law {s:?}: expected one of {}",
-            LawKind::ALL.map(LawKind::name).join(", ")
-        ))
-    })
-}
-
-/// Parses a part name and checks that it exists for `law`.
-pub fn parse_part(s: &str, law: LawKind) -> Result<Part, FieldError> {
-    let part = Part::from_name(s).ok_or_else(|| {
-        input(format!(
-            "unknown part {s:?}: expected one of {}",
-            Part::ALL.map(Part::name).join(", ")
-        ))
-    })?;
-    if !part.applies_to(law) {
-        return Err(input(format!(
-            "part `{}` does not exist for law `{}`: only the GVF laws have the parts \
-             convergence, circulation and time-varying",
-            part.name(),
-            law.name()
-        )));
-    }
-    Ok(part)
-}
-
 /// The inputs of `circumnav field`, parsed and checked.
 struct Checked {
     law: Option<LawKind>,
@@ -199,29 +103,39 @@ struct Checked {
     scenario: crate::sim::Scenario,
 }
 
-/// Parses and checks every input of `args` and loads the scenario.
+/// Checks every input of `args` and loads the scenario.
 fn check(args: &FieldArgs) -> Result<Checked, FieldError> {
     let (law, part) = if args.activation {
         (None, None)
+    } else if args.part.applies_to(args.law) {
+        (Some(args.law), Some(args.part))
     } else {
-        let law = parse_law(args.law.as_deref().unwrap_or_default())?;
-        let part = parse_part(args.part.as_deref().unwrap_or_default(), law)?;
-        (Some(law), Some(part))
+        return Err(input(format!(
+            "part `{}` does not exist for law `{}`: only the GVF laws have the parts \
+             convergence, circulation and time-varying",
+            args.part.name(),
+            args.law.name()
+        )));
     };
-    let color_scale = ColorScale::from_name(&args.color_scale).ok_or_else(|| {
-        input(format!(
-            "unknown colour scale {:?}: expected linear or log",
-            args.color_scale
-        ))
-    })?;
     if args.grid == 0 || args.grid > MAX_GRID {
         return Err(input(format!(
             "--grid {}: must be 1 to {MAX_GRID} arrows a side",
             args.grid
         )));
     }
-    let size = parse_size(&args.size)?;
-    let extent = args.extent.as_deref().map(parse_extent).transpose()?;
+    let [w, h] = args.size;
+    if w == 0 || h == 0 || w > MAX_SIZE || h > MAX_SIZE {
+        return Err(input(format!(
+            "--size {w}x{h}: each side must be 1 to {MAX_SIZE} pixels"
+        )));
+    }
+    if let Some(e @ [x0, x1, y0, y1]) = args.extent
+        && !(e.iter().all(|x| x.is_finite()) && x0 < x1 && y0 < y1)
+    {
+        return Err(input(format!(
+            "--extent {x0},{x1},{y0},{y1}: expected x0 < x1 and y0 < y1, all finite"
+        )));
+    }
     if !(args.time.is_finite() && args.time >= 0.0) {
         return Err(input(format!(
             "--time {}: must be a finite time ≥ 0 s",
@@ -232,9 +146,9 @@ fn check(args: &FieldArgs) -> Result<Checked, FieldError> {
     Ok(Checked {
         law,
         part,
-        color_scale,
-        size,
-        extent,
+        color_scale: args.color_scale,
+        size: args.size,
+        extent: args.extent,
         scenario: loaded.scenario,
     })
 }

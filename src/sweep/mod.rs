@@ -9,6 +9,7 @@
 //! the CSV has one row per point and law, in that order, whatever the
 //! thread count or shard.
 
+#[cfg(feature = "app")]
 pub mod plot;
 
 use std::fmt::Write as _;

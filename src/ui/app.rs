@@ -102,6 +102,9 @@ pub struct App {
     screenshot_requested: Option<Instant>,
     closing: bool,
     bench: Option<Bench>,
+    /// What the user should know about the adapter (a software
+    /// rasterizer), until dismissed.
+    notice: Option<String>,
 }
 
 impl App {
@@ -138,6 +141,13 @@ impl App {
             Some(rs) => crate::render::app::install(rs),
             None => false,
         };
+        let notice = cc.wgpu_render_state.as_ref().and_then(|rs| {
+            let info = rs.adapter.get_info();
+            software_rasterizer_notice(&info.name, info.device_type)
+        });
+        if let Some(n) = &notice {
+            eprintln!("note: {n}");
+        }
         cc.egui_ctx.set_theme(egui::Theme::Light);
         let flying = Flying::new(&scenario, 0);
         let mut view_state = WorldViewState::default();
@@ -180,6 +190,7 @@ impl App {
             screenshot_requested: None,
             closing: false,
             bench: options.bench.map(Bench::new),
+            notice,
             settings,
         }
     }
@@ -286,6 +297,12 @@ impl App {
     /// The quiver of the last frame.
     pub fn quiver(&self) -> &world_view::QuiverData {
         &self.view_state.quiver
+    }
+
+    /// The notice shown above the world view (a software rasterizer), if
+    /// not dismissed.
+    pub fn notice(&self) -> Option<&str> {
+        self.notice.as_deref()
     }
 
     /// Whether the last frame's quiver went through the GPU renderer.
@@ -666,7 +683,8 @@ pub fn obstacle_radius_range() -> (f64, f64) {
         .map_or((0.1, 100.0), |s| (s.lo, s.hi))
 }
 
-/// Writes an egui screenshot as PNG.
+/// Writes an egui screenshot as PNG, atomically (a temporary file moved
+/// into place: never a half-written picture at `path`).
 pub fn save_png(path: &std::path::Path, image: &egui::ColorImage) -> Result<(), String> {
     let [w, h] = image.size;
     let mut bytes = Vec::with_capacity(w * h * 4);
@@ -675,7 +693,30 @@ pub fn save_png(path: &std::path::Path, image: &egui::ColorImage) -> Result<(), 
     }
     let buf = image::RgbaImage::from_raw(w as u32, h as u32, bytes)
         .ok_or_else(|| "screenshot buffer has the wrong size".to_owned())?;
-    buf.save(path).map_err(|e| e.to_string())
+    crate::render::offscreen::save_png(&buf, path).map_err(|e| e.to_string())
+}
+
+/// What to tell the user when the adapter draws on the CPU (Mesa's
+/// llvmpipe or lavapipe, SwiftShader): there the window's pixel fill,
+/// not the app, takes the frame (115–145 ms a frame measured at 1280×800
+/// on two cores, the app's own work about 2 ms of it), and the remedy is
+/// the GPU's own driver. `None` for a real GPU.
+pub fn software_rasterizer_notice(
+    adapter: &str,
+    device_type: eframe::wgpu::DeviceType,
+) -> Option<String> {
+    let name = adapter.to_lowercase();
+    let software = device_type == eframe::wgpu::DeviceType::Cpu
+        || ["llvmpipe", "lavapipe", "softpipe", "swiftshader"]
+            .iter()
+            .any(|s| name.contains(s));
+    software.then(|| {
+        format!(
+            "running on a software rasterizer ({adapter}): expect ~130 ms frames at \
+             1280×800; install your GPU's Vulkan driver (`vulkaninfo --summary` lists the \
+             devices Vulkan sees)"
+        )
+    })
 }
 
 impl eframe::App for App {
@@ -729,6 +770,16 @@ impl eframe::App for App {
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
+                if let Some(text) = &self.notice {
+                    let mut dismissed = false;
+                    ui.horizontal_wrapped(|ui| {
+                        ui.label(RichText::new(text).color(Color32::from_rgb(150, 80, 0)));
+                        dismissed = ui.small_button("Dismiss").clicked();
+                    });
+                    if dismissed {
+                        self.notice = None;
+                    }
+                }
                 if plots::warnings(ui, &self.flying) {
                     ui.add_space(2.0);
                 }

@@ -28,32 +28,28 @@ use state::SIM_SPEED_RANGE;
 pub use app::{App, AppOptions, Persistence};
 pub use commands::{Command, Param};
 
-/// The app's command-line options (no subcommand).
-#[derive(Clone, Debug, Default, clap::Args)]
+/// How to launch the app window (`circumnav` with no subcommand; the
+/// command line's `src/cli/app.rs` fills it). [`run_app`] checks it.
+#[derive(Clone, Debug, Default)]
 pub struct AppArgs {
-    /// A scenario file (TOML) or a preset name; default: the last one used,
+    /// A scenario file (TOML) or a preset name; `None`: the last one used,
     /// else `seed-pulse`.
     pub scenario: Option<String>,
     /// Fly to t = S simulated seconds (or the end of the scenario, if that
     /// comes first), stop there, take the screenshot, close the app.
-    #[arg(long, value_name = "S")]
     pub exit_after: Option<f64>,
-    /// With --exit-after: save a PNG of the window just before closing.
-    #[arg(long, value_name = "FILE", requires = "exit_after")]
+    /// With `exit_after`: save a PNG of the window just before closing.
     pub screenshot: Option<PathBuf>,
-    /// Simulation speed at start, × real time (0.1 to 100).
-    #[arg(long, value_name = "X")]
+    /// Simulation speed at start, × real time (within
+    /// [`state::SIM_SPEED_RANGE`]).
     pub speed: Option<f64>,
     /// Neither read nor write the saved settings.
-    #[arg(long)]
     pub no_persist: bool,
     /// Measure this many frames (after a warm-up, vsync off), print the
     /// median and p95 frame time, then exit.
-    #[arg(long, value_name = "N")]
     pub bench_frames: Option<u32>,
-    /// With --bench-frames: afterwards fly at ×100 for this many seconds and
-    /// print the resident-memory drift.
-    #[arg(long, value_name = "S")]
+    /// With `bench_frames`: afterwards fly at ×100 for this many seconds
+    /// and print the resident-memory drift.
     pub bench_rss: Option<f64>,
 }
 
@@ -66,15 +62,15 @@ pub enum AppError {
     /// The window or the GPU could not be set up.
     #[error("the window could not be opened: {0}")]
     Window(String),
-    /// An option is out of range.
+    /// An option is out of range, or lacks the one it goes with.
     #[error("{0}")]
     Args(String),
 }
 
-/// Opens the app window and runs until it is closed.
+/// Checks `args`, opens the app window and runs until it is closed. A
+/// scenario that does not load, or an option out of range, fails before
+/// any window opens.
 pub fn run_app(args: AppArgs) -> Result<(), AppError> {
-    // A scenario named on the command line must load, or the app does not
-    // start (exit code 2 from main).
     if let Some(s) = &args.scenario {
         crate::presets::load_scenario(s)?;
     }
@@ -84,6 +80,13 @@ pub fn run_app(args: AppArgs) -> Result<(), AppError> {
         return Err(AppError::Args(format!(
             "--exit-after {s}: must be a number of simulated seconds ≥ 0"
         )));
+    }
+    if args.screenshot.is_some() && args.exit_after.is_none() {
+        return Err(AppError::Args(
+            "--screenshot needs --exit-after S: the picture is taken when the flight stops \
+             there"
+                .to_owned(),
+        ));
     }
     if let Some(x) = args.speed
         && !(x.is_finite() && SIM_SPEED_RANGE.contains(&x))

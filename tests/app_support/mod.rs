@@ -131,12 +131,18 @@ pub fn all_finite(app: &App) -> bool {
 }
 
 /// The whole window of the snapshot test: `seed-obstacles` paused at step
-/// 600 (t = 60 s), with `leave_out` not drawn, rendered on lavapipe.
+/// 600 (t = 60 s), with `leave_out` not drawn, rendered on lavapipe (its
+/// software-rasterizer notice dismissed).
 pub fn snapshot_image(
     name: &str,
     leave_out: circumnav::ui::world_view::LeaveOut,
 ) -> image::RgbaImage {
     let mut h = app(name, "seed-obstacles");
+    // The software-rasterizer notice depends on the machine, not the app.
+    if h.state().notice().is_some() {
+        h.get_by_label("Dismiss").click();
+        h.run_steps(2);
+    }
     pause(&mut h);
     h.state_mut().apply(circumnav::ui::Command::Reset);
     for _ in 0..600 {

@@ -74,13 +74,13 @@ pub const GOLDEN_TIME_S: f64 = 60.0;
 pub fn golden_args(png: std::path::PathBuf) -> circumnav::render::cli::FieldArgs {
     circumnav::render::cli::FieldArgs {
         scenario: "seed-obstacles".to_owned(),
-        law: Some("gvf-normalized".to_owned()),
-        part: Some("total".to_owned()),
+        law: circumnav::field::LawKind::GvfNormalized,
+        part: circumnav::field::Part::Total,
         unit_arrows: true,
         grid: 24,
-        size: "480x480".to_owned(),
+        size: [480, 480],
         extent: None,
-        color_scale: "log".to_owned(),
+        color_scale: circumnav::render::ColorScale::Log,
         time: GOLDEN_TIME_S,
         trajectory: true,
         activation: false,

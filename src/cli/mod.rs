@@ -1,0 +1,209 @@
+//! The command line, in one layer above the libraries: every subcommand's
+//! arguments (clap), the parsing of their values, the work each command
+//! does with the libraries, and the mapping of errors to exit codes
+//! (0 success, 2 bad input, 130 interrupted by Ctrl-C, 1 anything else).
+//!
+//! The libraries below ([`crate::render`], [`crate::record`],
+//! [`crate::sweep`], [`crate::ui`]) take plain option structs and know
+//! nothing of clap; none installs a process-wide handler. The binary
+//! (`src/main.rs`) parses a [`Cli`], does the process-wide set-up
+//! ([`Cli::is_interruptible`], [`Cli::is_headless`]) and calls [`Cli::run`].
+//!
+//! A command or flag whose cargo feature is off is still parsed, so that it
+//! is refused with a reason ("built without the `app` feature", exit 2)
+//! rather than as an unknown argument.
+
+mod app;
+mod field;
+mod run;
+mod sweep;
+
+use std::process::ExitCode;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
+use clap::{Parser, Subcommand};
+
+use crate::decl::Choice;
+
+/// `circumnav [SCENARIO] [APP OPTIONS]` or `circumnav COMMAND …`.
+#[derive(Parser)]
+#[command(
+    name = "circumnav",
+    version,
+    about = "Vector-field guidance lab for fixed-wing UAVs circling a moving target",
+    args_conflicts_with_subcommands = true
+)]
+pub struct Cli {
+    /// No subcommand: open the interactive app.
+    #[command(subcommand)]
+    command: Option<Command>,
+    #[command(flatten)]
+    app: app::AppFlags,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Fly a scenario (a file or a preset) and print each law's metrics.
+    Run(run::RunArgs),
+    /// List the scenario presets.
+    Presets,
+    /// Draw a guidance field (or the activation curves) as a PNG, on the GPU.
+    Field(field::FieldFlags),
+    /// Sweep one or two scenario parameters (a sweep file or preset); every
+    /// point flown for every law, in parallel.
+    Sweep(sweep::SweepArgs),
+    /// Join shard CSVs of one sweep into the file an unsharded run writes.
+    Merge(sweep::MergeArgs),
+}
+
+impl Cli {
+    /// Whether the command answers Ctrl-C by itself (a run stops, reports
+    /// the steps flown and exits 130), so the binary should catch it and
+    /// set the flag given to [`Cli::run`]; every other command is left to
+    /// the default, which ends the process.
+    pub fn is_interruptible(&self) -> bool {
+        matches!(self.command, Some(Command::Run(_)))
+    }
+
+    /// Whether the command runs without a window (every subcommand; only
+    /// the app opens one).
+    pub fn is_headless(&self) -> bool {
+        self.command.is_some()
+    }
+
+    /// Runs the command; `interrupt` is the flag the binary's Ctrl-C
+    /// handler sets.
+    pub fn run(self, interrupt: Arc<AtomicBool>) -> Result<(), Failure> {
+        match self.command {
+            None => self.app.run(),
+            Some(Command::Run(args)) => run::run(args, interrupt),
+            Some(Command::Field(flags)) => flags.run(),
+            Some(Command::Sweep(args)) => sweep::sweep(args),
+            Some(Command::Merge(args)) => sweep::merge(args),
+            Some(Command::Presets) => {
+                for (name, description) in crate::presets::describe_presets() {
+                    println!("{name:16} {description}");
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
+/// An error with the exit code it maps to.
+#[derive(Debug)]
+pub struct Failure {
+    code: u8,
+    error: anyhow::Error,
+}
+
+impl Failure {
+    /// Bad input: exit code 2.
+    pub fn input(error: impl Into<anyhow::Error>) -> Self {
+        Self {
+            code: 2,
+            error: error.into(),
+        }
+    }
+
+    /// Stopped by Ctrl-C: exit code 130 (128 + SIGINT, as a shell reports
+    /// it).
+    pub fn interrupted(error: impl Into<anyhow::Error>) -> Self {
+        Self {
+            code: 130,
+            error: error.into(),
+        }
+    }
+
+    /// The process's exit code.
+    pub fn code(&self) -> u8 {
+        self.code
+    }
+
+    /// Says why on stderr and gives the exit code.
+    pub fn report(&self) -> ExitCode {
+        eprintln!("error: {:#}", self.error);
+        ExitCode::from(self.code)
+    }
+}
+
+/// Anything not classified as input (exit code 1).
+impl<E: Into<anyhow::Error>> From<E> for Failure {
+    fn from(e: E) -> Self {
+        Self {
+            code: 1,
+            error: e.into(),
+        }
+    }
+}
+
+/// The exit code of a command's result, its error said on stderr.
+pub fn exit_code(result: Result<(), Failure>) -> ExitCode {
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(f) => f.report(),
+    }
+}
+
+/// The refusal of `what` in a build without `feature` (exit code 2).
+#[cfg_attr(all(feature = "app", feature = "record"), expect(dead_code))]
+fn without(feature: &str, what: &str) -> Failure {
+    Failure::input(anyhow::anyhow!(
+        "{what}: this circumnav was built without the `{feature}` feature (build it with \
+         the default features, or with `--features {feature}`)"
+    ))
+}
+
+/// The law a field picture shows unless told otherwise: `circumnav field`'s
+/// `--law`, and a recording's `--field-law` (whose library default,
+/// `record::FieldOptions::default`, a test holds to it).
+const PICTURE_LAW: &str = "gvf-normalized";
+/// The part a field picture shows unless told otherwise (as
+/// [`PICTURE_LAW`]): the total field of Eq. 22.
+const PICTURE_PART: &str = "total";
+
+/// A clap value parser for a named choice ([`Choice`]): `what` names it in
+/// the error, which lists the names (`unknown law "pid": expected one of
+/// gvf-sum, gvf-normalized, lyapunov`).
+fn choice<C: Choice + Send + Sync>(
+    what: &'static str,
+) -> impl Fn(&str) -> Result<C, String> + Clone + Send + Sync + 'static {
+    move |s| {
+        C::from_name(s).ok_or_else(|| {
+            let names: Vec<&str> = C::ALL.iter().map(|c| c.name()).collect();
+            format!("unknown {what} {s:?}: expected one of {}", names.join(", "))
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(args: &[&str]) -> Result<Cli, clap::Error> {
+        Cli::try_parse_from(std::iter::once("circumnav").chain(args.iter().copied()))
+    }
+
+    #[test]
+    fn only_a_run_catches_ctrl_c_and_only_the_app_has_a_window() {
+        let run = parse(&["run", "seed-pulse"]).expect("run");
+        assert!(run.is_interruptible() && run.is_headless());
+        let sweep = parse(&["sweep", "loiter-ratio"]).expect("sweep");
+        assert!(!sweep.is_interruptible() && sweep.is_headless());
+        let app = parse(&["seed-pulse", "--no-persist"]).expect("app");
+        assert!(!app.is_interruptible() && !app.is_headless());
+    }
+
+    #[test]
+    fn choice_names_every_value() {
+        let law = choice::<crate::field::LawKind>("law");
+        assert_eq!(law("lyapunov"), Ok(crate::field::LawKind::Lyapunov));
+        assert_eq!(
+            law("pid"),
+            Err(
+                "unknown law \"pid\": expected one of gvf-sum, gvf-normalized, lyapunov".to_owned()
+            )
+        );
+    }
+}
