@@ -1,10 +1,20 @@
 #!/usr/bin/env bash
 # The one test command (README): installs what a fresh Debian machine lacks,
 # then runs formatting, lints, every test (GPU tests on Mesa's software Vulkan,
-# window tests under Xvfb, recording checks with the official rerun reader)
+# window tests under Xvfb, recording checks with the official rerun reader),
+# checks the lean core (`--no-default-features`) and runs its tests there,
 # and builds the benches. CI runs exactly this (.ci/run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Some sandboxes have a plain file at /dev/null: what one command throws away
+# there, the next one reads back, and cargo's rustc probe (`rustc -`, stdin
+# from /dev/null) then compiles it (CI once failed in 16 s compiling a Python
+# traceback). Nothing here discards into /dev/null, and it is emptied before
+# each cargo step when it is not the device.
+discard="$(mktemp)"
+core_tree="$(mktemp)"
+trap 'rm -f "$discard" "$core_tree"' EXIT
+empty_dev_null() { [ -c /dev/null ] || : >/dev/null; }
 
 # System packages: lavapipe (software Vulkan) for wgpu, Xvfb for a real X
 # window, the X client libraries winit loads at run time.
@@ -13,7 +23,7 @@ packages=(mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri
   python3-venv)
 missing=()
 for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+  dpkg-query -W -f='${Status}' "$p" 2>"$discard" | grep -q 'install ok installed' || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
   echo "installing: ${missing[*]}"
@@ -26,7 +36,7 @@ fi
 # crate) and the researchers' baselines (numpy, matplotlib).
 venv="${CIRCUMNAV_VENV:-$PWD/.venv}"
 [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
-if ! "$venv/bin/python" -c 'import rerun, numpy, matplotlib; assert rerun.__version__ == "0.36.3"' 2>/dev/null; then
+if ! "$venv/bin/python" -c 'import rerun, numpy, matplotlib; assert rerun.__version__ == "0.36.3"' 2>"$discard"; then
   "$venv/bin/pip" install -q --disable-pip-version-check rerun-sdk==0.36.3 numpy matplotlib
 fi
 export CIRCUMNAV_VENV="$venv"
@@ -37,7 +47,25 @@ export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$HOME/.cache/circumnav-target}"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 chmod 700 "$XDG_RUNTIME_DIR"
 
+empty_dev_null
 cargo fmt --all -- --check
+empty_dev_null
 cargo clippy --release --all-targets -- -D warnings
+empty_dev_null
 cargo test --release
+# The lean core (no `app`, no `record`): none of the window, GPU or rerun
+# crates in its dependency tree, lint-clean, and the core's tests (those
+# without `required-features`) passing in it. The dev-dependencies repeat
+# the optional ones, so this reuses the dependencies built above.
+empty_dev_null
+cargo tree -e normal --no-default-features --prefix none >"$core_tree"
+if grep -E '^(egui|eframe|wgpu|winit|rerun)' "$core_tree"; then
+  echo "error: the build without default features depends on the crates above" >&2
+  exit 1
+fi
+empty_dev_null
+cargo clippy --release --no-default-features --all-targets -- -D warnings
+empty_dev_null
+cargo test --release --no-default-features
+empty_dev_null
 cargo bench --no-run
