@@ -198,7 +198,6 @@ impl App {
     fn fallback_scenario() -> (Scenario, String) {
         // The built-in presets are parsed by the core's tests; one that did
         // not parse would be a build defect, not a user error.
-        #[allow(clippy::expect_used)]
         let s = presets::preset("seed-pulse")
             .and_then(Result::ok)
             .expect("the built-in preset seed-pulse parses");
