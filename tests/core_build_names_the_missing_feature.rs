@@ -76,7 +76,11 @@ fn recordings_need_record() {
         "record",
         &dir,
     );
-    refused(&circumnav(&["run", "seed-pulse", "--spawn"]), "record", &dir);
+    refused(
+        &circumnav(&["run", "seed-pulse", "--spawn"]),
+        "record",
+        &dir,
+    );
     refused(
         &circumnav(&["sweep", "loiter-ratio", "--rrd", rrd]),
         "record",
@@ -90,8 +94,8 @@ fn a_headless_run_still_flies() {
     let out = circumnav(&["run", "seed-pulse", "--duration", "5", "--json"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{:?}: {stderr}", out.status);
-    let json: serde_json::Value = serde_json::from_slice(&out.stdout)
-        .unwrap_or_else(|e| panic!("not JSON ({e}): {stderr}"));
+    let json: serde_json::Value =
+        serde_json::from_slice(&out.stdout).unwrap_or_else(|e| panic!("not JSON ({e}): {stderr}"));
     let laws = json["laws"]
         .as_array()
         .unwrap_or_else(|| panic!("no laws: {json}"));
