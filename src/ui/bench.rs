@@ -10,7 +10,8 @@
 
 use std::time::Instant;
 
-/// What to measure.
+/// How many frames to skip and to measure, and how long the memory phase
+/// flies.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BenchConfig {
     /// Frames run (and ignored) first.
@@ -41,7 +42,7 @@ pub struct Bench {
     started: Instant,
     intervals_ms: Vec<f64>,
     cpu_ms: Vec<f64>,
-    /// The report, once finished.
+    /// The lines printed at the end: empty until the frames are measured.
     pub report: Vec<String>,
 }
 
@@ -57,7 +58,8 @@ pub enum BenchAction {
 }
 
 impl Bench {
-    /// A fresh benchmark.
+    /// A benchmark about to start its warm-up; its clock (for the memory
+    /// phase) starts now.
     pub fn new(config: BenchConfig) -> Self {
         Self {
             config,
