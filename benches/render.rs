@@ -11,10 +11,10 @@
 
 use circumnav::field::batch::BatchSpec;
 use circumnav::field::{FieldConfig, GuidanceParams, LawKind, Part, TargetState};
-use circumnav::render::offscreen::{Figure, Gpu, MSAA_SAMPLES, OffscreenRenderer};
-use circumnav::render::overlay::ColorLegend;
+use circumnav::render::offscreen::{Gpu, MSAA_SAMPLES, OffscreenRenderer};
 use circumnav::render::{
-    ArrowMode, ColorScale, Quiver, QuiverGrid, QuiverStyle, Scene, WorldFrame, WorldView,
+    ArrowMode, ColorLegend, ColorScale, Figure, Quiver, QuiverGrid, QuiverStyle, Scene, WorldFrame,
+    WorldView,
 };
 use criterion::{Criterion, criterion_group, criterion_main};
 

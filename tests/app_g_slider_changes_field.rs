@@ -13,7 +13,7 @@ fn g_slider_changes_scenario_and_field() {
     // gvf-sum shows G's effect everywhere (its convergence part is not
     // normalized).
     h.state_mut().apply(circumnav::ui::Command::SetQuiver(
-        circumnav::field::LawKind::GvfSum,
+        "gvf-sum".to_owned(),
         circumnav::field::Part::Law,
     ));
     h.run_steps(2);
@@ -41,7 +41,7 @@ fn g_slider_changes_scenario_and_field() {
         before.len()
     );
     let after_img = h.render().expect("render");
-    let rect = h.state().view_transform().expect("view").rect;
+    let (rect, _) = h.state().world_view().expect("view");
     let diff = (rect.left() as u32..rect.right() as u32)
         .flat_map(|x| (rect.top() as u32..rect.bottom() as u32).map(move |y| (x, y)))
         .filter(|&(x, y)| before_img.get_pixel(x, y) != after_img.get_pixel(x, y))

@@ -13,20 +13,20 @@ fn drop_from_palette_adds_an_obstacle_there() {
     app_support::pause(&mut h);
     assert!(h.state().scenario().obstacles.is_empty());
     let source = h.get_by_label("+ new obstacle").rect().center();
-    let t = h.state().view_transform().expect("view");
-    let drop = t.rect.center() + egui::vec2(-150.0, 80.0);
+    let (rect, _) = h.state().world_view().expect("view");
+    let drop = rect.center() + egui::vec2(-150.0, 80.0);
     app_support::drag(&mut h, source, drop);
 
     eprintln!(
         "DEBUG msg {:?} sel {:?} rect {:?}",
         h.state().message(),
         h.state().selected_obstacle(),
-        h.state().view_transform().map(|t| t.rect)
+        h.state().world_view().map(|(rect, _)| rect)
     );
     let s = h.state().scenario();
     assert_eq!(s.obstacles.len(), 1, "one obstacle added");
-    let t = h.state().view_transform().expect("view");
-    let expected = t.to_world(drop);
+    let (rect, t) = h.state().world_view().expect("view");
+    let expected = t.to_world(rect, drop);
     assert!(
         (s.obstacles[0].center - expected).length() < 1e-6,
         "dropped at {}, expected {expected}",
@@ -40,8 +40,8 @@ fn drop_from_palette_adds_an_obstacle_there() {
 fn double_click_adds_an_obstacle_there() {
     let mut h = app_support::app("add_double_click", "seed-pulse");
     app_support::pause(&mut h);
-    let t = h.state().view_transform().expect("view");
-    let at = t.rect.center() + egui::vec2(200.0, -120.0);
+    let (rect, t) = h.state().world_view().expect("view");
+    let at = rect.center() + egui::vec2(200.0, -120.0);
     h.hover_at(at);
     // Let the Pause click age, so these two clicks are a double, not a
     // triple, click.
@@ -61,11 +61,11 @@ fn double_click_adds_an_obstacle_there() {
         "DEBUG msg {:?} sel {:?} rect {:?}",
         h.state().message(),
         h.state().selected_obstacle(),
-        h.state().view_transform().map(|t| t.rect)
+        h.state().world_view().map(|(rect, _)| rect)
     );
     let s = h.state().scenario();
     assert_eq!(s.obstacles.len(), 1, "one obstacle added");
-    let expected = t.to_world(at);
+    let expected = t.to_world(rect, at);
     assert!(
         (s.obstacles[0].center - expected).length() < 1e-6,
         "added at {}, expected {expected}",

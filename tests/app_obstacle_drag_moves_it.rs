@@ -10,15 +10,16 @@ fn dragging_an_obstacle_moves_it_by_the_world_distance() {
     let mut h = app_support::app("drag_obstacle", "seed-obstacles");
     app_support::pause(&mut h);
     let before = h.state().scenario().obstacles[0].center;
-    let t = h.state().view_transform().expect("view");
+    let (rect, t) = h.state().world_view().expect("view");
     // Grab inside the disc, away from the centre and the rim.
-    let grab = t.to_screen(before + DVec2::new(1.0, 0.5));
+    let grab = t.to_screen(rect, before + DVec2::new(1.0, 0.5));
     let delta = eframe::egui::vec2(90.0, -45.0);
     app_support::drag(&mut h, grab, grab + delta);
 
     let after = h.state().scenario().obstacles[0].center;
-    let t = h.state().view_transform().expect("view");
-    let expected = before + DVec2::new(f64::from(delta.x), -f64::from(delta.y)) / t.points_per_unit;
+    let (rect, t) = h.state().world_view().expect("view");
+    let expected =
+        before + DVec2::new(f64::from(delta.x), -f64::from(delta.y)) * t.world_per_point(rect);
     assert!(
         (after - expected).length() < 1e-6,
         "moved to {after}, expected {expected} (from {before})"

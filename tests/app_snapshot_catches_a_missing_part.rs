@@ -1,12 +1,15 @@
 //! The window snapshot's comparison notices a missing part: the same
 //! window with one vehicle marker, the target's marker, one trail or one
-//! obstacle not drawn (the world view's `LeaveOut`, which changes nothing
-//! else) fails the comparison `app_window_snapshot` makes, while the
-//! window unchanged passes it.
+//! obstacle (with its label) not drawn (the world view's `LeaveOut`, which
+//! takes those roles out of the scene and changes nothing else) fails the
+//! comparison `app_window_snapshot` makes, while the window unchanged
+//! passes it.
 
 mod app_support;
 mod picture_support;
 
+use circumnav::render::Role;
+use circumnav::sim::FlightId;
 use circumnav::ui::world_view::LeaveOut;
 use picture_support::{LIMITS, compare};
 
@@ -51,10 +54,7 @@ fn without_a_vehicle_marker_fails() {
         .map(|i| {
             (
                 format!("no-vehicle-{i}"),
-                LeaveOut {
-                    vehicles: vec![i],
-                    ..LeaveOut::default()
-                },
+                LeaveOut(vec![Role::Vehicle(FlightId { law: i, vehicle: 0 })]),
             )
         })
         .collect();
@@ -68,13 +68,7 @@ fn without_a_vehicle_marker_fails() {
 
 #[test]
 fn without_the_target_fails() {
-    each_fails(&[(
-        "no-target",
-        LeaveOut {
-            target: true,
-            ..LeaveOut::default()
-        },
-    )]);
+    each_fails(&[("no-target", LeaveOut(vec![Role::Target]))]);
 }
 
 #[test]
@@ -83,10 +77,7 @@ fn without_a_trail_fails() {
         .map(|i| {
             (
                 format!("no-trail-{i}"),
-                LeaveOut {
-                    trails: vec![i],
-                    ..LeaveOut::default()
-                },
+                LeaveOut(vec![Role::Trail(FlightId { law: i, vehicle: 0 })]),
             )
         })
         .collect();
@@ -104,10 +95,7 @@ fn without_an_obstacle_fails() {
         .map(|i| {
             (
                 format!("no-obstacle-{i}"),
-                LeaveOut {
-                    obstacles: vec![i],
-                    ..LeaveOut::default()
-                },
+                LeaveOut(vec![Role::Obstacle(i)]),
             )
         })
         .collect();

@@ -1,35 +1,18 @@
 //! The golden scene's comparison notices a missing part: the figure of
 //! `circumnav field` rendered again with one vehicle marker, the target's
-//! marker, one trail or one obstacle left out of its scene fails the same
-//! comparison `render_golden_scene` makes, while the figure unchanged
-//! passes it. The scene is rebuilt here from the flown world with the
-//! scene's own helpers, and the rebuilt whole scene must equal the
-//! command's, so each variant is that picture minus one part.
+//! marker, one trail or one obstacle (with its label) left out of its
+//! scene fails the same comparison `render_golden_scene` makes, while the
+//! figure unchanged passes it. The scene is rebuilt here from the flown
+//! world by `Scene::world`, and the rebuilt whole scene must equal the
+//! command's, so each variant is that picture minus one part (its role).
 
 mod picture_support;
 mod render_support;
 
-use circumnav::render::Scene;
-use circumnav::render::offscreen::Figure;
-use circumnav::render::{WorldFrame, palette};
-use circumnav::sim::World;
-use glam::DVec2;
+use circumnav::render::scene::{Role, Scene, Trails, WorldPicture};
+use circumnav::render::{Figure, WorldFrame, WorldView};
+use circumnav::sim::{FlightId, World};
 use picture_support::{LIMITS, compare};
-
-/// One part of the scene.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Part {
-    /// Flight `i`'s vehicle marker.
-    Vehicle(usize),
-    /// Flight `i`'s trail.
-    Trail(usize),
-    /// The target's marker.
-    Target,
-    /// The target's trail.
-    TargetTrail,
-    /// Obstacle `i`.
-    Obstacle(usize),
-}
 
 /// The world `circumnav field --time 60 --trajectory` draws.
 fn flown_world() -> World {
@@ -44,52 +27,23 @@ fn flown_world() -> World {
     world
 }
 
-/// The scene of `world` with trails, built part by part (in the order of
-/// `Scene::from_world`), without `missing`.
-fn scene_without(world: &World, missing: Option<Part>) -> Scene {
-    let mut s = Scene::default();
-    let scenario = world.scenario();
-    let target = world.target();
-    for (i, o) in scenario.obstacles.iter().enumerate() {
-        if missing != Some(Part::Obstacle(i)) {
-            s.obstacle(o);
-        }
-    }
-    s.standoff(target.position, scenario.guidance.standoff_radius);
-    let target_trail: Vec<DVec2> = if missing == Some(Part::TargetTrail) {
-        Vec::new()
-    } else {
-        std::iter::once(scenario.target.start)
-            .chain(world.flights()[0].series().iter().map(|x| x.target))
-            .collect()
-    };
-    // A marker is cut from what its helper added: the helper's lines are
-    // the trail, its markers the marker.
-    let markers = s.markers.len();
-    s.target(target.position, &target_trail);
-    if missing == Some(Part::Target) {
-        s.markers.truncate(markers);
-    }
-    for (i, f) in world.flights().iter().enumerate() {
-        let trail: Vec<DVec2> = if missing == Some(Part::Trail(i)) {
-            Vec::new()
-        } else {
-            std::iter::once(scenario.vehicle.start)
-                .chain(f.series().iter().map(|x| x.position))
-                .collect()
-        };
-        let markers = s.markers.len();
-        s.vehicle(
-            f.vehicle.position,
-            f.vehicle.heading,
-            &trail,
-            palette::law_color_by_name(f.name(), i),
-        );
-        if missing == Some(Part::Vehicle(i)) {
-            s.markers.truncate(markers);
-        }
+/// The scene of `world` with trails and the grid of `view` (what the
+/// command draws), without the parts of `missing`.
+fn scene_without(world: &World, view: &WorldView, missing: Option<Role>) -> Scene {
+    let mut s = Scene::world(&WorldPicture {
+        world,
+        trails: Trails::Series,
+        vehicles: true,
+    });
+    s.grid(view);
+    if let Some(role) = missing {
+        s.retain(|r| r != role);
     }
     s
+}
+
+fn flight(law: usize) -> FlightId {
+    FlightId { law, vehicle: 0 }
 }
 
 /// The command's figure, the flown world and the golden image.
@@ -100,7 +54,7 @@ fn setup() -> (Figure, World, image::RgbaImage) {
     assert_eq!(arrows, 24 * 24);
     let world = flown_world();
     assert_eq!(
-        scene_without(&world, None),
+        scene_without(&world, &figure.frame.view, None),
         figure.frame.scene,
         "the scene rebuilt here is not the command's: the variants would not be the same \
          picture minus one part"
@@ -126,11 +80,11 @@ fn render(figure: &Figure, scene: Scene) -> image::RgbaImage {
 
 /// Renders the figure without each of `parts`: every one must fail the
 /// comparison; the measured differences are printed.
-fn each_fails(parts: &[Part]) {
+fn each_fails(parts: &[Role]) {
     let (figure, world, golden) = setup();
     let mut passed = Vec::new();
     for &p in parts {
-        let img = render(&figure, scene_without(&world, Some(p)));
+        let img = render(&figure, scene_without(&world, &figure.frame.view, Some(p)));
         match compare(&img, &golden, &LIMITS) {
             Ok(d) => {
                 render_support::dump(&img, &format!("golden-without-{p:?}.png"));
@@ -149,7 +103,7 @@ fn each_fails(parts: &[Part]) {
 #[test]
 fn the_figure_unchanged_passes() {
     let (figure, world, golden) = setup();
-    let img = render(&figure, scene_without(&world, None));
+    let img = render(&figure, scene_without(&world, &figure.frame.view, None));
     let d = compare(&img, &golden, &LIMITS).unwrap_or_else(|why| {
         render_support::dump(&img, "golden-unchanged.png");
         panic!("the unchanged figure fails: {why}")
@@ -159,25 +113,29 @@ fn the_figure_unchanged_passes() {
 
 #[test]
 fn without_a_vehicle_marker_fails() {
-    each_fails(&[Part::Vehicle(0), Part::Vehicle(1), Part::Vehicle(2)]);
+    each_fails(&[
+        Role::Vehicle(flight(0)),
+        Role::Vehicle(flight(1)),
+        Role::Vehicle(flight(2)),
+    ]);
 }
 
 #[test]
 fn without_the_target_fails() {
-    each_fails(&[Part::Target]);
+    each_fails(&[Role::Target]);
 }
 
 #[test]
 fn without_a_trail_fails() {
     each_fails(&[
-        Part::Trail(0),
-        Part::Trail(1),
-        Part::Trail(2),
-        Part::TargetTrail,
+        Role::Trail(flight(0)),
+        Role::Trail(flight(1)),
+        Role::Trail(flight(2)),
+        Role::TargetTrail,
     ]);
 }
 
 #[test]
 fn without_an_obstacle_fails() {
-    each_fails(&[Part::Obstacle(0), Part::Obstacle(1)]);
+    each_fails(&[Role::Obstacle(0), Role::Obstacle(1)]);
 }

@@ -8,6 +8,7 @@ mod render_support;
 use circumnav::field::batch::BatchSpec;
 use circumnav::field::{FieldConfig, LawKind, Part, TargetState};
 use circumnav::render::colormap::viridis;
+use circumnav::render::quiver::Lod;
 use circumnav::render::{
     ArrowMode, ColorScale, Quiver, QuiverGrid, QuiverStyle, Scene, WorldFrame, WorldView,
 };
@@ -35,7 +36,7 @@ fn lod_levels_and_splat_colours() {
         law: LawKind::GvfSum.law(),
         part: Part::Circulation,
     };
-    for (n, lod) in [(64u32, 0u32), (128, 1), (1024, 2)] {
+    for (n, lod) in [(64u32, Lod::Full), (128, Lod::Needle), (1024, Lod::Fill)] {
         let quiver =
             Quiver::compute(&spec, &QuiverGrid::covering(&view, n), &style).expect("quiver");
         let range = quiver.color_range;
@@ -49,7 +50,7 @@ fn lod_levels_and_splat_colours() {
         let wr = r.world_renderer().expect("installed");
         assert_eq!(wr.arrow_lod(), lod, "grid {n}");
         assert_eq!(wr.arrow_count(), n * n);
-        if lod != 2 {
+        if lod != Lod::Fill {
             continue;
         }
         let mut bad = Vec::new();

@@ -75,9 +75,9 @@ fn container(kind: ContainerKind, shares: &[f32], children: Vec<Node>) -> Node {
     }
 }
 
-/// The layout for a run flying `laws`.
-fn layout(laws: &[String]) -> Node {
-    let mut trails: Vec<String> = laws.iter().map(|l| paths::vehicle(l)).collect();
+/// The layout for a run of these flights (their [`paths::flight`] names).
+fn layout(flights: &[String]) -> Node {
+    let mut trails: Vec<String> = flights.iter().map(|f| paths::vehicle(f)).collect();
     trails.push(paths::TARGET.to_owned());
     let world = view("2D", "World", &["+ /world/**"], trails);
     let error = view(
@@ -191,8 +191,9 @@ fn log_node(node: &Node, bp: &RecordingStream, dt_s: f64) -> RecordingStreamResu
     Ok(())
 }
 
-/// Sends the layout to `rec` and makes it active (and the default).
-pub fn send(rec: &RecordingStream, laws: &[String], dt_s: f64) -> RecordingStreamResult<()> {
+/// Sends the layout for these flights (their [`paths::flight`] names) to
+/// `rec` and makes it active (and the default).
+pub fn send(rec: &RecordingStream, flights: &[String], dt_s: f64) -> RecordingStreamResult<()> {
     let app = rec
         .store_info()
         .map(|info| info.application_id().clone())
@@ -203,7 +204,7 @@ pub fn send(rec: &RecordingStream, laws: &[String], dt_s: f64) -> RecordingStrea
         .blueprint()
         .memory()?;
     bp.set_time_sequence("blueprint", 0);
-    let root = layout(laws);
+    let root = layout(flights);
     log_node(&root, &bp, dt_s)?;
     let root_id = match &root {
         Node::Container { id, .. } => *id,

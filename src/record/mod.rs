@@ -17,6 +17,7 @@ pub mod blueprint;
 pub mod cli;
 pub mod paths;
 pub mod progress;
+pub mod scene;
 pub mod sweep;
 
 use std::path::{Path, PathBuf};
@@ -29,8 +30,11 @@ use rerun::{RecordingStream, RecordingStreamBuilder};
 
 use crate::decl::Metrics as _;
 use crate::field::batch::BatchSpec;
-use crate::field::{LawKind, Part, wrap_angle};
+use crate::field::{GuidanceLaw, LawKind, Part, wrap_angle};
 use crate::output::AtomicFile;
+use crate::render::palette;
+use crate::render::quiver::{ArrowMode, Quiver, QuiverGrid, QuiverStyle};
+use crate::render::scene::{Role, Scene, Trails, WorldPicture};
 use crate::report::{Provenance, RunReport};
 use crate::sim::{LawMetrics, Scenario, World, feasibility_warnings};
 
@@ -64,7 +68,8 @@ impl Sink {
 /// The quiver: which field, on which grid, how often.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FieldOptions {
-    /// The law whose field is drawn.
+    /// The built-in law whose field is drawn (need not be flown; any other
+    /// law through [`Recorder::with_field_law`]).
     pub law: LawKind,
     /// The part of it.
     pub part: Part,
@@ -314,16 +319,18 @@ pub struct Recorder {
     rec: RecordingStream,
     file: Option<AtomicFile>,
     options: RecordOptions,
+    field_law: Option<Box<dyn GuidanceLaw>>,
     interrupt: Arc<AtomicBool>,
     started: Instant,
     notes: Vec<String>,
 }
 
 impl Recorder {
-    /// Opens the recording for `scenario` (as it will be flown) and logs
-    /// what does not change: the scenario, the obstacles, the frame and the
-    /// layout. Everything the user can get wrong fails here, before flying:
-    /// a bad path, bad field options, `--spawn` without a viewer.
+    /// Opens the recording for `scenario` (as it will be flown; what does
+    /// not change, the scenario, the scene's still parts and the layout, is
+    /// logged when [`Recorder::fly`] knows the world's flights). Everything
+    /// the user can get wrong fails here, before flying: a bad path, bad
+    /// field options, `--spawn` without a viewer.
     ///
     /// `interrupt` stops the flight when set (the binary sets it on Ctrl-C;
     /// the library installs no signal handler).
@@ -374,17 +381,32 @@ impl Recorder {
         // Only the simulation's clocks: no wall-clock column in the data.
         rec.set_log_time_enabled(false);
         rec.set_log_tick_enabled(false);
-        let laws: Vec<String> = scenario.laws.iter().map(|l| l.name().to_owned()).collect();
-        blueprint::send(&rec, &laws, scenario.dt_s)?;
-        log_static(&rec, scenario, &laws)?;
         Ok(Self {
             rec,
             file,
             options,
+            field_law: None,
             interrupt,
             started,
             notes,
         })
+    }
+
+    /// The quiver shows `law`'s field instead of the built-in
+    /// [`FieldOptions::law`]: a researcher's own law is recorded as a
+    /// built-in one is. Fails where `law` has no such part
+    /// ([`GuidanceLaw::has_part`]).
+    pub fn with_field_law(mut self, law: Box<dyn GuidanceLaw>) -> Result<Self, RecordError> {
+        let part = self.options.field.part;
+        if !law.has_part(part) {
+            return Err(RecordError::Field(format!(
+                "the law {} has no part {} to show in the quiver",
+                law.name(),
+                part.name()
+            )));
+        }
+        self.field_law = Some(law);
+        Ok(self)
     }
 
     /// What the user should be told before the run (e.g. `RERUN=off`).
@@ -408,6 +430,7 @@ impl Recorder {
             file,
             rec,
             options,
+            field_law,
             interrupt,
             started,
             notes: _,
@@ -417,7 +440,14 @@ impl Recorder {
             world.total_steps() - world.step_index().min(world.total_steps()),
             options.sink.describe()
         );
-        let outcome = fly_logged(&rec, world, &options.field, &interrupt)?;
+        let field = Field {
+            options: options.field,
+            law: field_law
+                .as_deref()
+                .unwrap_or_else(|| options.field.law.law()),
+        };
+        let flights = log_static(&rec, world)?;
+        let outcome = fly_logged(&rec, world, flights, &field, &interrupt)?;
         // Dropping the stream flushes it and writes the footer; only then is
         // the file complete and may be moved into place.
         drop(rec);
@@ -440,37 +470,28 @@ impl Recorder {
     }
 }
 
-/// A law's colour, the same in the world view and the plots.
-fn law_color(name: &str) -> rerun::Color {
-    match name {
-        "gvf-sum" => rerun::Color::from_rgb(230, 90, 50),
-        "gvf-normalized" => rerun::Color::from_rgb(50, 120, 230),
-        "lyapunov" => rerun::Color::from_rgb(40, 170, 90),
-        _ => rerun::Color::from_rgb(200, 160, 40),
-    }
-}
-
-/// Points of a circle of radius `r` around `c` (closed).
-fn circle(c: DVec2, r: f64, segments: usize) -> Vec<[f32; 2]> {
-    (0..=segments)
-        .map(|i| {
-            let a = std::f64::consts::TAU * i as f64 / segments as f64;
-            let p = c + r * DVec2::new(a.cos(), a.sin());
-            [p.x as f32, p.y as f32]
-        })
-        .collect()
-}
-
 fn f2(p: DVec2) -> [f32; 2] {
     [p.x as f32, p.y as f32]
 }
 
-/// The static part: scenario text, frame, obstacles, styles.
-fn log_static(
-    rec: &RecordingStream,
-    scenario: &Scenario,
-    laws: &[String],
-) -> Result<(), RecordError> {
+/// One flight's entities and the state its events need between steps.
+struct FlightLog {
+    name: String,
+    vehicle: String,
+    heading: String,
+    radial_error: String,
+    turn_rate: String,
+    heading_error: String,
+    first_entry: bool,
+    converged: bool,
+    inside: Vec<bool>,
+}
+
+/// The static part: the scenario's text, the frame, the layout, the world's
+/// scene (its still parts, the styles of what moves) and each flight's
+/// series styles, in the flight's colour.
+fn log_static(rec: &RecordingStream, world: &World) -> Result<Vec<FlightLog>, RecordError> {
+    let scenario = world.scenario();
     let text = format!(
         "{}\n{}",
         Provenance::of(scenario).comment_line(&scenario.name),
@@ -486,91 +507,67 @@ fn log_static(
         paths::WORLD,
         &rerun::Transform3D::from_scale([1.0, -1.0, 1.0]),
     )?;
-    if !scenario.obstacles.is_empty() {
-        let obstacles = &scenario.obstacles;
-        rec.log_static(
-            paths::OBSTACLES,
-            &rerun::LineStrips2D::new(obstacles.iter().map(|o| circle(o.center, o.radius, 96)))
-                .with_colors([rerun::Color::from_rgb(150, 150, 150)])
-                .with_labels(
-                    obstacles
-                        .iter()
-                        .enumerate()
-                        .map(|(i, o)| format!("obstacle {i} (R = {}, W = {})", o.radius, o.weight)),
-                ),
-        )?;
-        rec.log_static(
-            paths::OBSTACLE_CENTERS,
-            &rerun::Points2D::new(obstacles.iter().map(|o| f2(o.center)))
-                .with_colors([rerun::Color::from_rgb(150, 150, 150)]),
-        )?;
-    }
-    let r = scenario.guidance.standoff_radius;
-    let marker = (0.04 * r) as f32;
-    rec.log_static(
-        paths::STANDOFF,
-        &rerun::LineStrips2D::new([circle(DVec2::ZERO, r, 128)])
-            .with_colors([rerun::Color::from_rgb(120, 120, 120)]),
-    )?;
-    rec.log_static(
-        paths::TARGET,
-        &rerun::Points2D::update_fields()
-            .with_colors([rerun::Color::from_rgb(220, 40, 40)])
-            .with_radii([marker * 1.5])
-            .with_labels(["target"]),
-    )?;
+    let picture = Scene::world(&WorldPicture {
+        world,
+        trails: Trails::None,
+        vehicles: true,
+    });
+    scene::log_static(rec, &picture, world.target().position)?;
+    scene::log_marker_style(rec, paths::TARGET, &picture, Role::Target, "target")?;
     rec.log_static(
         paths::FIELD,
-        &rerun::Arrows2D::update_fields().with_colors([rerun::Color::from_rgb(110, 110, 140)]),
+        &rerun::Arrows2D::update_fields().with_colors([scene::color(palette::TEXT)]),
     )?;
-    for law in laws {
-        let color = law_color(law);
+    let mut flights = Vec::new();
+    for f in world.flights() {
+        let key = paths::flight(f.name(), f.id);
+        let label = crate::render::scene::flight_label(f.name(), f.id);
+        let color = scene::color(palette::flight_color(f.id));
+        let vehicle = paths::vehicle(&key);
+        scene::log_marker_style(rec, &vehicle, &picture, Role::Vehicle(f.id), &label)?;
+        let heading = paths::heading(&key);
         rec.log_static(
-            paths::vehicle(law),
-            &rerun::Points2D::update_fields()
-                .with_colors([color])
-                .with_radii([marker])
-                .with_labels([law.as_str()]),
-        )?;
-        rec.log_static(
-            paths::heading(law),
+            heading.as_str(),
             &rerun::Arrows2D::update_fields().with_colors([color]),
         )?;
         for d in LawMetrics::METRICS {
             rec.log_static(
-                paths::metric(law, d.key),
+                paths::metric(&key, d.key),
                 &rerun::SeriesLines::new()
                     .with_colors([color])
-                    .with_names([format!("{} ({law})", d.label)]),
+                    .with_names([format!("{} ({label})", d.label)]),
             )?;
         }
-        for path in [
-            paths::radial_error(law),
-            paths::turn_rate(law),
-            paths::heading_error(law),
-        ] {
+        let log = FlightLog {
+            name: label,
+            vehicle,
+            heading,
+            radial_error: paths::radial_error(&key),
+            turn_rate: paths::turn_rate(&key),
+            heading_error: paths::heading_error(&key),
+            first_entry: false,
+            converged: false,
+            inside: vec![false; scenario.obstacles.len()],
+        };
+        for path in [&log.radial_error, &log.turn_rate, &log.heading_error] {
             rec.log_static(
-                path,
+                path.as_str(),
                 &rerun::SeriesLines::new()
                     .with_colors([color])
-                    .with_names([law.as_str()]),
+                    .with_names([log.name.as_str()]),
             )?;
         }
+        flights.push((key, log));
     }
-    Ok(())
+    let keys: Vec<String> = flights.iter().map(|(k, _)| k.clone()).collect();
+    blueprint::send(rec, &keys, scenario.dt_s)?;
+    Ok(flights.into_iter().map(|(_, l)| l).collect())
 }
 
-/// Per-law state carried between steps.
-struct LawLog {
-    name: String,
-    vehicle: String,
-    heading: String,
-    radial_error: String,
-    turn_rate: String,
-    heading_error: String,
-    first_entry: bool,
-    converged: bool,
-    inside: Vec<bool>,
+/// The quiver's law and options.
+struct Field<'a> {
+    options: FieldOptions,
+    law: &'a dyn GuidanceLaw,
 }
 
 fn set_time(rec: &RecordingStream, k: u64, dt_s: f64) {
@@ -586,47 +583,35 @@ fn event(rec: &RecordingStream, level: &str, text: String) -> Result<(), RecordE
     Ok(())
 }
 
-/// The quiver at the world's current instant.
-fn log_field(
-    rec: &RecordingStream,
-    world: &World,
-    field: &FieldOptions,
-) -> Result<(), RecordError> {
+/// The quiver at the world's current instant: a square of side 6 r
+/// centred on the target, unit arrows coloured by magnitude (log), as the
+/// app draws them.
+fn log_field(rec: &RecordingStream, world: &World, field: &Field<'_>) -> Result<(), RecordError> {
     let target = world.target();
-    let n = field.grid;
+    let n = field.options.grid as u32;
     let half = 3.0 * world.scenario().guidance.standoff_radius;
-    let spacing = 2.0 * half / n as f64;
-    let mut xs = Vec::with_capacity(n * n);
-    let mut ys = Vec::with_capacity(n * n);
-    for j in 0..n {
-        for i in 0..n {
-            xs.push(target.position.x - half + (i as f64 + 0.5) * spacing);
-            ys.push(target.position.y - half + (j as f64 + 0.5) * spacing);
-        }
-    }
-    let mut ox = vec![0.0; n * n];
-    let mut oy = vec![0.0; n * n];
-    BatchSpec {
+    let c = target.position;
+    let grid = QuiverGrid {
+        x: [c.x - half, c.x + half],
+        y: [c.y - half, c.y + half],
+        nx: n,
+        ny: n,
+    };
+    let spec = BatchSpec {
         config: world.field_config(),
         target,
-        law: field.law.law(),
-        part: field.part,
-    }
-    .eval::<f64>(&xs, &ys, &mut ox, &mut oy)
-    .map_err(|e| RecordError::Field(e.to_string()))?;
-    // Directions only, at a fixed length: the laws' magnitudes differ by
-    // orders (gvf-sum grows with the cube of the distance).
-    let len = 0.8 * spacing;
-    let vectors = ox.iter().zip(&oy).map(|(&x, &y)| {
-        let v = DVec2::new(x, y).normalize_or_zero() * len;
-        f2(v)
-    });
-    let origins = xs.iter().zip(&ys).map(|(&x, &y)| [x as f32, y as f32]);
-    rec.log(
-        paths::FIELD,
-        &rerun::Arrows2D::from_vectors(vectors.collect::<Vec<_>>())
-            .with_origins(origins.collect::<Vec<_>>()),
-    )?;
+        law: field.law,
+        part: field.options.part,
+    };
+    // Directions only: the laws' magnitudes differ by orders (gvf-sum grows
+    // with the cube of the distance); the colour carries the magnitude.
+    let style = QuiverStyle {
+        arrows: ArrowMode::Unit,
+        ..QuiverStyle::default()
+    };
+    let quiver =
+        Quiver::compute(&spec, &grid, &style).map_err(|e| RecordError::Field(e.to_string()))?;
+    rec.log(paths::FIELD, &scene::arrows(&quiver))?;
     Ok(())
 }
 
@@ -634,9 +619,10 @@ fn log_field(
 fn log_metrics(rec: &RecordingStream, world: &World) -> Result<(), RecordError> {
     for f in world.flights() {
         let m = f.metrics();
+        let key = paths::flight(f.name(), f.id);
         for d in LawMetrics::METRICS {
             if let Some(v) = (d.get)(&m) {
-                rec.log(paths::metric(f.name(), d.key), &rerun::Scalars::single(v))?;
+                rec.log(paths::metric(&key, d.key), &rerun::Scalars::single(v))?;
             }
         }
     }
@@ -647,7 +633,8 @@ fn log_metrics(rec: &RecordingStream, world: &World) -> Result<(), RecordError> 
 fn fly_logged(
     rec: &RecordingStream,
     world: &mut World,
-    field: &FieldOptions,
+    flights: Vec<FlightLog>,
+    field: &Field<'_>,
     interrupt: &AtomicBool,
 ) -> Result<Outcome, RecordError> {
     let scenario = world.scenario().clone();
@@ -655,22 +642,8 @@ fn fly_logged(
     let total = world.total_steps();
     let obstacles = scenario.obstacles.clone();
     let arrow_len = 0.5 * scenario.guidance.standoff_radius;
-    let mut laws: Vec<LawLog> = world
-        .flights()
-        .iter()
-        .map(|f| LawLog {
-            name: f.name().to_owned(),
-            vehicle: paths::vehicle(f.name()),
-            heading: paths::heading(f.name()),
-            radial_error: paths::radial_error(f.name()),
-            turn_rate: paths::turn_rate(f.name()),
-            heading_error: paths::heading_error(f.name()),
-            first_entry: false,
-            converged: false,
-            inside: vec![false; obstacles.len()],
-        })
-        .collect();
-    let every = field.every_steps(dt);
+    let mut laws = flights;
+    let every = field.options.every_steps(dt);
     let metrics_every = ((paths::METRICS_EVERY_S / dt).round() as u64).max(1);
 
     set_time(rec, world.step_index(), dt);

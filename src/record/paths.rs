@@ -1,5 +1,8 @@
 //! The entity paths and timelines of a recording (one place, so the
-//! blueprint, the logger and the docs agree).
+//! blueprint, the logger and the docs agree). A flight's paths are named by
+//! [`flight`], from its law's name and its [`FlightId`].
+
+use crate::sim::FlightId;
 
 /// Timeline: simulated time `t_k = k·dt`, in seconds.
 pub const SIM_TIME: &str = "sim_time";
@@ -24,36 +27,53 @@ pub const FIELD: &str = "world/field";
 /// Text events: convergence, obstacles, warnings, metrics, interruption.
 pub const EVENTS: &str = "events";
 
-/// Per step: a vehicle's position `p_k` (drawn with a trail).
-pub fn vehicle(law: &str) -> String {
-    format!("world/vehicles/{law}")
+/// Static: the obstacles' half-activation rings (the scene's faint ring
+/// where the activation falls to one half).
+pub const OBSTACLE_RINGS: &str = "world/obstacles/activation";
+
+/// The part of a flight's entity paths that names it: the law's name
+/// (escaped as an entity path part) for a law's first vehicle, as the laws
+/// fly today, and `<law>/<vehicle>` for vehicle 1 and on (formations).
+pub fn flight(name: &str, id: FlightId) -> String {
+    let law = rerun::EntityPathPart::new(name).escaped_string();
+    if id.vehicle == 0 {
+        law
+    } else {
+        format!("{law}/{}", id.vehicle)
+    }
+}
+
+/// Per step: a vehicle's position `p_k` (drawn with a trail); `flight` is
+/// [`flight`]'s.
+pub fn vehicle(flight: &str) -> String {
+    format!("world/vehicles/{flight}")
 }
 
 /// Per step: a vehicle's heading, as an arrow from its position.
-pub fn heading(law: &str) -> String {
-    format!("world/vehicles/{law}/heading")
+pub fn heading(flight: &str) -> String {
+    format!("world/vehicles/{flight}/heading")
 }
 
 /// Per step: the signed radial error `e_k = |p_k − c_k| − r`.
-pub fn radial_error(law: &str) -> String {
-    format!("plots/radial_error/{law}")
+pub fn radial_error(flight: &str) -> String {
+    format!("plots/radial_error/{flight}")
 }
 
 /// Per step: the turn rate `θ̇_k`.
-pub fn turn_rate(law: &str) -> String {
-    format!("plots/turn_rate/{law}")
+pub fn turn_rate(flight: &str) -> String {
+    format!("plots/turn_rate/{flight}")
 }
 
 /// Per step: `wrap(θ_c − θ_k)`, the commanded minus the actual heading
 /// (0 where the field is zero and the vehicle holds its heading).
-pub fn heading_error(law: &str) -> String {
-    format!("plots/heading_error/{law}")
+pub fn heading_error(flight: &str) -> String {
+    format!("plots/heading_error/{flight}")
 }
 
-/// Every second of simulated time and at the end: metric `key` of a law
+/// Every second of simulated time and at the end: metric `key` of a flight
 /// over the samples so far (one series per declared metric).
-pub fn metric(law: &str, key: &str) -> String {
-    format!("metrics/{key}/{law}")
+pub fn metric(flight: &str, key: &str) -> String {
+    format!("metrics/{key}/{flight}")
 }
 
 /// How often the metric series are logged, in simulated seconds.

@@ -17,11 +17,10 @@ use crate::output::AtomicFile;
 use crate::presets;
 use crate::sim::World;
 
-use super::offscreen::{Figure, Gpu, OffscreenRenderer, write_png};
-use super::overlay::ColorLegend;
+use super::offscreen::{Gpu, OffscreenRenderer, write_png};
 use super::quiver::{ArrowMode, MAX_GRID, Quiver, QuiverGrid, QuiverStyle};
-use super::scene::{Marker, Scene};
-use super::{ColorScale, RenderError, WorldFrame, WorldView, palette};
+use super::scene::{Marker, Role, Scene, Trails, WorldPicture};
+use super::{ColorLegend, ColorScale, Figure, RenderError, WorldFrame, WorldView};
 
 /// The largest image side the command accepts before asking the adapter
 /// (which may allow less).
@@ -278,10 +277,7 @@ fn build_figure(args: &FieldArgs, checked: &Checked) -> Result<(Figure, usize), 
     let scenario = &checked.scenario;
     let [w, h] = checked.size;
     if args.activation {
-        return Ok((
-            activation_figure(scenario, [w, h], args.title.as_deref()),
-            0,
-        ));
+        return Ok((activation_figure(scenario, args.title.as_deref()), 0));
     }
     let (Some(law), Some(part)) = (checked.law, checked.part) else {
         return Err(input("--law and --part are required"));
@@ -304,22 +300,23 @@ fn build_figure(args: &FieldArgs, checked: &Checked) -> Result<(Figure, usize), 
         color_scale: checked.color_scale,
         ..QuiverStyle::default()
     };
-    let mut scene = Scene::from_world(&world, args.trajectory);
-    if !args.trajectory {
-        // Without the flown paths the vehicles are not part of the picture.
-        scene = Scene::default();
-        for o in &scenario.obstacles {
-            scene.obstacle(o);
-        }
-        scene.standoff(target.position, scenario.guidance.standoff_radius);
-        scene.target(target.position, &[]);
-    }
+    // Without the flown paths the vehicles are not part of the picture.
+    let mut scene = Scene::world(&WorldPicture {
+        world: &world,
+        trails: if args.trajectory {
+            Trails::Series
+        } else {
+            Trails::None
+        },
+        vehicles: args.trajectory,
+    });
     let [x0, x1, y0, y1] = match checked.extent {
         Some(e) => e,
         None => default_extent(&world, args.trajectory),
     };
-    let plot = Figure::plot_rect([w, h], true, true);
-    let view = WorldView::fit_extent(x0, x1, y0, y1, plot.size());
+    let plot = Figure::plot_size([w, h], true, true);
+    let view = WorldView::fit_extent(x0, x1, y0, y1, plot);
+    scene.grid(&view);
     let spec = BatchSpec {
         config: world.field_config(),
         target,
@@ -348,15 +345,6 @@ fn build_figure(args: &FieldArgs, checked: &Checked) -> Result<(Figure, usize), 
         title,
     );
     fig.legend = Some(legend);
-    if args.trajectory {
-        fig.lines = world
-            .flights()
-            .iter()
-            .enumerate()
-            .map(|(i, f)| (f.name().to_owned(), palette::law_color_by_name(f.name(), i)))
-            .chain([("target".to_owned(), palette::TARGET_TRAIL)])
-            .collect();
-    }
     Ok((fig, n))
 }
 
@@ -386,14 +374,10 @@ pub fn default_extent(world: &World, trajectory: bool) -> [f64; 4] {
 
 /// The paper's Fig. 11: `P(ρ_o/R)` for both activation shapes, the ½
 /// points marked.
-pub fn activation_figure(
-    scenario: &crate::sim::Scenario,
-    size: [u32; 2],
-    title: Option<&str>,
-) -> Figure {
+pub fn activation_figure(scenario: &crate::sim::Scenario, title: Option<&str>) -> Figure {
+    let view = WorldView::from_extent(-0.02, 1.52, -0.03, 1.05);
     let mut scene = Scene::default();
     let colors = [[0.13, 0.37, 0.70, 1.0], [0.89, 0.10, 0.11, 1.0]];
-    let mut lines = Vec::new();
     for (shape, color) in Activation::ALL.into_iter().zip(colors) {
         let pts: Vec<DVec2> = (0..=300)
             .map(|i| {
@@ -401,17 +385,18 @@ pub fn activation_figure(
                 DVec2::new(s, shape.eval(s, 1.0))
             })
             .collect();
-        scene.polyline(&pts, color, 2.5);
+        scene.polyline(Role::Plot, &pts, color, 2.5);
         let h = shape.half_radius_fraction();
         scene.segment(
+            Role::Plot,
             DVec2::new(h, 0.0),
             DVec2::new(h, 0.5),
             [color[0], color[1], color[2], 0.5],
             1.0,
         );
-        scene.marker(DVec2::new(h, 0.5), Marker::Dot, 4.0, color);
+        scene.marker(Role::Plot, DVec2::new(h, 0.5), Marker::Dot, 4.0, color);
         let used = scenario.obstacles.iter().any(|o| o.activation == shape);
-        lines.push((
+        scene.legend.push((
             format!(
                 "{}{}: P(R·{h:.3}) = 1/2",
                 shape.name(),
@@ -421,14 +406,13 @@ pub fn activation_figure(
         ));
     }
     scene.segment(
+        Role::Plot,
         DVec2::new(1.0, 0.0),
         DVec2::new(1.0, 1.0),
         [0.0, 0.0, 0.0, 0.6],
         1.0,
     );
-    let plot = Figure::plot_rect(size, true, false);
-    let _ = plot;
-    let view = WorldView::from_extent(-0.02, 1.52, -0.03, 1.05);
+    scene.grid(&view);
     let mut fig = Figure::new(
         WorldFrame {
             view,
@@ -437,7 +421,6 @@ pub fn activation_figure(
         },
         title.unwrap_or("Obstacle activation P against ρ_o/R (Fig. 11)"),
     );
-    fig.lines = lines;
     fig.axis_labels = ["ρ_o / R".to_owned(), "P".to_owned()];
     fig
 }

@@ -118,12 +118,6 @@ pub fn lut() -> [[f32; 4]; LUT_LEN] {
     VIRIDIS.map(|[r, g, b]| [r, g, b, 1.0])
 }
 
-/// An sRGB `[0, 1]` colour as egui's `Color32`.
-pub fn to_color32(c: [f32; 3]) -> eframe::egui::Color32 {
-    let q = |v: f32| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
-    eframe::egui::Color32::from_rgb(q(c[0]), q(c[1]), q(c[2]))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

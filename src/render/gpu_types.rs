@@ -73,7 +73,7 @@ pub struct Globals {
     /// 0: linear colour scale; 1: log10.
     pub color_scale: u32,
     /// Level of detail: 0 full arrows (9 vertices), 1 needles (one
-    /// triangle), 2 pixel fills (see [`super::renderer::lod_for_length`]).
+    /// triangle), 2 pixel fills (see [`super::quiver::lod_for_length`]).
     pub arrow_lod: u32,
     /// The magnitudes at the two ends of the colormap.
     pub color_range: [f32; 2],

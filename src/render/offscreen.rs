@@ -1,6 +1,7 @@
 //! Offscreen rendering and PNG export: a [`Figure`] (the world frame plus
 //! title, axes and legends) drawn through egui-wgpu into a texture, with the
-//! same [`super::WorldCallback`] the app uses, and read back as RGBA8.
+//! same [`super::WorldCallback`] the app uses (or egui's painter, as the
+//! app's fallback draws it), and read back as RGBA8.
 
 use std::io::Write as _;
 use std::path::Path;
@@ -10,8 +11,8 @@ use eframe::egui::{self, Rect, pos2, vec2};
 use eframe::egui_wgpu::{self, wgpu};
 use image::ImageEncoder as _;
 
-use super::overlay::{self, AxesStyle, ColorLegend};
-use super::{RenderError, WorldCallback, WorldFrame, WorldRenderer, palette};
+use super::overlay::{self, AxesStyle};
+use super::{Figure, RenderError, WorldCallback, WorldRenderer, painter};
 use crate::output::AtomicFile;
 
 /// The offscreen colour format: 8-bit RGBA holding sRGB-encoded values, as
@@ -89,87 +90,55 @@ impl Gpu {
     }
 }
 
-/// What an offscreen picture shows.
-#[derive(Clone, Debug)]
-pub struct Figure {
-    /// The world view's data; its view should fill [`Figure::plot_rect`]
-    /// (use [`super::WorldView::fit_extent`] with that rectangle's size).
-    pub frame: Arc<WorldFrame>,
-    /// The title above the plot (empty: none).
-    pub title: String,
-    /// The colour legend right of the plot.
-    pub legend: Option<ColorLegend>,
-    /// Coloured-line legend entries (the laws flown), top left in the plot.
-    pub lines: Vec<(String, [f32; 4])>,
-    /// Axes, title and legends around the plot; `false`: the world view
-    /// fills the whole image (for pixel-exact tests).
-    pub decorated: bool,
-    /// Axis names.
-    pub axis_labels: [String; 2],
-    /// Grid lines at the ticks under the arrows.
-    pub grid: bool,
-    /// The background colour (sRGB).
-    pub background: [f32; 4],
+/// How the world view of a figure is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Draw {
+    /// By the GPU renderer (what the app and `circumnav field` use).
+    #[default]
+    Gpu,
+    /// By egui's painter (the app's fallback without the GPU renderer).
+    Painter,
 }
 
-impl Figure {
-    /// A decorated figure of `frame` with this title and no legends yet.
-    pub fn new(frame: impl Into<Arc<WorldFrame>>, title: impl Into<String>) -> Self {
-        Self {
-            frame: frame.into(),
-            title: title.into(),
-            legend: None,
-            lines: Vec::new(),
-            decorated: true,
-            axis_labels: AxesStyle::default().labels,
-            grid: true,
-            background: palette::BACKGROUND,
-        }
-    }
+/// The plot's rectangle in an image of `size` ([`Figure::plot_area`]).
+pub fn plot_rect(size: [u32; 2], decorated: bool, with_legend: bool) -> Rect {
+    let [l, t, r, b] = Figure::plot_area(size, decorated, with_legend);
+    Rect::from_min_max(pos2(l, t), pos2(r, b))
+}
 
-    /// Where the world view lands in an image of `size` pixels.
-    pub fn plot_rect(size: [u32; 2], decorated: bool, with_legend: bool) -> Rect {
-        let (w, h) = (size[0] as f32, size[1] as f32);
-        if !decorated {
-            return Rect::from_min_size(pos2(0.0, 0.0), vec2(w, h));
+/// Draws everything but the world view's GPU part with `painter`, adding
+/// the world view (a GPU callback, or the painter's mesh) in between.
+fn paint(figure: &Figure, painter: &egui::Painter, size: [u32; 2], draw: Draw) {
+    let plot = plot_rect(size, figure.decorated, figure.legend.is_some());
+    // The background is the render pass's clear colour: an egui rectangle
+    // over the whole image cost lavapipe ~100 ms a frame.
+    let frame = &figure.frame;
+    let view = &frame.view;
+    match draw {
+        Draw::Gpu => {
+            painter.add(WorldCallback::new(plot, Arc::clone(frame)).into_shape());
         }
-        let (left, right, top, bottom) = (64.0, if with_legend { 104.0 } else { 24.0 }, 48.0, 52.0);
-        Rect::from_min_max(
-            pos2(left, top),
-            pos2((w - right).max(left + 1.0), (h - bottom).max(top + 1.0)),
-        )
+        Draw::Painter => painter::paint_frame(&painter.with_clip_rect(plot), plot, frame),
     }
-
-    /// Draws everything but the world view's GPU part with `painter`,
-    /// adding the world view's callback in between.
-    fn paint(&self, painter: &egui::Painter, size: [u32; 2]) {
-        let plot = Self::plot_rect(size, self.decorated, self.legend.is_some());
-        // The background is the render pass's clear colour: an egui rectangle
-        // over the whole image cost lavapipe ~100 ms a frame.
-        let view = &self.frame.view;
-        if self.grid {
-            overlay::grid(painter, plot, view, palette::to_color32(palette::GRID));
-        }
-        painter.add(WorldCallback::new(plot, Arc::clone(&self.frame)).into_shape());
-        if !self.decorated {
-            return;
-        }
-        let style = AxesStyle {
-            labels: self.axis_labels.clone(),
-            ..AxesStyle::default()
-        };
-        overlay::axes(painter, plot, view, &style);
-        if !self.title.is_empty() {
-            overlay::title(painter, plot, &self.title);
-        }
-        if let Some(legend) = &self.legend {
-            let bar = Rect::from_min_max(
-                pos2(plot.right() + 18.0, plot.top() + 20.0),
-                pos2(plot.right() + 36.0, plot.bottom() - 20.0),
-            );
-            overlay::color_legend(painter, bar, legend);
-        }
-        overlay::line_legend(painter, plot.min + vec2(8.0, 8.0), &self.lines);
+    if !figure.decorated {
+        return;
+    }
+    overlay::labels(painter, plot, view, &frame.scene.labels);
+    overlay::line_legend(painter, plot.min + vec2(8.0, 8.0), &frame.scene.legend);
+    let style = AxesStyle {
+        labels: figure.axis_labels.clone(),
+        ..AxesStyle::default()
+    };
+    overlay::axes(painter, plot, view, &style);
+    if !figure.title.is_empty() {
+        overlay::title(painter, plot, &figure.title);
+    }
+    if let Some(legend) = &figure.legend {
+        let bar = Rect::from_min_max(
+            pos2(plot.right() + 18.0, plot.top() + 20.0),
+            pos2(plot.right() + 36.0, plot.bottom() - 20.0),
+        );
+        overlay::color_legend(painter, bar, legend);
     }
 }
 
@@ -288,6 +257,15 @@ impl OffscreenRenderer {
     /// Renders `figure` and reads it back: `width × height × 4` bytes, RGBA,
     /// sRGB-encoded, rows from the top.
     pub fn render(&mut self, figure: &Figure) -> Result<image::RgbaImage, RenderError> {
+        self.render_by(figure, Draw::Gpu)
+    }
+
+    /// [`Self::render`], the world view drawn as `draw` says.
+    pub fn render_by(
+        &mut self,
+        figure: &Figure,
+        draw: Draw,
+    ) -> Result<image::RgbaImage, RenderError> {
         let [w, h] = self.size;
         let raw = egui::RawInput {
             screen_rect: Some(Rect::from_min_size(
@@ -300,7 +278,7 @@ impl OffscreenRenderer {
         let size = self.size;
         let full = self.ctx.run_pass(raw, |ctx| {
             let painter = ctx.layer_painter(egui::LayerId::background());
-            figure.paint(&painter, size);
+            paint(figure, &painter, size, draw);
         });
         let ppp = 1.0;
         let prims = self.ctx.tessellate(full.shapes, ppp);

@@ -1,46 +1,16 @@
 //! Text and decorations drawn with egui's painter around and over the world
 //! view: axes with world-coordinate ticks, the colour legend, a title, the
-//! laws' legend. The same functions serve the app and the offscreen figure.
+//! scene's legend and labels. The same functions serve the app and the
+//! offscreen figure.
 
 use eframe::egui::{self, Align2, Color32, FontId, Pos2, Rect, Stroke, pos2, vec2};
 
-use super::colormap::{self, ColorScale};
-use super::{WorldView, palette};
-
-/// Tick positions in `[lo, hi]` at a "nice" step (1, 2 or 5 × 10ᵏ), about
-/// `approx` of them.
-pub fn nice_ticks(lo: f64, hi: f64, approx: usize) -> Vec<f64> {
-    let (lo, hi) = (lo.min(hi), lo.max(hi));
-    let span = hi - lo;
-    if !(span.is_finite() && span > 0.0) || approx == 0 {
-        return Vec::new();
-    }
-    let raw = span / approx as f64;
-    let mag = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 5.0, 10.0]
-        .into_iter()
-        .map(|m| m * mag)
-        .find(|s| *s >= raw)
-        .unwrap_or(10.0 * mag);
-    let first = (lo / step).ceil() as i64;
-    let last = (hi / step).floor() as i64;
-    (first..=last)
-        .map(|k| {
-            let v = k as f64 * step;
-            if v.abs() < step * 1e-9 { 0.0 } else { v }
-        })
-        .collect()
-}
-
-/// A tick label with no more digits than the step needs.
-pub fn tick_label(v: f64, step: f64) -> String {
-    let decimals = if step >= 1.0 {
-        0
-    } else {
-        (-step.log10().floor()) as usize
-    };
-    format!("{v:.decimals$}")
-}
+use super::colormap;
+use super::figure::{ColorLegend, world_axis_labels};
+use super::painter::to_color32;
+use super::palette::{self, Rgba};
+use super::scene::Label;
+use super::view::{WorldView, nice_ticks, tick_label};
 
 /// How the axes look.
 #[derive(Clone, Debug)]
@@ -56,9 +26,9 @@ pub struct AxesStyle {
 impl Default for AxesStyle {
     fn default() -> Self {
         Self {
-            color: palette::to_color32(palette::TEXT),
+            color: to_color32(palette::TEXT),
             font_size: 13.0,
-            labels: ["x (east)".to_owned(), "y (north)".to_owned()],
+            labels: world_axis_labels(),
         }
     }
 }
@@ -119,53 +89,6 @@ pub fn axes(painter: &egui::Painter, rect: Rect, view: &WorldView, style: &AxesS
     );
 }
 
-/// What the colour legend shows.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ColorLegend {
-    /// Linear or log.
-    pub scale: ColorScale,
-    /// The magnitudes at the colormap's ends.
-    pub range: [f32; 2],
-    /// A caption, e.g. `|V| (log)`.
-    pub label: String,
-}
-
-impl ColorLegend {
-    /// The legend of a quiver.
-    pub fn of(quiver: &super::Quiver) -> Self {
-        Self {
-            scale: quiver.style.color_scale,
-            range: quiver.color_range,
-            label: format!("|V| ({})", quiver.style.color_scale.name()),
-        }
-    }
-
-    /// Tick values to label on the bar.
-    pub fn ticks(&self) -> Vec<f32> {
-        let [lo, hi] = self.range;
-        match self.scale {
-            ColorScale::Linear => nice_ticks(f64::from(lo), f64::from(hi), 5)
-                .into_iter()
-                .map(|v| v as f32)
-                .collect(),
-            ColorScale::Log => {
-                let (a, b) = (f64::from(lo).log10(), f64::from(hi).log10());
-                let decades: Vec<f32> = (a.ceil() as i32..=b.floor() as i32)
-                    .map(|k| 10f32.powi(k))
-                    .collect();
-                if decades.len() >= 2 {
-                    let keep = decades.len().div_ceil(6);
-                    decades.into_iter().step_by(keep).collect()
-                } else {
-                    (0..5)
-                        .map(|i| 10f64.powf(a + (b - a) * f64::from(i) / 4.0) as f32)
-                        .collect()
-                }
-            }
-        }
-    }
-}
-
 fn format_value(v: f32) -> String {
     let a = v.abs();
     if a != 0.0 && !(1e-2..1e4).contains(&a) {
@@ -190,7 +113,8 @@ pub fn color_legend(painter: &egui::Painter, rect: Rect, legend: &ColorLegend) {
     for k in 0..=steps {
         let t = k as f32 / steps as f32;
         let y = rect.bottom() - t * rect.height();
-        let c = colormap::to_color32(colormap::viridis(t));
+        let [r, g, b] = colormap::viridis(t);
+        let c = to_color32([r, g, b, 1.0]);
         mesh.colored_vertex(pos2(rect.left(), y), c);
         mesh.colored_vertex(pos2(rect.right(), y), c);
         if k > 0 {
@@ -200,7 +124,7 @@ pub fn color_legend(painter: &egui::Painter, rect: Rect, legend: &ColorLegend) {
         }
     }
     painter.add(egui::Shape::mesh(mesh));
-    let text = palette::to_color32(palette::TEXT);
+    let text = to_color32(palette::TEXT);
     painter.rect_stroke(rect, 0.0, Stroke::new(1.0, text), egui::StrokeKind::Outside);
     let font = FontId::proportional(12.0);
     for v in legend.ticks() {
@@ -234,13 +158,13 @@ pub fn title(painter: &egui::Painter, rect: Rect, text: &str) {
         Align2::CENTER_BOTTOM,
         text,
         FontId::proportional(16.0),
-        palette::to_color32(palette::TEXT),
+        to_color32(palette::TEXT),
     );
 }
 
 /// A legend of coloured lines and names, from `top_left` downwards, on a
 /// translucent white box.
-pub fn line_legend(painter: &egui::Painter, top_left: Pos2, entries: &[(String, [f32; 4])]) {
+pub fn line_legend(painter: &egui::Painter, top_left: Pos2, entries: &[(String, Rgba)]) {
     if entries.is_empty() {
         return;
     }
@@ -256,7 +180,7 @@ pub fn line_legend(painter: &egui::Painter, top_left: Pos2, entries: &[(String, 
     painter.rect_filled(bg, 3.0, Color32::from_white_alpha(220));
     for (i, (name, color)) in entries.iter().enumerate() {
         let y = top_left.y + 3.0 + row * (i as f32 + 0.5);
-        let c = palette::to_color32(*color);
+        let c = to_color32(*color);
         painter.line_segment(
             [pos2(top_left.x + 5.0, y), pos2(top_left.x + 25.0, y)],
             Stroke::new(3.0, c),
@@ -266,36 +190,21 @@ pub fn line_legend(painter: &egui::Painter, top_left: Pos2, entries: &[(String, 
             Align2::LEFT_CENTER,
             name,
             font.clone(),
-            palette::to_color32(palette::TEXT),
+            to_color32(palette::TEXT),
         );
     }
 }
 
-/// Grid lines at the axes' ticks inside `rect` (draw before the world view
-/// so they lie under the arrows).
-pub fn grid(painter: &egui::Painter, rect: Rect, view: &WorldView, color: Color32) {
-    let stroke = Stroke::new(1.0, color);
-    for x in nice_ticks(view.x[0], view.x[1], 8) {
-        let p = view.to_screen(rect, glam::DVec2::new(x, view.y[0]));
-        painter.line_segment([pos2(p.x, rect.top()), pos2(p.x, rect.bottom())], stroke);
-    }
-    for y in nice_ticks(view.y[0], view.y[1], 8) {
-        let p = view.to_screen(rect, glam::DVec2::new(view.x[0], y));
-        painter.line_segment([pos2(rect.left(), p.y), pos2(rect.right(), p.y)], stroke);
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn ticks_are_nice() {
-        assert_eq!(
-            nice_ticks(-10.0, 10.0, 4),
-            vec![-10.0, -5.0, 0.0, 5.0, 10.0]
+/// The scene's labels over the view in `rect`, each centred just above its
+/// world point.
+pub fn labels(painter: &egui::Painter, rect: Rect, view: &WorldView, labels: &[Label]) {
+    for l in labels {
+        painter.text(
+            view.to_screen(rect, l.at) + vec2(0.0, -3.0),
+            Align2::CENTER_BOTTOM,
+            &l.text,
+            FontId::proportional(11.0),
+            to_color32(l.color),
         );
-        assert_eq!(nice_ticks(0.0, 1.0, 5).len(), 6);
-        assert!(nice_ticks(1.0, 1.0, 5).is_empty());
     }
 }

@@ -1,19 +1,111 @@
 //! The quiver's data: one [`ArrowInstance`] per grid point, the field
 //! evaluated on the CPU by [`crate::field::batch`] in f32 (the very maths the
 //! simulation runs), so the arrows show exactly the field `src/field`
-//! computes.
+//! computes; and how every output draws an arrow: its length
+//! ([`Quiver::drawn_fraction`]), colour ([`Quiver::color`]), proportions
+//! ([`ARROW`]) and level of detail ([`lod_for_length`]). The GPU shader
+//! (`quiver.wgsl`) reads the same proportions from its uniform; egui's
+//! painter and the recorder call these functions.
 
 use serde::{Deserialize, Serialize};
 
 use crate::field::batch::BatchSpec;
 
-use super::colormap::ColorScale;
+use super::colormap::{self, ColorScale};
 use super::gpu_types::ArrowInstance;
+use super::palette::Rgba;
 use super::{RenderError, WorldView};
 
 /// The most arrows a side (`--grid`): 2048² ≈ 4.2 M arrows, 100 MB of
 /// instances, under wgpu's default 256 MB buffer limit.
 pub const MAX_GRID: u32 = 2048;
+
+/// An arrow's proportions, as fractions of its drawn length: one set for
+/// every output.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ArrowShape {
+    /// Half the shaft's width.
+    pub shaft_half_width: f32,
+    /// The thinnest half-width of a shaft, pixels.
+    pub min_half_width_px: f32,
+    /// The head's length.
+    pub head_length: f32,
+    /// Half the head's width (at least twice the shaft's half-width).
+    pub head_half_width: f32,
+}
+
+/// The arrows' proportions everywhere (the GPU's uniform carries them to
+/// `quiver.wgsl`).
+pub const ARROW: ArrowShape = ArrowShape {
+    shaft_half_width: 0.06,
+    min_half_width_px: 0.5,
+    head_length: 0.35,
+    head_half_width: 0.18,
+};
+
+impl ArrowShape {
+    /// Shaft and head half-widths and head length, pixels, of an arrow
+    /// `len_px` long.
+    fn widths(&self, len_px: f32) -> (f32, f32, f32) {
+        let shaft = (self.shaft_half_width * len_px).max(self.min_half_width_px);
+        let head = (self.head_half_width * len_px).max(2.0 * shaft);
+        (shaft, head, self.head_length * len_px)
+    }
+
+    /// A full arrow `len_px` long as three triangles (the shaft's two, the
+    /// head's), in its own frame in pixels: x along the arrow from the
+    /// tail (0) to the tip (`len_px`), y across. `quiver.wgsl` makes the
+    /// same nine vertices.
+    pub fn full(&self, len_px: f32) -> [[[f32; 2]; 3]; 3] {
+        let (w, hw, hl) = self.widths(len_px);
+        let sl = len_px - hl;
+        [
+            [[0.0, -w], [sl, -w], [sl, w]],
+            [[0.0, -w], [sl, w], [0.0, w]],
+            [[sl, -hw], [len_px, 0.0], [sl, hw]],
+        ]
+    }
+
+    /// A needle (an arrow too short for a head): one triangle from a tail
+    /// as wide as the head to the tip, in the frame of [`Self::full`].
+    pub fn needle(&self, len_px: f32) -> [[f32; 2]; 3] {
+        let (_, hw, _) = self.widths(len_px);
+        [[0.0, -hw], [len_px, 0.0], [0.0, hw]]
+    }
+}
+
+/// Arrows at least this many pixels long are drawn in full (shaft and
+/// head).
+pub const FULL_ARROW_MIN_PX: f32 = 6.0;
+/// Arrows at least this long (and shorter than [`FULL_ARROW_MIN_PX`]) are
+/// drawn as needles (one triangle, tail to tip); shorter ones as pixel
+/// fills (each pixel shows the colour of the arrow whose grid cell holds
+/// it).
+pub const NEEDLE_MIN_PX: f32 = 3.0;
+
+/// How a quiver whose full-length arrows are `len_px` pixels long is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Lod {
+    /// Shaft and head.
+    Full,
+    /// One triangle, tail to tip.
+    Needle,
+    /// Each pixel in the colour of the arrow whose grid cell holds it.
+    Fill,
+}
+
+/// The level of detail for arrows `len_px` pixels long at full length: a
+/// head a few pixels long cannot be drawn; a 1024² grid in 800 pixels has
+/// arrows under one pixel long.
+pub fn lod_for_length(len_px: f32) -> Lod {
+    if len_px.is_nan() || len_px < NEEDLE_MIN_PX {
+        Lod::Fill
+    } else if len_px < FULL_ARROW_MIN_PX {
+        Lod::Needle
+    } else {
+        Lod::Full
+    }
+}
 
 /// Unit-length arrows or arrows scaled by magnitude.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -213,6 +305,30 @@ impl Quiver {
     pub fn arrow_length(&self) -> f32 {
         let [dx, dy] = self.grid.spacing();
         (dx.abs().min(dy.abs()) as f32) * self.style.length_fraction
+    }
+
+    /// The share of the full length an arrow of magnitude `m` is drawn at:
+    /// 1 for unit arrows, else `m / scale_ref` clamped to
+    /// `[min_length_fraction, 1]`.
+    pub fn drawn_fraction(&self, m: f32) -> f32 {
+        match self.style.arrows {
+            ArrowMode::Unit => 1.0,
+            ArrowMode::Scaled => (m / self.scale_ref.max(f32::MIN_POSITIVE))
+                .clamp(self.style.min_length_fraction, 1.0),
+        }
+    }
+
+    /// The colour of an arrow of magnitude `m` (viridis on the quiver's
+    /// scale and range; what the shader computes).
+    pub fn color(&self, m: f32) -> Rgba {
+        let [r, g, b] = colormap::viridis(self.style.color_scale.normalize(m, self.color_range));
+        [r, g, b, 1.0]
+    }
+
+    /// The level of detail of this quiver drawn `px_per_unit` pixels per
+    /// world unit.
+    pub fn lod(&self, px_per_unit: f64) -> Lod {
+        lod_for_length(self.arrow_length() * px_per_unit as f32)
     }
 }
 

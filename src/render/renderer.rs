@@ -2,13 +2,15 @@
 //! (storage) and vertex buffers, which grow by capacity (to the next power
 //! of two, never shrinking), so a frame only writes data. Arrow and line
 //! records are pulled by the vertex shaders from storage buffers in one
-//! non-instanced draw each.
+//! non-instanced draw each. The scene becomes those records here
+//! ([`scene_records`]), the one place that writes GPU vertex types.
 
 use eframe::wgpu;
 
 use super::colormap::{self, ColorScale};
-use super::gpu_types::{ArrowInstance, Globals, MarkerVertex};
-use super::quiver::ArrowMode;
+use super::gpu_types::{ArrowInstance, Globals, LineInstance, MarkerVertex};
+use super::quiver::{ARROW, ArrowMode, Lod};
+use super::scene::Scene;
 use super::{WorldFrame, WorldView};
 
 /// A vertex/instance buffer that grows by capacity.
@@ -80,9 +82,11 @@ pub struct WorldRenderer {
     lines: GrowBuffer,
     markers: GrowBuffer,
     arrow_count: u32,
-    arrow_lod: u32,
+    arrow_lod: Lod,
     line_count: u32,
     marker_count: u32,
+    line_records: Vec<LineInstance>,
+    marker_records: Vec<MarkerVertex>,
     srgb_target: bool,
     /// How many times a buffer had to grow (tests check it stays put).
     pub(crate) reallocations: u64,
@@ -91,34 +95,47 @@ pub struct WorldRenderer {
 /// Vertices per arrow (shaft: two triangles; head: one).
 pub const ARROW_VERTICES: u32 = 9;
 
-/// Arrows at least this many pixels long are drawn in full (shaft and
-/// head).
-pub const FULL_ARROW_MIN_PX: f32 = 6.0;
-/// Arrows at least this long (and shorter than [`FULL_ARROW_MIN_PX`]) are
-/// drawn as needles (one triangle, tail to tip); shorter ones as pixel
-/// fills (each pixel shows the colour of the arrow whose grid cell holds
-/// it).
-pub const NEEDLE_MIN_PX: f32 = 3.0;
-
-/// The level of detail for arrows `len_px` pixels long at full length: 0
-/// full arrows, 1 needles, 2 pixel fills. A head a few pixels long cannot be
-/// drawn; a 1024² grid in 800 pixels has arrows under one pixel long.
-pub fn lod_for_length(len_px: f32) -> u32 {
-    if len_px.is_nan() || len_px < NEEDLE_MIN_PX {
-        2
-    } else if len_px < FULL_ARROW_MIN_PX {
-        1
-    } else {
-        0
+/// The level of detail as the uniform holds it (see [`Globals::arrow_lod`]).
+fn lod_code(lod: Lod) -> u32 {
+    match lod {
+        Lod::Full => 0,
+        Lod::Needle => 1,
+        Lod::Fill => 2,
     }
 }
 
-/// How many vertices a frame's arrows take at a level of detail.
-pub fn arrow_vertices(lod: u32, arrows: u32) -> u32 {
-    match lod {
-        0 => ARROW_VERTICES * arrows,
-        1 => 3 * arrows,
-        _ => 6,
+fn f2(p: glam::DVec2) -> [f32; 2] {
+    [p.x as f32, p.y as f32]
+}
+
+/// The scene as the shaders' records, in its drawing order: each stroke's
+/// segments (`lines`), each fill's triangles (`markers`, three vertices
+/// each). Both are cleared first.
+pub fn scene_records(
+    scene: &Scene,
+    lines: &mut Vec<LineInstance>,
+    markers: &mut Vec<MarkerVertex>,
+) {
+    lines.clear();
+    markers.clear();
+    for item in &scene.items {
+        let (color, width_px) = (item.color, item.width_px());
+        item.for_each_segment(|a, b| {
+            lines.push(LineInstance {
+                a: f2(a),
+                b: f2(b),
+                color,
+                width_px,
+                _pad: [0.0; 3],
+            });
+        });
+        item.for_each_triangle(|t, color| {
+            markers.extend(t.map(|v| MarkerVertex {
+                anchor: f2(v.at),
+                offset_px: v.offset_px,
+                color,
+            }));
+        });
     }
 }
 
@@ -303,7 +320,7 @@ impl WorldRenderer {
         Self {
             quiver_pipeline,
             fill_pipeline,
-            arrow_lod: 0,
+            arrow_lod: Lod::Full,
             line_pipeline,
             marker_pipeline,
             globals,
@@ -320,6 +337,8 @@ impl WorldRenderer {
             arrow_count: 0,
             line_count: 0,
             marker_count: 0,
+            line_records: Vec::new(),
+            marker_records: Vec::new(),
             srgb_target: format.is_srgb(),
             reallocations: 0,
         }
@@ -342,6 +361,11 @@ impl WorldRenderer {
                 None => (0.0, 0, 1.0, 0.2, 0, [0.0, 1.0]),
             };
         let size = view.size();
+        let px_per_unit = f64::from(viewport_px[0]) / size.x;
+        let lod = frame
+            .quiver
+            .as_ref()
+            .map_or(Lod::Full, |q| q.lod(px_per_unit));
         let (grid_origin, grid_cell, grid_n) = match &frame.quiver {
             Some(q) => {
                 let [dx, dy] = q.grid.spacing();
@@ -362,12 +386,12 @@ impl WorldRenderer {
             scale_ref,
             min_length_fraction: min_frac,
             color_scale,
-            arrow_lod: lod_for_length(arrow_length * viewport_px[0] / (size.x as f32)),
+            arrow_lod: lod_code(lod),
             color_range,
-            shaft_half_width: 0.06,
-            min_half_width_px: 0.5,
-            head_length: 0.35,
-            head_half_width: 0.18,
+            shaft_half_width: ARROW.shaft_half_width,
+            min_half_width_px: ARROW.min_half_width_px,
+            head_length: ARROW.head_length,
+            head_half_width: ARROW.head_half_width,
             srgb_target: u32::from(srgb_target),
             arrow_count: frame.quiver.as_ref().map_or(0, |q| q.arrows.len() as u32),
             grid_origin,
@@ -399,9 +423,14 @@ impl WorldRenderer {
         let grew_a = self
             .arrows
             .write(device, queue, bytemuck::cast_slice(arrows));
+        scene_records(
+            &frame.scene,
+            &mut self.line_records,
+            &mut self.marker_records,
+        );
         let grew_l = self
             .lines
-            .write(device, queue, bytemuck::cast_slice(&frame.scene.lines));
+            .write(device, queue, bytemuck::cast_slice(&self.line_records));
         if grew_a || grew_l {
             self.bind_group = make_bind_group(
                 device,
@@ -412,19 +441,20 @@ impl WorldRenderer {
             );
         }
         self.markers
-            .write(device, queue, bytemuck::cast_slice(&frame.scene.markers));
+            .write(device, queue, bytemuck::cast_slice(&self.marker_records));
 
         let after = [
             self.arrows.capacity_bytes,
             self.lines.capacity_bytes,
             self.markers.capacity_bytes,
         ];
-        let _ = &caps;
         self.reallocations += caps.iter().zip(&after).filter(|(a, b)| a != b).count() as u64;
         self.arrow_count = arrows.len() as u32;
-        self.arrow_lod = g.arrow_lod;
-        self.line_count = frame.scene.lines.len() as u32;
-        self.marker_count = frame.scene.markers.len() as u32;
+        self.arrow_lod = frame.quiver.as_ref().map_or(Lod::Full, |q| {
+            q.lod(f64::from(viewport_px[0]) / frame.view.size().x)
+        });
+        self.line_count = self.line_records.len() as u32;
+        self.marker_count = self.marker_records.len() as u32;
     }
 
     /// Draws the last prepared frame: arrows, then lines, then markers. The
@@ -433,15 +463,15 @@ impl WorldRenderer {
         pass.set_bind_group(0, &self.bind_group, &[]);
         if self.arrow_count > 0 {
             match self.arrow_lod {
-                0 => {
+                Lod::Full => {
                     pass.set_pipeline(&self.quiver_pipeline);
                     pass.draw(0..ARROW_VERTICES * self.arrow_count, 0..1);
                 }
-                1 => {
+                Lod::Needle => {
                     pass.set_pipeline(&self.quiver_pipeline);
                     pass.draw(0..3 * self.arrow_count, 0..1);
                 }
-                _ => {
+                Lod::Fill => {
                     pass.set_pipeline(&self.fill_pipeline);
                     pass.draw(0..6, 0..1);
                 }
@@ -464,8 +494,8 @@ impl WorldRenderer {
     }
 
     /// The last prepared frame's arrow level of detail (see
-    /// [`lod_for_length`]).
-    pub fn arrow_lod(&self) -> u32 {
+    /// [`super::quiver::lod_for_length`]).
+    pub fn arrow_lod(&self) -> Lod {
         self.arrow_lod
     }
 

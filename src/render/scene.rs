@@ -1,20 +1,58 @@
-//! The scene around the quiver, as plain data in world coordinates: line
-//! segments (pixel widths) and filled marker triangles (pixel or world
-//! sizes). Helpers build the standard pieces: standoff circle, target,
-//! vehicles, obstacles, grid.
+//! One description of what a world looks like, as plain data in world
+//! coordinates: the path (today the standoff circle) and its ±ε band, the
+//! obstacles with their half-activation ring, the target and its trail,
+//! each flight's vehicle and trail, labels and the legend. [`Scene::world`]
+//! builds it from a [`World`]; the quiver rides beside it in a
+//! [`super::WorldFrame`].
+//!
+//! Every output draws this one description: the GPU renderer
+//! ([`super::renderer`]), egui's painter when there is no GPU renderer
+//! ([`super::painter`]), the PNG figures (the GPU renderer offscreen), and
+//! the recorder, which turns it into rerun archetypes (`crate::record`).
+//! Each item says what it is ([`Role`]), so a recording can put it on its
+//! entity and a test can leave one part out.
+//!
+//! Drawing order, the same in every output: first every stroke (lines and
+//! circle outlines) in the order of [`Scene::items`], then every fill
+//! (disks, rectangles, markers) in that order; the labels and the legend
+//! over everything.
 
 use glam::DVec2;
 
 use crate::field::Obstacle;
-use crate::sim::World;
+use crate::sim::{FlightId, World};
 
-use super::gpu_types::{LineInstance, MarkerVertex};
-use super::{WorldView, overlay, palette};
+use super::palette::{self, Rgba};
+use super::view::WorldView;
 
-/// Segments used for a full circle.
+/// Segments used for a full circle (outline or disk).
 pub const CIRCLE_SEGMENTS: usize = 128;
 
-/// A marker's shape (its size is in pixels).
+/// What an item of the scene shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Role {
+    /// Grid lines at the axes' ticks.
+    Grid,
+    /// The path the vehicles converge to (today the standoff circle).
+    Path,
+    /// The edges of the band `|e| ≤ ε` around the path.
+    Band,
+    /// Obstacle `i` of the scenario (fill, keep-out circle, half-activation
+    /// ring, centre).
+    Obstacle(usize),
+    /// The target's marker.
+    Target,
+    /// The target's trail.
+    TargetTrail,
+    /// A flight's vehicle marker.
+    Vehicle(FlightId),
+    /// A flight's trail.
+    Trail(FlightId),
+    /// Anything of a figure that is not a world (plot lines, heatmap cells).
+    Plot,
+}
+
+/// A marker's shape; its size is in pixels, whatever the zoom.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Marker {
     /// A vehicle: an isosceles triangle pointing along `heading` (radians,
@@ -29,211 +67,446 @@ pub enum Marker {
     Dot,
 }
 
-/// Lines and markers to draw over the arrows, in order.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Scene {
-    /// Line segments.
-    pub lines: Vec<LineInstance>,
-    /// Filled triangles, three vertices each (drawn after the lines).
-    pub markers: Vec<MarkerVertex>,
+impl Marker {
+    /// The marker's triangles as pixel offsets from its anchor (y up), for a
+    /// marker of "radius" `size_px`.
+    pub fn triangles(self, size_px: f32) -> Vec<[[f32; 2]; 3]> {
+        let s = size_px;
+        match self {
+            Self::Triangle { heading } => {
+                let (sn, cs) = (heading.sin() as f32, heading.cos() as f32);
+                let rot = |x: f32, y: f32| [x * cs - y * sn, x * sn + y * cs];
+                vec![[
+                    rot(s, 0.0),
+                    rot(-0.6 * s, 0.55 * s),
+                    rot(-0.6 * s, -0.55 * s),
+                ]]
+            }
+            Self::Diamond => vec![
+                [[s, 0.0], [0.0, s], [-s, 0.0]],
+                [[s, 0.0], [-s, 0.0], [0.0, -s]],
+            ],
+            Self::Dot => {
+                const N: usize = 16;
+                let at = |i: usize| {
+                    let a = i as f32 / N as f32 * std::f32::consts::TAU;
+                    [s * a.cos(), s * a.sin()]
+                };
+                (0..N).map(|i| [[0.0, 0.0], at(i), at(i + 1)]).collect()
+            }
+        }
+    }
 }
 
-fn f2(p: DVec2) -> [f32; 2] {
-    [p.x as f32, p.y as f32]
+/// An item's geometry, in world coordinates; widths and marker sizes in
+/// pixels.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Shape {
+    /// An open polyline (stroke).
+    Polyline {
+        /// Its points.
+        points: Vec<DVec2>,
+        /// Line width, pixels.
+        width_px: f32,
+    },
+    /// A circle's outline (stroke), [`CIRCLE_SEGMENTS`] straight segments.
+    Circle {
+        /// Centre.
+        center: DVec2,
+        /// Radius, world units.
+        radius: f64,
+        /// Line width, pixels.
+        width_px: f32,
+    },
+    /// A filled disk of a world radius (fill).
+    Disk {
+        /// Centre.
+        center: DVec2,
+        /// Radius, world units.
+        radius: f64,
+    },
+    /// A filled axis-aligned rectangle between two corners (fill).
+    Rect {
+        /// One corner.
+        a: DVec2,
+        /// The opposite corner.
+        b: DVec2,
+    },
+    /// A marker of a pixel size at a world point (fill), over an
+    /// [`palette::OUTLINE`] copy of itself `outline_px` across when that is
+    /// larger than `size_px`.
+    Marker {
+        /// Where.
+        at: DVec2,
+        /// Which shape.
+        kind: Marker,
+        /// Its size, pixels ([`Marker::triangles`]).
+        size_px: f32,
+        /// The size of the rim behind it, pixels (0: none).
+        outline_px: f32,
+    },
+}
+
+/// One vertex of a filled triangle: a world point plus a pixel offset (y
+/// up), so markers keep their size when zooming.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FillVertex {
+    /// The world point.
+    pub at: DVec2,
+    /// Offset from it, pixels, y up.
+    pub offset_px: [f32; 2],
+}
+
+/// The points of a circle's outline, closed ([`CIRCLE_SEGMENTS`] + 1).
+pub fn circle_points(center: DVec2, radius: f64) -> impl Iterator<Item = DVec2> {
+    (0..=CIRCLE_SEGMENTS).map(move |i| {
+        let a = i as f64 / CIRCLE_SEGMENTS as f64 * std::f64::consts::TAU;
+        center + radius * DVec2::new(a.cos(), a.sin())
+    })
+}
+
+/// What a flight is called in legends and labels: its law's name, and
+/// `#k` after it for the law's vehicle k ≥ 1.
+pub fn flight_label(name: &str, id: FlightId) -> String {
+    if id.vehicle == 0 {
+        name.to_owned()
+    } else {
+        format!("{name} #{}", id.vehicle)
+    }
+}
+
+/// One thing drawn: what it is, its colour and its geometry.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Item {
+    /// What it shows.
+    pub role: Role,
+    /// Its colour.
+    pub color: Rgba,
+    /// Its geometry.
+    pub shape: Shape,
+}
+
+impl Item {
+    /// Whether it is drawn in the stroke pass (lines, outlines) rather
+    /// than the fill pass.
+    pub fn is_stroke(&self) -> bool {
+        matches!(self.shape, Shape::Polyline { .. } | Shape::Circle { .. })
+    }
+
+    /// A stroke's width in pixels (0 for a fill).
+    pub fn width_px(&self) -> f32 {
+        match self.shape {
+            Shape::Polyline { width_px, .. } | Shape::Circle { width_px, .. } => width_px,
+            _ => 0.0,
+        }
+    }
+
+    /// A stroke's straight segments, in order (none for a fill).
+    pub fn for_each_segment(&self, mut f: impl FnMut(DVec2, DVec2)) {
+        match &self.shape {
+            Shape::Polyline { points, .. } => {
+                for w in points.windows(2) {
+                    f(w[0], w[1]);
+                }
+            }
+            Shape::Circle { center, radius, .. } => {
+                let mut prev = None;
+                for p in circle_points(*center, *radius) {
+                    if let Some(q) = prev {
+                        f(q, p);
+                    }
+                    prev = Some(p);
+                }
+            }
+            _ => {}
+        }
+    }
+
+    /// A fill's triangles with their colours, in drawing order (none for a
+    /// stroke): a marker's rim first, then the marker.
+    pub fn for_each_triangle(&self, mut f: impl FnMut([FillVertex; 3], Rgba)) {
+        let world = |at: DVec2| FillVertex {
+            at,
+            offset_px: [0.0, 0.0],
+        };
+        match &self.shape {
+            Shape::Disk { center, radius } => {
+                let pts: Vec<DVec2> = circle_points(*center, *radius).collect();
+                for w in pts.windows(2) {
+                    f([world(*center), world(w[0]), world(w[1])], self.color);
+                }
+            }
+            Shape::Rect { a, b } => {
+                let (c, d) = (DVec2::new(b.x, a.y), DVec2::new(a.x, b.y));
+                f([world(*a), world(c), world(*b)], self.color);
+                f([world(*a), world(*b), world(d)], self.color);
+            }
+            Shape::Marker {
+                at,
+                kind,
+                size_px,
+                outline_px,
+            } => {
+                let mut marker = |size: f32, color: Rgba| {
+                    for t in kind.triangles(size) {
+                        let v = |o: [f32; 2]| FillVertex {
+                            at: *at,
+                            offset_px: o,
+                        };
+                        f([v(t[0]), v(t[1]), v(t[2])], color);
+                    }
+                };
+                if outline_px > size_px {
+                    marker(*outline_px, palette::OUTLINE);
+                }
+                marker(*size_px, self.color);
+            }
+            Shape::Polyline { .. } | Shape::Circle { .. } => {}
+        }
+    }
+}
+
+/// A text at a world point, drawn centred just above it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Label {
+    /// What it names.
+    pub role: Role,
+    /// The world point it stands on.
+    pub at: DVec2,
+    /// The text.
+    pub text: String,
+    /// Its colour.
+    pub color: Rgba,
+}
+
+/// What a world (or a plot) looks like: items, labels and the legend.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Scene {
+    /// The items, in drawing order (strokes first, then fills; see the
+    /// module's doc).
+    pub items: Vec<Item>,
+    /// Texts on the picture.
+    pub labels: Vec<Label>,
+    /// The legend: a name and a line colour each (the flights, the target).
+    pub legend: Vec<(String, Rgba)>,
+}
+
+/// Which trails a world's scene shows.
+#[derive(Clone, Copy, Debug)]
+pub enum Trails<'a> {
+    /// None.
+    None,
+    /// The world's recorded series ([`World::record_series`]), from the
+    /// start.
+    Series,
+    /// These: the target's, then one per flight in the world's order.
+    Given {
+        /// The target's trail.
+        target: &'a [DVec2],
+        /// One per flight.
+        flights: &'a [Vec<DVec2>],
+    },
+}
+
+/// What [`Scene::world`] draws of a world.
+#[derive(Clone, Copy)]
+pub struct WorldPicture<'a> {
+    /// The world now.
+    pub world: &'a World,
+    /// The trails.
+    pub trails: Trails<'a>,
+    /// The vehicles (and the legend naming them).
+    pub vehicles: bool,
 }
 
 impl Scene {
     /// Empties the scene, keeping its allocations.
     pub fn clear(&mut self) {
-        self.lines.clear();
-        self.markers.clear();
+        self.items.clear();
+        self.labels.clear();
+        self.legend.clear();
     }
 
-    /// One segment.
-    pub fn segment(&mut self, a: DVec2, b: DVec2, color: [f32; 4], width_px: f32) {
-        self.lines.push(LineInstance {
-            a: f2(a),
-            b: f2(b),
-            color,
+    /// Adds an item.
+    pub fn push(&mut self, role: Role, color: Rgba, shape: Shape) {
+        self.items.push(Item { role, color, shape });
+    }
+
+    /// An open polyline (nothing for fewer than two points).
+    pub fn polyline(&mut self, role: Role, points: &[DVec2], color: Rgba, width_px: f32) {
+        if points.len() >= 2 {
+            let points = points.to_vec();
+            self.push(role, color, Shape::Polyline { points, width_px });
+        }
+    }
+
+    /// One straight segment.
+    pub fn segment(&mut self, role: Role, a: DVec2, b: DVec2, color: Rgba, width_px: f32) {
+        self.polyline(role, &[a, b], color, width_px);
+    }
+
+    /// A circle's outline.
+    pub fn circle(&mut self, role: Role, center: DVec2, radius: f64, color: Rgba, width_px: f32) {
+        let shape = Shape::Circle {
+            center,
+            radius,
             width_px,
-            _pad: [0.0; 3],
+        };
+        self.push(role, color, shape);
+    }
+
+    /// A filled axis-aligned rectangle between corners `a` and `b`.
+    pub fn rect(&mut self, role: Role, a: DVec2, b: DVec2, color: Rgba) {
+        self.push(role, color, Shape::Rect { a, b });
+    }
+
+    /// A marker of `size_px` pixels at a world point, without a rim.
+    pub fn marker(&mut self, role: Role, at: DVec2, kind: Marker, size_px: f32, color: Rgba) {
+        let shape = Shape::Marker {
+            at,
+            kind,
+            size_px,
+            outline_px: 0.0,
+        };
+        self.push(role, color, shape);
+    }
+
+    /// Grid lines at the axes' ticks over the view, put first (under
+    /// everything else).
+    pub fn grid(&mut self, view: &WorldView) {
+        let [xs, ys] = view.ticks();
+        let mut grid = Self::default();
+        for x in xs {
+            let (a, b) = (DVec2::new(x, view.y[0]), DVec2::new(x, view.y[1]));
+            grid.segment(Role::Grid, a, b, palette::GRID, 1.0);
+        }
+        for y in ys {
+            let (a, b) = (DVec2::new(view.x[0], y), DVec2::new(view.x[1], y));
+            grid.segment(Role::Grid, a, b, palette::GRID, 1.0);
+        }
+        self.items.splice(0..0, grid.items);
+    }
+
+    /// The path: the standoff circle of radius `r` around the target.
+    pub fn standoff(&mut self, center: DVec2, r: f64) {
+        self.circle(Role::Path, center, r, palette::PATH, 2.0);
+    }
+
+    /// The band `|e| ≤ ε` around the standoff circle: circles at `r ± ε`
+    /// (the inner one only where it has a radius).
+    pub fn band(&mut self, center: DVec2, r: f64, epsilon: f64) {
+        if r - epsilon > 0.0 {
+            self.circle(Role::Band, center, r - epsilon, palette::BAND, 1.0);
+        }
+        self.circle(Role::Band, center, r + epsilon, palette::BAND, 1.0);
+    }
+
+    /// Obstacle `i`: a light keep-out fill, its keep-out circle, a faint
+    /// ring where the activation falls to one half, its centre and its
+    /// name.
+    pub fn obstacle(&mut self, i: usize, o: &Obstacle) {
+        let role = Role::Obstacle(i);
+        let shape = Shape::Disk {
+            center: o.center,
+            radius: o.radius,
+        };
+        self.push(role, palette::OBSTACLE_FILL, shape);
+        self.circle(role, o.center, o.radius, palette::OBSTACLE, 2.0);
+        let half = o.radius * o.activation.half_radius_fraction();
+        self.circle(role, o.center, half, palette::OBSTACLE_HALF, 1.0);
+        self.marker(role, o.center, Marker::Dot, 2.5, palette::OBSTACLE);
+        self.labels.push(Label {
+            role,
+            at: o.center + DVec2::new(0.0, o.radius),
+            text: format!("obstacle {i}"),
+            color: palette::OBSTACLE,
         });
     }
 
-    /// An open polyline.
-    pub fn polyline(&mut self, points: &[DVec2], color: [f32; 4], width_px: f32) {
-        for w in points.windows(2) {
-            self.segment(w[0], w[1], color, width_px);
-        }
-    }
-
-    /// A circle outline.
-    pub fn circle(&mut self, center: DVec2, radius: f64, color: [f32; 4], width_px: f32) {
-        let pts: Vec<DVec2> = (0..=CIRCLE_SEGMENTS)
-            .map(|i| {
-                let a = i as f64 / CIRCLE_SEGMENTS as f64 * std::f64::consts::TAU;
-                center + radius * DVec2::new(a.cos(), a.sin())
-            })
-            .collect();
-        self.polyline(&pts, color, width_px);
-    }
-
-    /// A filled disk of a world radius.
-    pub fn disk(&mut self, center: DVec2, radius: f64, color: [f32; 4]) {
-        let at = |i: usize| {
-            let a = i as f64 / CIRCLE_SEGMENTS as f64 * std::f64::consts::TAU;
-            f2(center + radius * DVec2::new(a.cos(), a.sin()))
-        };
-        for i in 0..CIRCLE_SEGMENTS {
-            for anchor in [f2(center), at(i), at(i + 1)] {
-                self.markers.push(MarkerVertex {
-                    anchor,
-                    offset_px: [0.0, 0.0],
-                    color,
-                });
-            }
-        }
-    }
-
-    /// A marker of `size_px` pixels at a world point.
-    pub fn marker(&mut self, at: DVec2, shape: Marker, size_px: f32, color: [f32; 4]) {
-        let anchor = f2(at);
-        let mut tri = |a: [f32; 2], b: [f32; 2], c: [f32; 2]| {
-            for offset_px in [a, b, c] {
-                self.markers.push(MarkerVertex {
-                    anchor,
-                    offset_px,
-                    color,
-                });
-            }
-        };
-        let s = size_px;
-        match shape {
-            Marker::Triangle { heading } => {
-                let (sn, cs) = (heading.sin() as f32, heading.cos() as f32);
-                let rot = |x: f32, y: f32| [x * cs - y * sn, x * sn + y * cs];
-                tri(
-                    rot(s, 0.0),
-                    rot(-0.6 * s, 0.55 * s),
-                    rot(-0.6 * s, -0.55 * s),
-                );
-            }
-            Marker::Diamond => {
-                tri([s, 0.0], [0.0, s], [-s, 0.0]);
-                tri([s, 0.0], [-s, 0.0], [0.0, -s]);
-            }
-            Marker::Dot => {
-                const N: usize = 16;
-                for i in 0..N {
-                    let a0 = i as f32 / N as f32 * std::f32::consts::TAU;
-                    let a1 = (i + 1) as f32 / N as f32 * std::f32::consts::TAU;
-                    tri(
-                        [0.0, 0.0],
-                        [s * a0.cos(), s * a0.sin()],
-                        [s * a1.cos(), s * a1.sin()],
-                    );
-                }
-            }
-        }
-    }
-
-    /// Grid lines at the axes' tick positions over the view.
-    pub fn grid(&mut self, view: &WorldView, color: [f32; 4]) {
-        for x in overlay::nice_ticks(view.x[0], view.x[1], 8) {
-            self.segment(
-                DVec2::new(x, view.y[0]),
-                DVec2::new(x, view.y[1]),
-                color,
-                1.0,
-            );
-        }
-        for y in overlay::nice_ticks(view.y[0], view.y[1], 8) {
-            self.segment(
-                DVec2::new(view.x[0], y),
-                DVec2::new(view.x[1], y),
-                color,
-                1.0,
-            );
-        }
-    }
-
-    /// The standoff circle of radius `r` around the target.
-    pub fn standoff(&mut self, center: DVec2, r: f64) {
-        self.circle(center, r, palette::STANDOFF, 2.0);
-    }
-
-    /// The target marker and its trail.
+    /// The target's trail and marker.
     pub fn target(&mut self, position: DVec2, trail: &[DVec2]) {
-        self.polyline(trail, palette::TARGET_TRAIL, 1.5);
-        self.marker(position, Marker::Diamond, 7.0, palette::TARGET);
-    }
-
-    /// A vehicle (heading triangle) and its trail.
-    pub fn vehicle(&mut self, position: DVec2, heading: f64, trail: &[DVec2], color: [f32; 4]) {
-        self.polyline(trail, color, 2.0);
+        self.polyline(Role::TargetTrail, trail, palette::TARGET_TRAIL, 1.5);
         self.marker(
+            Role::Target,
             position,
-            Marker::Triangle { heading },
-            11.0,
-            [0.0, 0.0, 0.0, 1.0],
+            Marker::Diamond,
+            7.0,
+            palette::TARGET,
         );
-        self.marker(position, Marker::Triangle { heading }, 8.5, color);
     }
 
-    /// An obstacle: a light keep-out fill, its keep-out circle, and a faint
-    /// ring where the activation falls to one half.
-    pub fn obstacle(&mut self, o: &Obstacle) {
-        self.disk(o.center, o.radius, palette::OBSTACLE_FILL);
-        self.circle(o.center, o.radius, palette::OBSTACLE, 2.0);
-        self.circle(
-            o.center,
-            o.radius * o.activation.half_radius_fraction(),
-            palette::OBSTACLE_HALF,
-            1.0,
-        );
-        self.marker(o.center, Marker::Dot, 2.5, palette::OBSTACLE);
-    }
-
-    /// The whole world now: standoff circle, obstacles, target and every
-    /// vehicle (colours by [`palette::law_color_by_name`]); with `trails`,
-    /// the recorded series (see [`World::record_series`]) as trails.
-    pub fn from_world(world: &World, trails: bool) -> Self {
-        let mut s = Self::default();
-        let target = world.target();
-        let scenario = world.scenario();
-        for o in &scenario.obstacles {
-            s.obstacle(o);
-        }
-        s.standoff(target.position, scenario.guidance.standoff_radius);
-        let target_trail: Vec<DVec2> = if trails {
-            world
-                .flights()
-                .first()
-                .map(|f| {
-                    std::iter::once(scenario.target.start)
-                        .chain(f.series().iter().map(|x| x.target))
-                        .collect()
-                })
-                .unwrap_or_default()
-        } else {
-            Vec::new()
+    /// A flight's trail and vehicle (a heading triangle on a dark rim), in
+    /// its colour ([`palette::flight_color`]).
+    pub fn flight(&mut self, id: FlightId, position: DVec2, heading: f64, trail: &[DVec2]) {
+        let color = palette::flight_color(id);
+        self.polyline(Role::Trail(id), trail, color, 2.0);
+        let shape = Shape::Marker {
+            at: position,
+            kind: Marker::Triangle { heading },
+            size_px: 8.5,
+            outline_px: 11.0,
         };
-        s.target(target.position, &target_trail);
-        for (i, f) in world.flights().iter().enumerate() {
-            let trail: Vec<DVec2> = if trails {
-                std::iter::once(scenario.vehicle.start)
-                    .chain(f.series().iter().map(|x| x.position))
-                    .collect()
-            } else {
-                Vec::new()
-            };
-            s.vehicle(
-                f.vehicle.position,
-                f.vehicle.heading,
-                &trail,
-                palette::law_color_by_name(f.name(), i),
-            );
+        self.push(Role::Vehicle(id), color, shape);
+    }
+
+    /// The world now: obstacles, path and band, target, and (with
+    /// `vehicles`) every flight and a legend naming them; trails as asked.
+    pub fn world(picture: &WorldPicture<'_>) -> Self {
+        let mut s = Self::default();
+        let world = picture.world;
+        let scenario = world.scenario();
+        let target = world.target().position;
+        for (i, o) in scenario.obstacles.iter().enumerate() {
+            s.obstacle(i, o);
         }
+        let r = scenario.guidance.standoff_radius;
+        s.standoff(target, r);
+        s.band(target, r, scenario.epsilon());
+        let target_trail: Vec<DVec2> = match picture.trails {
+            Trails::None => Vec::new(),
+            Trails::Series => {
+                let series = world.flights().first().map_or(&[][..], |f| f.series());
+                std::iter::once(scenario.target.start)
+                    .chain(series.iter().map(|x| x.target))
+                    .collect()
+            }
+            Trails::Given { target, .. } => target.to_vec(),
+        };
+        s.target(target, &target_trail);
+        if !picture.vehicles {
+            return s;
+        }
+        for (i, f) in world.flights().iter().enumerate() {
+            let trail: Vec<DVec2> = match picture.trails {
+                Trails::None => Vec::new(),
+                Trails::Series => std::iter::once(scenario.vehicle.start)
+                    .chain(f.series().iter().map(|x| x.position))
+                    .collect(),
+                Trails::Given { flights, .. } => flights.get(i).cloned().unwrap_or_default(),
+            };
+            s.flight(f.id, f.vehicle.position, f.vehicle.heading, &trail);
+            let entry = (flight_label(f.name(), f.id), palette::flight_color(f.id));
+            s.legend.push(entry);
+        }
+        s.legend.push(("target".to_owned(), palette::TARGET_TRAIL));
         s
+    }
+
+    /// Keeps the items and labels whose role `keep` accepts.
+    pub fn retain(&mut self, mut keep: impl FnMut(Role) -> bool) {
+        self.items.retain(|i| keep(i.role));
+        self.labels.retain(|l| keep(l.role));
+    }
+
+    /// The scene without the parts of `role` (tests leave one part out).
+    pub fn without(&self, role: Role) -> Self {
+        let mut s = self.clone();
+        s.retain(|r| r != role);
+        s
+    }
+
+    /// The items of `role`, in order.
+    pub fn items_of(&self, role: Role) -> impl Iterator<Item = &Item> {
+        self.items.iter().filter(move |i| i.role == role)
     }
 }

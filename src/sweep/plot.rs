@@ -8,32 +8,13 @@
 use glam::DVec2;
 
 use crate::render::colormap::{ColorScale, viridis};
-use crate::render::offscreen::{Figure, Gpu, OffscreenRenderer};
-use crate::render::overlay::ColorLegend;
-use crate::render::{RenderError, Scene, WorldFrame, WorldView, palette};
+use crate::render::offscreen::{Gpu, OffscreenRenderer};
+use crate::render::scene::Marker;
+use crate::render::{
+    ColorLegend, Figure, RenderError, Role, Scene, WorldFrame, WorldView, palette,
+};
 
 use super::{PointResult, Sweep, metric_value};
-
-const SHADE: [f32; 4] = [0.45, 0.45, 0.45, 0.22];
-
-/// A filled world-space rectangle (two of the scene's triangles; they are
-/// drawn after its lines).
-fn quad(scene: &mut Scene, a: DVec2, b: DVec2, color: [f32; 4]) {
-    use crate::render::gpu_types::MarkerVertex;
-    let v = |x: f64, y: f64| MarkerVertex {
-        anchor: [x as f32, y as f32],
-        offset_px: [0.0, 0.0],
-        color,
-    };
-    scene.markers.extend([
-        v(a.x, a.y),
-        v(b.x, a.y),
-        v(b.x, b.y),
-        v(a.x, a.y),
-        v(b.x, b.y),
-        v(a.x, b.y),
-    ]);
-}
 
 /// Whether values are log-spaced (all positive, constant ratio, spanning at
 /// least a factor 10): such an axis is drawn in log10.
@@ -131,42 +112,34 @@ fn line_figure(sweep: &Sweep, results: &[PointResult], metric: &str) -> Figure {
         } else {
             x1 + xpad
         };
-        quad(
-            &mut scene,
-            DVec2::new(left, y0),
-            DVec2::new(right, y1),
-            SHADE,
-        );
+        let (a, b) = (DVec2::new(left, y0), DVec2::new(right, y1));
+        scene.rect(Role::Plot, a, b, palette::SHADE);
     }
-    let mut lines = Vec::new();
     for (li, law) in sweep.base.laws.iter().enumerate() {
-        let color = palette::law_color(*law);
+        let color = palette::law_color(li);
         // Gaps where the metric is null.
         let mut run: Vec<DVec2> = Vec::new();
         for (i, r) in results.iter().enumerate() {
             match r.laws.get(li).and_then(|m| metric_value(m, metric)) {
                 Some(v) => run.push(DVec2::new(xs[i], v)),
                 None => {
-                    scene.polyline(&run, color, 2.5);
+                    scene.polyline(Role::Plot, &run, color, 2.5);
                     run.clear();
                 }
             }
         }
-        scene.polyline(&run, color, 2.5);
+        scene.polyline(Role::Plot, &run, color, 2.5);
         for (i, r) in results.iter().enumerate() {
             if let Some(v) = r.laws.get(li).and_then(|m| metric_value(m, metric)) {
-                scene.marker(
-                    DVec2::new(xs[i], v),
-                    crate::render::scene::Marker::Dot,
-                    4.0,
-                    color,
-                );
+                let at = DVec2::new(xs[i], v);
+                scene.marker(Role::Plot, at, Marker::Dot, 4.0, color);
             }
         }
-        lines.push((law.name().to_owned(), color));
+        scene.legend.push((law.name().to_owned(), color));
     }
+    scene.grid(&view);
     if results.iter().any(|r| !r.warnings.is_empty()) {
-        lines.push((
+        scene.legend.push((
             "grey: feasibility warnings".to_owned(),
             [0.45, 0.45, 0.45, 0.6],
         ));
@@ -179,7 +152,6 @@ fn line_figure(sweep: &Sweep, results: &[PointResult], metric: &str) -> Figure {
         },
         format!("{}: {metric} against {}", sweep.name, axis.param),
     );
-    fig.lines = lines;
     fig.axis_labels = [axis_label(&axis.param.to_string(), log), metric.to_owned()];
     fig
 }
@@ -235,19 +207,20 @@ fn heatmap_figure(sweep: &Sweep, results: &[PointResult], metric: &str, li: usiz
             }
             None => [0.6, 0.6, 0.6, 1.0],
         };
-        quad(&mut scene, a, b, color);
+        scene.rect(Role::Plot, a, b, color);
         if !r.warnings.is_empty() {
-            quad(&mut scene, a, b, [1.0, 1.0, 1.0, 0.45]);
+            scene.rect(Role::Plot, a, b, [1.0, 1.0, 1.0, 0.45]);
             let mid = 0.5 * (a + b);
-            scene.marker(
-                mid,
-                crate::render::scene::Marker::Dot,
-                3.0,
-                [0.15, 0.15, 0.15, 0.8],
-            );
+            scene.marker(Role::Plot, mid, Marker::Dot, 3.0, [0.15, 0.15, 0.15, 0.8]);
         }
     }
     let law = sweep.base.laws[li];
+    if results.iter().any(|r| !r.warnings.is_empty()) {
+        scene.legend = vec![(
+            "veiled, dotted: feasibility warnings".to_owned(),
+            [0.2, 0.2, 0.2, 0.8],
+        )];
+    }
     let mut fig = Figure::new(
         WorldFrame {
             view,
@@ -256,7 +229,6 @@ fn heatmap_figure(sweep: &Sweep, results: &[PointResult], metric: &str, li: usiz
         },
         format!("{}: {metric}", law.name()),
     );
-    fig.grid = false;
     fig.legend = Some(ColorLegend {
         scale,
         range,
@@ -266,11 +238,5 @@ fn heatmap_figure(sweep: &Sweep, results: &[PointResult], metric: &str, li: usiz
         axis_label(&ax.param.to_string(), logx),
         axis_label(&ay.param.to_string(), logy),
     ];
-    if results.iter().any(|r| !r.warnings.is_empty()) {
-        fig.lines = vec![(
-            "veiled, dotted: feasibility warnings".to_owned(),
-            [0.2, 0.2, 0.2, 0.8],
-        )];
-    }
     fig
 }

@@ -15,7 +15,7 @@ use std::time::Instant;
 
 use egui::{Color32, RichText};
 
-use crate::field::{Obstacle, Part};
+use crate::field::Obstacle;
 use crate::presets;
 use crate::sim::{Leg, Scenario, World};
 
@@ -23,8 +23,11 @@ use super::bench::{Bench, BenchAction, BenchConfig};
 use super::commands::Command;
 use super::controls::{self, ControlsInput};
 use super::plots;
-use super::state::{Flying, RunMode, SIM_SPEED_RANGE, Settings};
-use super::world_view::{self, SceneInput, ViewTransform, WorldViewState};
+use super::state::{
+    CustomLaws, Flying, RunMode, SIM_SPEED_RANGE, Settings, quiver_law, quiver_part,
+};
+use super::world_view::{self, SceneInput, WorldViewState};
+use crate::render::WorldView;
 
 /// The key of the settings in eframe's store.
 pub const SETTINGS_KEY: &str = "circumnav-settings";
@@ -85,6 +88,7 @@ pub struct App {
     scenario: Scenario,
     base_legs: Vec<Leg>,
     source: String,
+    custom_laws: CustomLaws,
     flying: Flying,
     mode: RunMode,
     accumulator_s: f64,
@@ -139,7 +143,7 @@ impl App {
             None => false,
         };
         cc.egui_ctx.set_theme(egui::Theme::Light);
-        let flying = Flying::new(&scenario, 0);
+        let flying = Flying::new(&scenario, &CustomLaws::default(), 0);
         let mut view_state = WorldViewState::default();
         // A scenario from the command line or a fresh start: fit it.
         view_state.fit_requested = options.scenario.is_some() || settings.last_source.is_none();
@@ -164,6 +168,7 @@ impl App {
             base_legs: scenario.target.legs.clone(),
             scenario,
             source,
+            custom_laws: CustomLaws::default(),
             flying,
             mode: RunMode::Running,
             accumulator_s: 0.0,
@@ -182,6 +187,15 @@ impl App {
             bench: options.bench.map(Bench::new),
             settings,
         }
+    }
+
+    /// Flies `laws` (a researcher's own) beside the scenario's from now
+    /// on, in every rebuilt world too; the quiver's law picker offers them.
+    /// The flight restarts.
+    pub fn with_laws(mut self, laws: CustomLaws) -> Self {
+        self.custom_laws = laws;
+        self.apply(Command::Reset);
+        self
     }
 
     fn fallback_scenario() -> (Scenario, String) {
@@ -278,8 +292,9 @@ impl App {
         &mut self.view_state.leave_out
     }
 
-    /// The world view's transform in the last frame.
-    pub fn view_transform(&self) -> Option<ViewTransform> {
+    /// The world view's rectangle on screen and the world it showed in the
+    /// last frame.
+    pub fn world_view(&self) -> Option<(egui::Rect, WorldView)> {
         self.view_state.transform
     }
 
@@ -401,7 +416,7 @@ impl App {
             }
             Command::SaveFile(path) => self.save_scenario(&path),
             Command::Reset => {
-                self.flying = Flying::new(&self.scenario, 0);
+                self.flying = Flying::new(&self.scenario, &self.custom_laws, 0);
                 self.end_mark = None;
                 self.past_end = false;
                 self.accumulator_s = 0.0;
@@ -437,13 +452,10 @@ impl App {
                         x.clamp(*SIM_SPEED_RANGE.start(), *SIM_SPEED_RANGE.end());
                 }
             }
-            Command::SetQuiver(law, part) => {
-                self.settings.view.quiver_law = law;
-                self.settings.view.quiver_part = if part.applies_to(law) {
-                    part
-                } else {
-                    Part::Total
-                };
+            Command::SetQuiver(name, part) => {
+                let law = quiver_law(&self.flying.world, &name);
+                self.settings.view.quiver_part = quiver_part(law, part);
+                self.settings.view.quiver_law = law.name().to_owned();
             }
             Command::ResetView => self.view_state.fit_requested = true,
         }
@@ -465,7 +477,7 @@ impl App {
                     self.message = None;
                 }
                 self.scenario = s;
-                self.flying = Flying::new(&self.scenario, k);
+                self.flying = Flying::new(&self.scenario, &self.custom_laws, k);
                 if self.flying.world.step_index() < k {
                     // Too long to re-fly: the flight restarted.
                     self.end_mark = None;
@@ -485,7 +497,7 @@ impl App {
             self.path_text = self.source.clone();
         }
         self.selected = None;
-        self.flying = Flying::new(&self.scenario, 0);
+        self.flying = Flying::new(&self.scenario, &self.custom_laws, 0);
         self.end_mark = None;
         self.past_end = false;
         self.accumulator_s = 0.0;
@@ -693,6 +705,7 @@ impl eframe::App for App {
         let follow_before = self.settings.view.follow_target;
         let controls_input = ControlsInput {
             scenario: &self.scenario,
+            world: &self.flying.world,
             source: &self.source,
             mode: self.mode,
             time_s: self.flying.world.time(),

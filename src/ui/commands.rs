@@ -66,8 +66,9 @@ pub enum Command {
     Continue,
     /// Simulation speed (× real time).
     SetSimSpeed(f64),
-    /// Which law and part the quiver shows.
-    SetQuiver(LawKind, Part),
+    /// Which law (by name: a flown one, a researcher's own too, or a
+    /// built-in one) and part the quiver shows.
+    SetQuiver(String, Part),
     /// Fit the view to the scenario.
     ResetView,
 }

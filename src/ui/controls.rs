@@ -8,16 +8,22 @@ use egui::{Color32, RichText};
 
 use crate::field::{LawKind, Part};
 use crate::presets::SCENARIO_PRESETS;
-use crate::sim::{Scenario, params};
+use crate::render::{painter::to_color32, palette};
+use crate::sim::{Scenario, World, params};
 
 use super::commands::{Command, Param};
-use super::state::{ColorScale, GRID_DENSITY_RANGE, RunMode, SIM_SPEED_RANGE, ViewSettings};
-use super::world_view::{PaletteObstacle, law_color};
+use super::state::{
+    ColorScale, GRID_DENSITY_RANGE, RunMode, SIM_SPEED_RANGE, ViewSettings, quiver_law,
+    quiver_law_names, quiver_part,
+};
+use super::world_view::PaletteObstacle;
 
 /// What the panel reads (besides the view settings it edits in place).
 pub struct ControlsInput<'a> {
     /// The edited scenario.
     pub scenario: &'a Scenario,
+    /// The world flying it (its laws, a researcher's own too).
+    pub world: &'a World,
     /// Where it came from.
     pub source: &'a str,
     /// Running or paused.
@@ -187,29 +193,25 @@ pub fn show(
             }
         });
         section(ui, "Quiver", |ui| {
-            let mut law = view.quiver_law;
-            let mut part = view.quiver_part;
+            let mut name = quiver_law(input.world, &view.quiver_law).name().to_owned();
             egui::ComboBox::from_label("law shown")
-                .selected_text(law.name())
+                .selected_text(name.as_str())
                 .show_ui(ui, |ui| {
-                    for l in LawKind::ALL {
-                        ui.selectable_value(&mut law, l, l.name());
+                    for n in quiver_law_names(input.world) {
+                        ui.selectable_value(&mut name, n.clone(), n);
                     }
                 });
+            let law = quiver_law(input.world, &name);
+            let mut part = quiver_part(law, view.quiver_part);
             egui::ComboBox::from_label("part shown")
                 .selected_text(part.name())
                 .show_ui(ui, |ui| {
-                    for p in Part::ALL {
-                        if p.applies_to(law) {
-                            ui.selectable_value(&mut part, p, p.name());
-                        }
+                    for p in Part::ALL.into_iter().filter(|p| law.has_part(*p)) {
+                        ui.selectable_value(&mut part, p, p.name());
                     }
                 });
-            if !part.applies_to(law) {
-                part = Part::Total;
-            }
-            if (law, part) != (view.quiver_law, view.quiver_part) {
-                cmds.push(Command::SetQuiver(law, part));
+            if (name.as_str(), part) != (view.quiver_law.as_str(), view.quiver_part) {
+                cmds.push(Command::SetQuiver(name, part));
             }
             ui.horizontal(|ui| {
                 ui.radio_value(&mut view.unit_arrows, true, "unit arrows");
@@ -264,16 +266,16 @@ pub fn show(
             ui.label("laws flown");
             ui.horizontal_wrapped(|ui| {
                 for law in LawKind::ALL {
-                    let flown = s.laws.contains(&law);
+                    let index = s.laws.iter().position(|l| *l == law);
+                    let flown = index.is_some();
                     let mut on = flown;
                     let only = flown && s.laws.len() == 1;
-                    let r = ui.add_enabled(
-                        !only,
-                        egui::Checkbox::new(
-                            &mut on,
-                            RichText::new(law.name()).color(law_color(law)),
-                        ),
-                    );
+                    // A flown law in its colour (by its place among the laws).
+                    let mut text = RichText::new(law.name());
+                    if let Some(i) = index {
+                        text = text.color(to_color32(palette::law_color(i)));
+                    }
+                    let r = ui.add_enabled(!only, egui::Checkbox::new(&mut on, text));
                     if r.changed() && on != flown {
                         cmds.push(Command::SetLawFlown(law, on));
                     }

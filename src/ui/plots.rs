@@ -7,10 +7,25 @@ use egui::{Color32, RichText};
 use egui_plot::{Axis, Legend, Line, LineStyle, Plot, Span, VLine};
 
 use crate::decl::Metrics as _;
+use crate::render::painter::to_color32;
+use crate::render::palette;
+use crate::render::scene::flight_label;
 use crate::sim::{LawMetrics, ObstacleClearance, Scenario};
 
 use super::state::Flying;
-use super::world_view::law_color;
+
+/// Each flight's name and colour (the scene's), in the world's order.
+fn flights(flying: &Flying) -> Vec<(String, Color32)> {
+    flying
+        .world
+        .flights()
+        .iter()
+        .map(|f| {
+            let c = to_color32(palette::flight_color(f.id));
+            (flight_label(f.name(), f.id), c)
+        })
+        .collect()
+}
 
 /// The warnings, in a red frame that cannot be missed. Returns whether any
 /// were shown.
@@ -48,7 +63,7 @@ pub fn show(ui: &mut egui::Ui, scenario: &Scenario, flying: &Flying, end_mark: O
         ui.separator();
         egui::ScrollArea::vertical()
             .id_salt("metrics-scroll")
-            .show(ui, |ui| metrics_table(ui, scenario, &metrics));
+            .show(ui, |ui| metrics_table(ui, flying, &metrics));
     });
 }
 
@@ -62,19 +77,18 @@ fn error_plot(
     let eps = scenario.epsilon();
     let duration = scenario.duration_s;
     let height = ui.available_height().max(80.0);
-    let lines: Vec<(String, Color32, Vec<[f64; 2]>)> = scenario
-        .laws
+    let flights = flights(flying);
+    let lines: Vec<(String, Color32, Vec<[f64; 2]>)> = flights
         .iter()
         .zip(&flying.history)
-        .map(|(law, h)| (law.name().to_owned(), law_color(*law), h.points().to_vec()))
+        .map(|((name, c), h)| (name.clone(), *c, h.points().to_vec()))
         .collect();
-    let conv: Vec<(String, Color32, f64)> = scenario
-        .laws
+    let conv: Vec<(String, Color32, f64)> = flights
         .iter()
         .zip(metrics)
-        .filter_map(|(law, m)| {
+        .filter_map(|((name, c), m)| {
             m.convergence_time_s
-                .map(|t| (format!("{} converged", law.name()), law_color(*law), t))
+                .map(|t| (format!("{name} converged"), *c, t))
         })
         .collect();
     Plot::new("radial-error")
@@ -116,14 +130,14 @@ fn error_plot(
 
 /// Every declared metric, its label and precision, "—" where it does not
 /// exist yet; then each obstacle's clearance.
-fn metrics_table(ui: &mut egui::Ui, scenario: &Scenario, metrics: &[LawMetrics]) {
+fn metrics_table(ui: &mut egui::Ui, flying: &Flying, metrics: &[LawMetrics]) {
     egui::Grid::new("metrics")
         .striped(true)
         .num_columns(metrics.len() + 1)
         .show(ui, |ui| {
             ui.label(RichText::new("metric").strong());
-            for (law, m) in scenario.laws.iter().zip(metrics) {
-                ui.label(RichText::new(&m.law).strong().color(law_color(*law)));
+            for (name, c) in flights(flying) {
+                ui.label(RichText::new(name).strong().color(c));
             }
             ui.end_row();
             for d in LawMetrics::METRICS {

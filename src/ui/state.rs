@@ -3,11 +3,12 @@
 //! ([`Flying`]: the world, trails and plot history, all bounded).
 
 use std::collections::VecDeque;
+use std::sync::Arc;
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
-use crate::field::{LawKind, Part};
+use crate::field::{BuiltinLaw, FieldConfig, GuidanceLaw, LawKind, LawSample, Part, TargetState};
 use crate::sim::{Scenario, Warning, World, feasibility_warnings};
 
 pub use crate::render::ColorScale;
@@ -23,8 +24,9 @@ pub struct ViewSettings {
     pub points_per_unit: f64,
     /// Keep the target at the same place on screen.
     pub follow_target: bool,
-    /// Which law the quiver shows.
-    pub quiver_law: LawKind,
+    /// Which law the quiver shows, by name: a flown law (a researcher's own
+    /// too) or a built-in one ([`quiver_law`]).
+    pub quiver_law: String,
     /// Which part of it.
     pub quiver_part: Part,
     /// Unit-length arrows (direction only) or arrows scaled by magnitude.
@@ -43,7 +45,7 @@ impl Default for ViewSettings {
             center: [0.0, 0.0],
             points_per_unit: 12.0,
             follow_target: false,
-            quiver_law: LawKind::GvfNormalized,
+            quiver_law: LawKind::GvfNormalized.name().to_owned(),
             quiver_part: Part::Total,
             unit_arrows: true,
             grid_density: 40,
@@ -170,6 +172,78 @@ impl History {
     }
 }
 
+/// Laws of one's own the app flies beside the scenario's built-in ones
+/// (a researcher's [`GuidanceLaw`], as `examples/custom_law.rs` writes
+/// one), shared by every rebuilt world.
+#[derive(Clone, Default)]
+pub struct CustomLaws(pub Vec<Arc<dyn GuidanceLaw>>);
+
+impl std::fmt::Debug for CustomLaws {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_list()
+            .entries(self.0.iter().map(|l| l.name()))
+            .finish()
+    }
+}
+
+/// One of the [`CustomLaws`] as a world's own law.
+struct Shared(Arc<dyn GuidanceLaw>);
+
+impl GuidanceLaw for Shared {
+    fn name(&self) -> &str {
+        self.0.name()
+    }
+    fn law_vector(&self, config: &FieldConfig, target: &TargetState, p: DVec2) -> LawSample {
+        self.0.law_vector(config, target, p)
+    }
+    fn reports_exact_fallback(&self, config: &FieldConfig) -> bool {
+        self.0.reports_exact_fallback(config)
+    }
+    fn builtin(&self) -> Option<LawKind> {
+        self.0.builtin()
+    }
+    fn has_part(&self, part: Part) -> bool {
+        self.0.has_part(part)
+    }
+}
+
+/// The law a quiver named `name` shows: the flown law of that name (a
+/// researcher's own too), else the built-in law of that name, else
+/// gvf-normalized.
+pub fn quiver_law<'a>(world: &'a World, name: &str) -> &'a dyn GuidanceLaw {
+    world
+        .flights()
+        .iter()
+        .map(|f| f.law())
+        .find(|l| l.name() == name)
+        .or_else(|| LawKind::from_name(name).map(LawKind::law))
+        .unwrap_or_else(|| LawKind::GvfNormalized.law())
+}
+
+/// The part a quiver shows of `law`: `part` where the law has it, else
+/// the total field.
+pub fn quiver_part(law: &dyn GuidanceLaw, part: Part) -> Part {
+    if law.has_part(part) {
+        part
+    } else {
+        Part::Total
+    }
+}
+
+/// What the quiver's law picker offers: the flown laws in the world's
+/// order, then the built-in laws that are not flown.
+pub fn quiver_law_names(world: &World) -> Vec<String> {
+    let mut names: Vec<String> = Vec::new();
+    let flown = world.flights().iter().map(|f| f.name().to_owned());
+    let builtin = LawKind::ALL.iter().map(|l| l.name().to_owned());
+    for n in flown.chain(builtin) {
+        if !names.contains(&n) {
+            names.push(n);
+        }
+    }
+    names
+}
+
 /// Points kept per trail.
 pub const TRAIL_CAP: usize = 4000;
 /// Points kept per plotted series.
@@ -182,21 +256,33 @@ pub const REPLAY_MAX_STEPS: u64 = 20_000;
 pub struct Flying {
     /// The world.
     pub world: World,
-    /// One trail per flown law, in the scenario's order.
+    /// One trail per flight, in the world's order.
     pub trails: Vec<Trail>,
     /// The target's trail.
     pub target_trail: Trail,
-    /// One error history per flown law.
+    /// One error history per flight, in the world's order.
     pub history: Vec<History>,
     /// The scenario's feasibility warnings.
     pub warnings: Vec<Warning>,
 }
 
 impl Flying {
-    /// A fresh flight of `scenario`, re-flown up to `replay_to` steps (capped
-    /// at [`REPLAY_MAX_STEPS`]) so that a parameter change keeps the clock.
-    pub fn new(scenario: &Scenario, replay_to: u64) -> Self {
-        let world = World::new(scenario);
+    /// A fresh flight of `scenario`'s laws and then the `custom` ones,
+    /// re-flown up to `replay_to` steps (capped at [`REPLAY_MAX_STEPS`]) so
+    /// that a parameter change keeps the clock.
+    pub fn new(scenario: &Scenario, custom: &CustomLaws, replay_to: u64) -> Self {
+        let laws = scenario
+            .laws
+            .iter()
+            .map(|&k| Box::new(BuiltinLaw(k)) as Box<dyn GuidanceLaw>)
+            .chain(
+                custom
+                    .0
+                    .iter()
+                    .map(|l| Box::new(Shared(Arc::clone(l))) as Box<dyn GuidanceLaw>),
+            )
+            .collect();
+        let world = World::with_laws(scenario, laws);
         let n = world.flights().len();
         let mut target_trail = Trail::new(TRAIL_CAP);
         target_trail.push(world.target().position);

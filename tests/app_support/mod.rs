@@ -57,7 +57,8 @@ pub fn pause(h: &mut Harness<'static, App>) {
 
 /// A world point on screen, in the last frame's view.
 pub fn screen(h: &Harness<'static, App>, p: glam::DVec2) -> egui::Pos2 {
-    h.state().view_transform().expect("a view").to_screen(p)
+    let (rect, view) = h.state().world_view().expect("a view");
+    view.to_screen(rect, p)
 }
 
 /// Drags with the primary button from `a` to `b` (screen points).

@@ -2,8 +2,8 @@
 //! without one), plain figures, pixel probes.
 #![allow(dead_code)]
 
-use circumnav::render::offscreen::{Figure, Gpu, OffscreenRenderer};
-use circumnav::render::{WorldFrame, WorldView, palette};
+use circumnav::render::offscreen::{Gpu, OffscreenRenderer};
+use circumnav::render::{Figure, WorldFrame, WorldView, palette};
 use glam::DVec2;
 
 /// An offscreen renderer on the fallback (software) adapter.
@@ -14,12 +14,11 @@ pub fn offscreen(w: u32, h: u32) -> OffscreenRenderer {
     OffscreenRenderer::new(gpu, w, h).expect("offscreen renderer")
 }
 
-/// A figure whose world view fills the whole image: no axes, no grid,
-/// white background.
+/// A figure whose world view fills the whole image: no axes, no text,
+/// white background (a grid only if the frame's scene has one).
 pub fn plain(frame: WorldFrame) -> Figure {
     let mut f = Figure::new(frame, "");
     f.decorated = false;
-    f.grid = false;
     f.background = palette::BACKGROUND;
     f
 }
