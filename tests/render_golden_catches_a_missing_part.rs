@@ -9,7 +9,7 @@
 mod picture_support;
 mod render_support;
 
-use circumnav::render::scene::{Role, Scene, Trails, WorldPicture};
+use circumnav::render::scene::{Role, Scene, Trails};
 use circumnav::render::{Figure, WorldFrame, WorldView};
 use circumnav::sim::{FlightId, World};
 use picture_support::{LIMITS, compare};
@@ -30,11 +30,7 @@ fn flown_world() -> World {
 /// The scene of `world` with trails and the grid of `view` (what the
 /// command draws), without the parts of `missing`.
 fn scene_without(world: &World, view: &WorldView, missing: Option<Role>) -> Scene {
-    let mut s = Scene::world(&WorldPicture {
-        world,
-        trails: Trails::Series,
-        vehicles: true,
-    });
+    let mut s = Scene::world(world, Trails::Series, true);
     s.grid(view);
     if let Some(role) = missing {
         s.retain(|r| r != role);

@@ -34,7 +34,7 @@ use crate::field::{GuidanceLaw, LawKind, Part, wrap_angle};
 use crate::output::AtomicFile;
 use crate::render::palette;
 use crate::render::quiver::{ArrowMode, Quiver, QuiverGrid, QuiverStyle};
-use crate::render::scene::{Role, Scene, Trails, WorldPicture};
+use crate::render::scene::{Role, Scene, Trails};
 use crate::report::{Provenance, RunReport};
 use crate::sim::{LawMetrics, Scenario, World, feasibility_warnings};
 
@@ -507,17 +507,9 @@ fn log_static(rec: &RecordingStream, world: &World) -> Result<Vec<FlightLog>, Re
         paths::WORLD,
         &rerun::Transform3D::from_scale([1.0, -1.0, 1.0]),
     )?;
-    let picture = Scene::world(&WorldPicture {
-        world,
-        trails: Trails::None,
-        vehicles: true,
-    });
+    let picture = Scene::world(world, Trails::None, true);
     scene::log_static(rec, &picture, world.target().position)?;
     scene::log_marker_style(rec, paths::TARGET, &picture, Role::Target, "target")?;
-    rec.log_static(
-        paths::FIELD,
-        &rerun::Arrows2D::update_fields().with_colors([scene::color(palette::TEXT)]),
-    )?;
     let mut flights = Vec::new();
     for f in world.flights() {
         let key = paths::flight(f.name(), f.id);

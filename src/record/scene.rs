@@ -14,7 +14,7 @@ use rerun::RecordingStream;
 use crate::render::Quiver;
 use crate::render::palette::{self, Rgba};
 use crate::render::quiver::ARROW;
-use crate::render::scene::{Item, Role, Scene, Shape, circle_points};
+use crate::render::scene::{Item, Role, Scene, Shape};
 
 use super::{RecordError, paths};
 
@@ -32,9 +32,6 @@ fn f2(p: DVec2) -> [f32; 2] {
 fn strip(item: &Item, offset: DVec2) -> Option<Vec<[f32; 2]>> {
     match &item.shape {
         Shape::Polyline { points, .. } => Some(points.iter().map(|p| f2(*p - offset)).collect()),
-        Shape::Circle { center, radius, .. } => {
-            Some(circle_points(*center - offset, *radius).map(f2).collect())
-        }
         _ => None,
     }
 }

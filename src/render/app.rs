@@ -48,16 +48,6 @@ pub fn install_with_samples(render_state: &egui_wgpu::RenderState, sample_count:
     true
 }
 
-/// Whether [`install`] has run for this render state.
-pub fn is_installed(render_state: &egui_wgpu::RenderState) -> bool {
-    render_state
-        .renderer
-        .read()
-        .callback_resources
-        .get::<WorldRenderer>()
-        .is_some()
-}
-
 /// One frame of the world view as an egui-wgpu paint callback. `rect` (egui
 /// points) must be the rectangle the callback is added for; the frame's
 /// [`super::WorldView`] fills it.
@@ -74,11 +64,6 @@ impl WorldCallback {
             rect,
             frame: frame.into(),
         }
-    }
-
-    /// The frame it draws.
-    pub fn frame(&self) -> &WorldFrame {
-        &self.frame
     }
 
     /// The paint callback to add to a painter:

@@ -19,7 +19,7 @@ use crate::sim::World;
 
 use super::offscreen::{Gpu, OffscreenRenderer, write_png};
 use super::quiver::{ArrowMode, MAX_GRID, Quiver, QuiverGrid, QuiverStyle};
-use super::scene::{Marker, Role, Scene, Trails, WorldPicture};
+use super::scene::{Marker, Role, Scene, Trails};
 use super::{ColorLegend, ColorScale, Figure, RenderError, WorldFrame, WorldView};
 
 /// The largest image side the command accepts before asking the adapter
@@ -301,15 +301,15 @@ fn build_figure(args: &FieldArgs, checked: &Checked) -> Result<(Figure, usize), 
         ..QuiverStyle::default()
     };
     // Without the flown paths the vehicles are not part of the picture.
-    let mut scene = Scene::world(&WorldPicture {
-        world: &world,
-        trails: if args.trajectory {
+    let mut scene = Scene::world(
+        &world,
+        if args.trajectory {
             Trails::Series
         } else {
             Trails::None
         },
-        vehicles: args.trajectory,
-    });
+        args.trajectory,
+    );
     let [x0, x1, y0, y1] = match checked.extent {
         Some(e) => e,
         None => default_extent(&world, args.trajectory),

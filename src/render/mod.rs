@@ -44,7 +44,7 @@
 //! let view = WorldView::fit(center, half_width, rect.size().into());
 //! let quiver = Quiver::compute(&BatchSpec { config, target, law, part },
 //!                              &QuiverGrid::covering(&view, 64), &QuiverStyle::default())?;
-//! let scene = Scene::world(&WorldPicture { world, trails, vehicles: true });
+//! let scene = Scene::world(world, Trails::Given { target, flights }, true);
 //! let frame = WorldFrame { view, quiver: Some(quiver), scene };
 //! ui.painter().add(WorldCallback::new(rect, frame).into_shape());
 //! ```

@@ -5,7 +5,7 @@
 //! mesh. Also the screen side of the view transform: world points to egui
 //! points and back, zoom and pan.
 
-use eframe::egui::{self, Color32, Pos2, Rect, Shape, Vec2, pos2};
+use eframe::egui::{self, Color32, Pos2, Rect, Shape, pos2};
 use glam::DVec2;
 
 use super::figure::WorldFrame;
@@ -40,28 +40,6 @@ impl WorldView {
     /// World units per screen point along x (for zooming, hit radii).
     pub fn world_per_point(&self, rect: Rect) -> f64 {
         self.size().x / f64::from(rect.width().max(1e-6))
-    }
-
-    /// Zooms by `factor` (> 1 zooms in) keeping the world point under
-    /// `anchor` (a screen point in `rect`) fixed.
-    pub fn zoom_about(&self, rect: Rect, anchor: Pos2, factor: f64) -> Self {
-        let a = self.to_world(rect, anchor);
-        let f = if factor > 0.0 { 1.0 / factor } else { 1.0 };
-        Self::from_extent(
-            a.x + (self.x[0] - a.x) * f,
-            a.x + (self.x[1] - a.x) * f,
-            a.y + (self.y[0] - a.y) * f,
-            a.y + (self.y[1] - a.y) * f,
-        )
-    }
-
-    /// Moves the view by a screen drag of `delta` points (the world follows
-    /// the pointer).
-    pub fn pan_by(&self, rect: Rect, delta: Vec2) -> Self {
-        let s = self.size();
-        let dx = -f64::from(delta.x / rect.width()) * s.x;
-        let dy = f64::from(delta.y / rect.height()) * s.y;
-        self.centered_on(self.center() + DVec2::new(dx, dy))
     }
 }
 

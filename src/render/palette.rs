@@ -74,11 +74,6 @@ pub fn to_u8(c: Rgba) -> [u8; 4] {
     c.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8)
 }
 
-/// The same colour at another opacity.
-pub fn with_alpha(c: Rgba, alpha: f32) -> Rgba {
-    [c[0], c[1], c[2], alpha]
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -226,11 +226,11 @@ impl WorldRenderer {
         let lines = GrowBuffer::new(device, "circumnav lines", storage, 4096 * 48);
         let bind_group = make_bind_group(device, &bgl, &globals, &arrows, &lines);
         let marker_attrs = wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Float32x4];
+        // Every pipeline: triangle lists, alpha blending, no culling.
         let make = |label: &str,
                     module: &wgpu::ShaderModule,
-                    vs: &str,
-                    topology: wgpu::PrimitiveTopology,
-                    layout_v: Option<wgpu::VertexBufferLayout<'_>>| {
+                    (vs, fs): (&str, &str),
+                    vertices: Option<wgpu::VertexBufferLayout<'_>>| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&layout),
@@ -238,11 +238,11 @@ impl WorldRenderer {
                     module,
                     entry_point: Some(vs),
                     compilation_options: Default::default(),
-                    buffers: &[layout_v],
+                    buffers: &[vertices],
                 },
                 fragment: Some(wgpu::FragmentState {
                     module,
-                    entry_point: Some("fs_main"),
+                    entry_point: Some(fs),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format,
@@ -250,11 +250,7 @@ impl WorldRenderer {
                         write_mask: wgpu::ColorWrites::ALL,
                     })],
                 }),
-                primitive: wgpu::PrimitiveState {
-                    topology,
-                    cull_mode: None,
-                    ..Default::default()
-                },
+                primitive: wgpu::PrimitiveState::default(),
                 depth_stencil: None,
                 multisample: wgpu::MultisampleState {
                     count: sample_count.max(1),
@@ -264,53 +260,19 @@ impl WorldRenderer {
                 cache: None,
             })
         };
-        let quiver_pipeline = make(
-            "circumnav quiver",
-            &quiver_module,
-            "vs_main",
-            wgpu::PrimitiveTopology::TriangleList,
-            None,
-        );
-        let fill_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("circumnav pixel fill"),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &quiver_module,
-                entry_point: Some("vs_fill"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &quiver_module,
-                entry_point: Some("fs_fill"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState {
-                count: sample_count.max(1),
-                ..Default::default()
-            },
-            multiview_mask: None,
-            cache: None,
-        });
+        let quiver = &quiver_module;
+        let quiver_pipeline = make("circumnav quiver", quiver, ("vs_main", "fs_main"), None);
+        let fill_pipeline = make("circumnav pixel fill", quiver, ("vs_fill", "fs_fill"), None);
         let line_pipeline = make(
             "circumnav lines",
             &scene_module,
-            "vs_line",
-            wgpu::PrimitiveTopology::TriangleList,
+            ("vs_line", "fs_main"),
             None,
         );
         let marker_pipeline = make(
             "circumnav markers",
             &scene_module,
-            "vs_marker",
-            wgpu::PrimitiveTopology::TriangleList,
+            ("vs_marker", "fs_main"),
             Some(wgpu::VertexBufferLayout {
                 array_stride: std::mem::size_of::<MarkerVertex>() as u64,
                 step_mode: wgpu::VertexStepMode::Vertex,

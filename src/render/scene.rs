@@ -102,35 +102,18 @@ impl Marker {
 /// pixels.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Shape {
-    /// An open polyline (stroke).
+    /// An open polyline (stroke); a circle's outline is one of
+    /// [`CIRCLE_SEGMENTS`] segments ([`circle_points`]).
     Polyline {
         /// Its points.
         points: Vec<DVec2>,
         /// Line width, pixels.
         width_px: f32,
     },
-    /// A circle's outline (stroke), [`CIRCLE_SEGMENTS`] straight segments.
-    Circle {
-        /// Centre.
-        center: DVec2,
-        /// Radius, world units.
-        radius: f64,
-        /// Line width, pixels.
-        width_px: f32,
-    },
-    /// A filled disk of a world radius (fill).
-    Disk {
-        /// Centre.
-        center: DVec2,
-        /// Radius, world units.
-        radius: f64,
-    },
-    /// A filled axis-aligned rectangle between two corners (fill).
-    Rect {
-        /// One corner.
-        a: DVec2,
-        /// The opposite corner.
-        b: DVec2,
+    /// A filled convex polygon (fill): a disk, a rectangle.
+    Fill {
+        /// Its corners, in order around it.
+        points: Vec<DVec2>,
     },
     /// A marker of a pixel size at a world point (fill), over an
     /// [`palette::OUTLINE`] copy of itself `outline_px` across when that is
@@ -190,70 +173,47 @@ impl Item {
     /// Whether it is drawn in the stroke pass (lines, outlines) rather
     /// than the fill pass.
     pub fn is_stroke(&self) -> bool {
-        matches!(self.shape, Shape::Polyline { .. } | Shape::Circle { .. })
+        matches!(self.shape, Shape::Polyline { .. })
     }
 
     /// A stroke's width in pixels (0 for a fill).
     pub fn width_px(&self) -> f32 {
         match self.shape {
-            Shape::Polyline { width_px, .. } | Shape::Circle { width_px, .. } => width_px,
+            Shape::Polyline { width_px, .. } => width_px,
             _ => 0.0,
         }
     }
 
     /// A stroke's straight segments, in order (none for a fill).
     pub fn for_each_segment(&self, mut f: impl FnMut(DVec2, DVec2)) {
-        match &self.shape {
-            Shape::Polyline { points, .. } => {
-                for w in points.windows(2) {
-                    f(w[0], w[1]);
-                }
+        if let Shape::Polyline { points, .. } = &self.shape {
+            for w in points.windows(2) {
+                f(w[0], w[1]);
             }
-            Shape::Circle { center, radius, .. } => {
-                let mut prev = None;
-                for p in circle_points(*center, *radius) {
-                    if let Some(q) = prev {
-                        f(q, p);
-                    }
-                    prev = Some(p);
-                }
-            }
-            _ => {}
         }
     }
 
     /// A fill's triangles with their colours, in drawing order (none for a
-    /// stroke): a marker's rim first, then the marker.
+    /// stroke): a polygon as a fan from its first corner; a marker's rim
+    /// first, then the marker.
     pub fn for_each_triangle(&self, mut f: impl FnMut([FillVertex; 3], Rgba)) {
-        let world = |at: DVec2| FillVertex {
-            at,
-            offset_px: [0.0, 0.0],
-        };
+        let at = |at: DVec2, offset_px: [f32; 2]| FillVertex { at, offset_px };
         match &self.shape {
-            Shape::Disk { center, radius } => {
-                let pts: Vec<DVec2> = circle_points(*center, *radius).collect();
-                for w in pts.windows(2) {
-                    f([world(*center), world(w[0]), world(w[1])], self.color);
+            Shape::Fill { points } => {
+                for w in points.get(1..).unwrap_or_default().windows(2) {
+                    let z = [0.0; 2];
+                    f([at(points[0], z), at(w[0], z), at(w[1], z)], self.color);
                 }
             }
-            Shape::Rect { a, b } => {
-                let (c, d) = (DVec2::new(b.x, a.y), DVec2::new(a.x, b.y));
-                f([world(*a), world(c), world(*b)], self.color);
-                f([world(*a), world(*b), world(d)], self.color);
-            }
             Shape::Marker {
-                at,
+                at: p,
                 kind,
                 size_px,
                 outline_px,
             } => {
                 let mut marker = |size: f32, color: Rgba| {
                     for t in kind.triangles(size) {
-                        let v = |o: [f32; 2]| FillVertex {
-                            at: *at,
-                            offset_px: o,
-                        };
-                        f([v(t[0]), v(t[1]), v(t[2])], color);
+                        f(t.map(|o| at(*p, o)), color);
                     }
                 };
                 if outline_px > size_px {
@@ -261,7 +221,7 @@ impl Item {
                 }
                 marker(*size_px, self.color);
             }
-            Shape::Polyline { .. } | Shape::Circle { .. } => {}
+            Shape::Polyline { .. } => {}
         }
     }
 }
@@ -308,25 +268,7 @@ pub enum Trails<'a> {
     },
 }
 
-/// What [`Scene::world`] draws of a world.
-#[derive(Clone, Copy)]
-pub struct WorldPicture<'a> {
-    /// The world now.
-    pub world: &'a World,
-    /// The trails.
-    pub trails: Trails<'a>,
-    /// The vehicles (and the legend naming them).
-    pub vehicles: bool,
-}
-
 impl Scene {
-    /// Empties the scene, keeping its allocations.
-    pub fn clear(&mut self) {
-        self.items.clear();
-        self.labels.clear();
-        self.legend.clear();
-    }
-
     /// Adds an item.
     pub fn push(&mut self, role: Role, color: Rgba, shape: Shape) {
         self.items.push(Item { role, color, shape });
@@ -347,17 +289,14 @@ impl Scene {
 
     /// A circle's outline.
     pub fn circle(&mut self, role: Role, center: DVec2, radius: f64, color: Rgba, width_px: f32) {
-        let shape = Shape::Circle {
-            center,
-            radius,
-            width_px,
-        };
-        self.push(role, color, shape);
+        let points = circle_points(center, radius).collect();
+        self.push(role, color, Shape::Polyline { points, width_px });
     }
 
     /// A filled axis-aligned rectangle between corners `a` and `b`.
     pub fn rect(&mut self, role: Role, a: DVec2, b: DVec2, color: Rgba) {
-        self.push(role, color, Shape::Rect { a, b });
+        let points = vec![a, DVec2::new(b.x, a.y), b, DVec2::new(a.x, b.y)];
+        self.push(role, color, Shape::Fill { points });
     }
 
     /// A marker of `size_px` pixels at a world point, without a rim.
@@ -406,11 +345,8 @@ impl Scene {
     /// name.
     pub fn obstacle(&mut self, i: usize, o: &Obstacle) {
         let role = Role::Obstacle(i);
-        let shape = Shape::Disk {
-            center: o.center,
-            radius: o.radius,
-        };
-        self.push(role, palette::OBSTACLE_FILL, shape);
+        let points = circle_points(o.center, o.radius).collect();
+        self.push(role, palette::OBSTACLE_FILL, Shape::Fill { points });
         self.circle(role, o.center, o.radius, palette::OBSTACLE, 2.0);
         let half = o.radius * o.activation.half_radius_fraction();
         self.circle(role, o.center, half, palette::OBSTACLE_HALF, 1.0);
@@ -450,10 +386,9 @@ impl Scene {
     }
 
     /// The world now: obstacles, path and band, target, and (with
-    /// `vehicles`) every flight and a legend naming them; trails as asked.
-    pub fn world(picture: &WorldPicture<'_>) -> Self {
+    /// `vehicles`) every flight and a legend naming them; `trails` as asked.
+    pub fn world(world: &World, trails: Trails<'_>, vehicles: bool) -> Self {
         let mut s = Self::default();
-        let world = picture.world;
         let scenario = world.scenario();
         let target = world.target().position;
         for (i, o) in scenario.obstacles.iter().enumerate() {
@@ -462,7 +397,7 @@ impl Scene {
         let r = scenario.guidance.standoff_radius;
         s.standoff(target, r);
         s.band(target, r, scenario.epsilon());
-        let target_trail: Vec<DVec2> = match picture.trails {
+        let target_trail: Vec<DVec2> = match trails {
             Trails::None => Vec::new(),
             Trails::Series => {
                 let series = world.flights().first().map_or(&[][..], |f| f.series());
@@ -473,11 +408,11 @@ impl Scene {
             Trails::Given { target, .. } => target.to_vec(),
         };
         s.target(target, &target_trail);
-        if !picture.vehicles {
+        if !vehicles {
             return s;
         }
         for (i, f) in world.flights().iter().enumerate() {
-            let trail: Vec<DVec2> = match picture.trails {
+            let trail: Vec<DVec2> = match trails {
                 Trails::None => Vec::new(),
                 Trails::Series => std::iter::once(scenario.vehicle.start)
                     .chain(f.series().iter().map(|x| x.position))
@@ -496,13 +431,6 @@ impl Scene {
     pub fn retain(&mut self, mut keep: impl FnMut(Role) -> bool) {
         self.items.retain(|i| keep(i.role));
         self.labels.retain(|l| keep(l.role));
-    }
-
-    /// The scene without the parts of `role` (tests leave one part out).
-    pub fn without(&self, role: Role) -> Self {
-        let mut s = self.clone();
-        s.retain(|r| r != role);
-        s
     }
 
     /// The items of `role`, in order.

@@ -68,17 +68,6 @@ impl WorldView {
         DVec2::new(self.x[1] - self.x[0], self.y[1] - self.y[0])
     }
 
-    /// The same view moved so that its centre is `center`.
-    pub fn centered_on(&self, center: DVec2) -> Self {
-        let d = center - self.center();
-        Self::from_extent(
-            self.x[0] + d.x,
-            self.x[1] + d.x,
-            self.y[0] + d.y,
-            self.y[1] + d.y,
-        )
-    }
-
     /// Where a world point lands in a picture of `size` pixels (or points):
     /// x from the left, y from the top.
     pub fn to_pixels(&self, size: [f32; 2], p: DVec2) -> [f32; 2] {
@@ -87,11 +76,6 @@ impl WorldView {
         let v = (p.y - self.y[0]) / s.y;
         let [w, h] = size.map(f64::from);
         [(u * w) as f32, ((1.0 - v) * h) as f32]
-    }
-
-    /// Pixels (or points) per world unit along x in a picture `width` wide.
-    pub fn pixels_per_unit(&self, width: f32) -> f64 {
-        f64::from(width) / self.size().x
     }
 
     /// The grid and tick positions along x and y: about eight a side, at a
@@ -165,6 +149,5 @@ mod tests {
             v.to_pixels([400.0, 200.0], DVec2::new(-9.0, 7.0)),
             [0.0, 0.0]
         );
-        assert_eq!(v.pixels_per_unit(400.0), 20.0);
     }
 }

@@ -15,7 +15,7 @@ use glam::DVec2;
 
 use crate::field::batch::BatchSpec;
 use crate::render::painter::{self, to_color32};
-use crate::render::scene::{Role, Scene, Trails, WorldPicture};
+use crate::render::scene::{Role, Scene, Trails};
 use crate::render::{
     ArrowMode, ColorLegend, Quiver, QuiverGrid, QuiverStyle, WorldCallback, WorldFrame, WorldView,
     overlay, palette,
@@ -405,14 +405,14 @@ fn draw(
         .iter()
         .map(|tr| decimated(tr.points(), min))
         .collect();
-    let mut scene = Scene::world(&WorldPicture {
+    let mut scene = Scene::world(
         world,
-        trails: Trails::Given {
+        Trails::Given {
             target: &target_trail,
             flights: &trails,
         },
-        vehicles: true,
-    });
+        true,
+    );
     scene.grid(v);
     scene.retain(|role| !state.leave_out.0.contains(&role));
     let frame = std::sync::Arc::new(WorldFrame {
