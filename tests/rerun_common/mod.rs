@@ -306,3 +306,51 @@ pub fn read(rrd: &Path) -> Recording {
         blueprint,
     }
 }
+
+const COLOURS: &str = r#"
+import json, sys
+from rerun.experimental import RrdReader
+
+out = {}
+for chunk in RrdReader(sys.argv[1]).stream():
+    if not chunk.is_static or chunk.entity_path.startswith("/__"):
+        continue
+    batch = chunk.to_record_batch()
+    for name in batch.column_names:
+        if name.endswith(":colors"):
+            colours = [c for row in batch.column(name).to_pylist() if row for c in row]
+            out.setdefault(chunk.entity_path, {}).setdefault(name, []).extend(colours)
+json.dump(out, sys.stdout)
+"#;
+
+/// The static colours of a recording, read back with
+/// `rerun.experimental.RrdReader`: entity path → component column (e.g.
+/// `Points2D:colors`) → every colour logged there, as 8-bit sRGB RGBA.
+pub fn static_colours(rrd: &Path) -> BTreeMap<String, BTreeMap<String, Vec<[u8; 4]>>> {
+    let script = rrd.with_extension("colours.py");
+    std::fs::write(&script, COLOURS).expect("write the colour reader script");
+    let out = Command::new(venv().join("bin/python"))
+        .arg(&script)
+        .arg(rrd)
+        .output()
+        .expect("run the rerun reader");
+    let _ = std::fs::remove_file(&script);
+    assert!(
+        out.status.success(),
+        "reading the colours of {} with RrdReader failed:\n{}",
+        rrd.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: BTreeMap<String, BTreeMap<String, Vec<u32>>> =
+        serde_json::from_slice(&out.stdout).expect("reader JSON");
+    // rerun packs a colour as 0xRRGGBBAA.
+    v.into_iter()
+        .map(|(path, cols)| {
+            let cols = cols
+                .into_iter()
+                .map(|(c, list)| (c, list.into_iter().map(u32::to_be_bytes).collect()))
+                .collect();
+            (path, cols)
+        })
+        .collect()
+}
