@@ -354,3 +354,44 @@ pub fn static_colours(rrd: &Path) -> BTreeMap<String, BTreeMap<String, Vec<[u8; 
         })
         .collect()
 }
+
+const ARROWS: &str = r#"
+import json, sys
+from rerun.experimental import RrdReader
+
+rows = []
+for chunk in RrdReader(sys.argv[1]).stream():
+    if chunk.is_static or chunk.entity_path != sys.argv[2]:
+        continue
+    batch = chunk.to_record_batch()
+    steps = batch.column("step").to_pylist()
+    origins = batch.column("Arrows2D:origins").to_pylist()
+    vectors = batch.column("Arrows2D:vectors").to_pylist()
+    rows.extend([s, o, v] for s, o, v in zip(steps, origins, vectors))
+rows.sort(key=lambda r: r[0])
+json.dump(rows, sys.stdout)
+"#;
+
+/// One row of logged arrows: the step, then each arrow's origin and vector.
+pub type ArrowRow = (i64, Vec<[f32; 2]>, Vec<[f32; 2]>);
+
+/// The temporal `Arrows2D` rows of `entity` (e.g. `/world/field`), by step,
+/// read back with `rerun.experimental.RrdReader`.
+pub fn arrows(rrd: &Path, entity: &str) -> Vec<ArrowRow> {
+    let script = rrd.with_extension("arrows.py");
+    std::fs::write(&script, ARROWS).expect("write the arrow reader script");
+    let out = Command::new(venv().join("bin/python"))
+        .arg(&script)
+        .arg(rrd)
+        .arg(entity)
+        .output()
+        .expect("run the rerun reader");
+    let _ = std::fs::remove_file(&script);
+    assert!(
+        out.status.success(),
+        "reading the arrows of {} with RrdReader failed:\n{}",
+        rrd.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("reader JSON")
+}
