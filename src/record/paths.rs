@@ -27,10 +27,6 @@ pub const FIELD: &str = "world/field";
 /// Text events: convergence, obstacles, warnings, metrics, interruption.
 pub const EVENTS: &str = "events";
 
-/// Static: the obstacles' half-activation rings (the scene's faint ring
-/// where the activation falls to one half).
-pub const OBSTACLE_RINGS: &str = "world/obstacles/activation";
-
 /// The part of a flight's entity paths that names it: the law's name
 /// (escaped as an entity path part) for a law's first vehicle, as the laws
 /// fly today, and `<law>/<vehicle>` for vehicle 1 and on (formations).

@@ -38,6 +38,16 @@ pub const TEXT: Rgba = [0.1, 0.1, 0.1, 1.0];
 pub const SELECTION: Rgba = [1.0, 170.0 / 255.0, 0.0, 1.0];
 /// What a plot greys out (sweep points with feasibility warnings).
 pub const SHADE: Rgba = [0.45, 0.45, 0.45, 0.22];
+/// [`SHADE`]'s entry in a legend (more opaque, to be read as a line).
+pub const SHADE_LEGEND: Rgba = [0.45, 0.45, 0.45, 0.6];
+/// A heatmap cell whose figure is null.
+pub const NULL_CELL: Rgba = [0.6, 0.6, 0.6, 1.0];
+/// The veil over a heatmap cell with feasibility warnings.
+pub const VEIL: Rgba = [1.0, 1.0, 1.0, 0.45];
+/// The dot on a veiled heatmap cell.
+pub const VEIL_DOT: Rgba = [0.15, 0.15, 0.15, 0.8];
+/// The veiled cells' entry in a legend.
+pub const VEIL_LEGEND: Rgba = [0.2, 0.2, 0.2, 0.8];
 
 /// The flights' hues by law index (the law's place among the laws flown),
 /// repeating after the last. With the scenario's order of the built-in laws

@@ -141,7 +141,7 @@ fn line_figure(sweep: &Sweep, results: &[PointResult], metric: &str) -> Figure {
     if results.iter().any(|r| !r.warnings.is_empty()) {
         scene.legend.push((
             "grey: feasibility warnings".to_owned(),
-            [0.45, 0.45, 0.45, 0.6],
+            palette::SHADE_LEGEND,
         ));
     }
     let mut fig = Figure::new(
@@ -205,20 +205,20 @@ fn heatmap_figure(sweep: &Sweep, results: &[PointResult], metric: &str, li: usiz
                 let c = viridis(scale.normalize(v as f32, range));
                 [c[0], c[1], c[2], 1.0]
             }
-            None => [0.6, 0.6, 0.6, 1.0],
+            None => palette::NULL_CELL,
         };
         scene.rect(Role::Plot, a, b, color);
         if !r.warnings.is_empty() {
-            scene.rect(Role::Plot, a, b, [1.0, 1.0, 1.0, 0.45]);
+            scene.rect(Role::Plot, a, b, palette::VEIL);
             let mid = 0.5 * (a + b);
-            scene.marker(Role::Plot, mid, Marker::Dot, 3.0, [0.15, 0.15, 0.15, 0.8]);
+            scene.marker(Role::Plot, mid, Marker::Dot, 3.0, palette::VEIL_DOT);
         }
     }
     let law = sweep.base.laws[li];
     if results.iter().any(|r| !r.warnings.is_empty()) {
         scene.legend = vec![(
             "veiled, dotted: feasibility warnings".to_owned(),
-            [0.2, 0.2, 0.2, 0.8],
+            palette::VEIL_LEGEND,
         )];
     }
     let mut fig = Figure::new(
