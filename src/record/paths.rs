@@ -74,3 +74,23 @@ pub fn metric(flight: &str, key: &str) -> String {
 
 /// How often the metric series are logged, in simulated seconds.
 pub const METRICS_EVERY_S: f64 = 1.0;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_flight_is_named_by_its_law_and_vehicle() {
+        let id = |vehicle| FlightId { law: 1, vehicle };
+        assert_eq!(flight("gvf-sum", id(0)), "gvf-sum");
+        assert_eq!(flight("gvf-sum", id(2)), "gvf-sum/2");
+        assert_eq!(
+            vehicle(&flight("gvf-sum", id(2))),
+            "world/vehicles/gvf-sum/2"
+        );
+        // A law's own name cannot add a level to the path.
+        let odd = flight("my/law", id(0));
+        let parts = rerun::EntityPath::parse_forgiving(&vehicle(&odd));
+        assert_eq!(parts.len(), 3, "{odd}");
+    }
+}
