@@ -37,7 +37,7 @@ fn seed_pulse_recording_passes_the_official_checks() {
     let mut statics = vec![
         "/scenario".to_owned(),
         "/world".to_owned(),
-        "/world/standoff".to_owned(),
+        "/world/path".to_owned(),
         "/world/target".to_owned(),
     ];
     for law in LAWS {

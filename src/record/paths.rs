@@ -1,5 +1,8 @@
 //! The entity paths and timelines of a recording (one place, so the
-//! blueprint, the logger and the docs agree).
+//! blueprint, the logger and the docs agree). A flight's paths are named by
+//! [`flight`], from its law's name and its [`FlightId`].
+
+use crate::sim::FlightId;
 
 /// Timeline: simulated time `t_k = k·dt`, in seconds.
 pub const SIM_TIME: &str = "sim_time";
@@ -16,45 +19,78 @@ pub const OBSTACLES: &str = "world/obstacles";
 pub const OBSTACLE_CENTERS: &str = "world/obstacles/centers";
 /// Per step: the target's position `c_k`.
 pub const TARGET: &str = "world/target";
-/// Per step: the standoff circle of radius `r` (static geometry around the
+/// Per step: the path and its ±ε band (static geometry around the
 /// origin, moved to the target by a per-step translation).
-pub const STANDOFF: &str = "world/standoff";
+pub const PATH: &str = "world/path";
 /// Every `--field-every` seconds: the quiver, centred on the target.
 pub const FIELD: &str = "world/field";
 /// Text events: convergence, obstacles, warnings, metrics, interruption.
 pub const EVENTS: &str = "events";
 
-/// Per step: a vehicle's position `p_k` (drawn with a trail).
-pub fn vehicle(law: &str) -> String {
-    format!("world/vehicles/{law}")
+/// The part of a flight's entity paths that names it: the law's name
+/// (escaped as an entity path part) for a law's first vehicle, as the laws
+/// fly today, and `<law>/<vehicle>` for vehicle 1 and on (formations).
+pub fn flight(name: &str, id: FlightId) -> String {
+    let law = rerun::EntityPathPart::new(name).escaped_string();
+    if id.vehicle == 0 {
+        law
+    } else {
+        format!("{law}/{}", id.vehicle)
+    }
+}
+
+/// Per step: a vehicle's position `p_k` (drawn with a trail); `flight` is
+/// [`flight`]'s.
+pub fn vehicle(flight: &str) -> String {
+    format!("world/vehicles/{flight}")
 }
 
 /// Per step: a vehicle's heading, as an arrow from its position.
-pub fn heading(law: &str) -> String {
-    format!("world/vehicles/{law}/heading")
+pub fn heading(flight: &str) -> String {
+    format!("world/vehicles/{flight}/heading")
 }
 
 /// Per step: the signed radial error `e_k = |p_k − c_k| − r`.
-pub fn radial_error(law: &str) -> String {
-    format!("plots/radial_error/{law}")
+pub fn radial_error(flight: &str) -> String {
+    format!("plots/radial_error/{flight}")
 }
 
 /// Per step: the turn rate `θ̇_k`.
-pub fn turn_rate(law: &str) -> String {
-    format!("plots/turn_rate/{law}")
+pub fn turn_rate(flight: &str) -> String {
+    format!("plots/turn_rate/{flight}")
 }
 
 /// Per step: `wrap(θ_c − θ_k)`, the commanded minus the actual heading
 /// (0 where the field is zero and the vehicle holds its heading).
-pub fn heading_error(law: &str) -> String {
-    format!("plots/heading_error/{law}")
+pub fn heading_error(flight: &str) -> String {
+    format!("plots/heading_error/{flight}")
 }
 
-/// Every second of simulated time and at the end: metric `key` of a law
+/// Every second of simulated time and at the end: metric `key` of a flight
 /// over the samples so far (one series per declared metric).
-pub fn metric(law: &str, key: &str) -> String {
-    format!("metrics/{key}/{law}")
+pub fn metric(flight: &str, key: &str) -> String {
+    format!("metrics/{key}/{flight}")
 }
 
 /// How often the metric series are logged, in simulated seconds.
 pub const METRICS_EVERY_S: f64 = 1.0;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_flight_is_named_by_its_law_and_vehicle() {
+        let id = |vehicle| FlightId { law: 1, vehicle };
+        assert_eq!(flight("gvf-sum", id(0)), "gvf-sum");
+        assert_eq!(flight("gvf-sum", id(2)), "gvf-sum/2");
+        assert_eq!(
+            vehicle(&flight("gvf-sum", id(2))),
+            "world/vehicles/gvf-sum/2"
+        );
+        // A law's own name cannot add a level to the path.
+        let odd = flight("my/law", id(0));
+        let parts = rerun::EntityPath::parse_forgiving(&vehicle(&odd));
+        assert_eq!(parts.len(), 3, "{odd}");
+    }
+}

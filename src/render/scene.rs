@@ -1,20 +1,59 @@
-//! The scene around the quiver, as plain data in world coordinates: line
-//! segments (pixel widths) and filled marker triangles (pixel or world
-//! sizes). Helpers build the standard pieces: standoff circle, target,
-//! vehicles, obstacles, grid.
+//! One description of what a world looks like, as plain data in world
+//! coordinates: the path (any shape, maths §10) and its ±ε band, the
+//! obstacles with their half-activation ring, the target and its trail,
+//! each flight's vehicle and trail, labels and the legend. [`Scene::world`]
+//! builds it from a [`World`]; the quiver rides beside it in a
+//! [`super::WorldFrame`].
+//!
+//! Every output draws this one description: the GPU renderer
+//! ([`super::renderer`]), egui's painter when there is no GPU renderer
+//! ([`super::painter`]), the PNG figures (the GPU renderer offscreen), and
+//! the recorder, which turns it into rerun archetypes (`crate::record`).
+//! Each item says what it is ([`Role`]), so a recording can put it on its
+//! entity and a test can leave one part out.
+//!
+//! Drawing order, the same in every output: first every stroke (lines and
+//! circle outlines) in the order of [`Scene::items`], then every fill
+//! (disks, rectangles, markers) in that order; the labels and the legend
+//! over everything.
 
 use glam::DVec2;
 
 use crate::field::Obstacle;
-use crate::sim::World;
+use crate::field::path::PathGeometry;
+use crate::sim::{FlightId, World};
 
-use super::gpu_types::{LineInstance, MarkerVertex};
-use super::{WorldView, overlay, palette};
+use super::palette::{self, Rgba};
+use super::view::WorldView;
 
-/// Segments used for a full circle.
+/// Segments used for a full circle (outline or disk).
 pub const CIRCLE_SEGMENTS: usize = 128;
 
-/// A marker's shape (its size is in pixels).
+/// What an item of the scene shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Role {
+    /// Grid lines at the axes' ticks.
+    Grid,
+    /// The path the vehicles converge to.
+    Path,
+    /// The edges of the band `|e| ≤ ε` around the path.
+    Band,
+    /// Obstacle `i` of the scenario (fill, keep-out circle, half-activation
+    /// ring, centre).
+    Obstacle(usize),
+    /// The target's marker.
+    Target,
+    /// The target's trail.
+    TargetTrail,
+    /// A flight's vehicle marker.
+    Vehicle(FlightId),
+    /// A flight's trail.
+    Trail(FlightId),
+    /// Anything of a figure that is not a world (plot lines, heatmap cells).
+    Plot,
+}
+
+/// A marker's shape; its size is in pixels, whatever the zoom.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Marker {
     /// A vehicle: an isosceles triangle pointing along `heading` (radians,
@@ -29,211 +68,427 @@ pub enum Marker {
     Dot,
 }
 
-/// Lines and markers to draw over the arrows, in order.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Scene {
-    /// Line segments.
-    pub lines: Vec<LineInstance>,
-    /// Filled triangles, three vertices each (drawn after the lines).
-    pub markers: Vec<MarkerVertex>,
-}
-
-fn f2(p: DVec2) -> [f32; 2] {
-    [p.x as f32, p.y as f32]
-}
-
-impl Scene {
-    /// Empties the scene, keeping its allocations.
-    pub fn clear(&mut self) {
-        self.lines.clear();
-        self.markers.clear();
-    }
-
-    /// One segment.
-    pub fn segment(&mut self, a: DVec2, b: DVec2, color: [f32; 4], width_px: f32) {
-        self.lines.push(LineInstance {
-            a: f2(a),
-            b: f2(b),
-            color,
-            width_px,
-            _pad: [0.0; 3],
-        });
-    }
-
-    /// An open polyline.
-    pub fn polyline(&mut self, points: &[DVec2], color: [f32; 4], width_px: f32) {
-        for w in points.windows(2) {
-            self.segment(w[0], w[1], color, width_px);
-        }
-    }
-
-    /// A circle outline.
-    pub fn circle(&mut self, center: DVec2, radius: f64, color: [f32; 4], width_px: f32) {
-        let pts: Vec<DVec2> = (0..=CIRCLE_SEGMENTS)
-            .map(|i| {
-                let a = i as f64 / CIRCLE_SEGMENTS as f64 * std::f64::consts::TAU;
-                center + radius * DVec2::new(a.cos(), a.sin())
-            })
-            .collect();
-        self.polyline(&pts, color, width_px);
-    }
-
-    /// A filled disk of a world radius.
-    pub fn disk(&mut self, center: DVec2, radius: f64, color: [f32; 4]) {
-        let at = |i: usize| {
-            let a = i as f64 / CIRCLE_SEGMENTS as f64 * std::f64::consts::TAU;
-            f2(center + radius * DVec2::new(a.cos(), a.sin()))
-        };
-        for i in 0..CIRCLE_SEGMENTS {
-            for anchor in [f2(center), at(i), at(i + 1)] {
-                self.markers.push(MarkerVertex {
-                    anchor,
-                    offset_px: [0.0, 0.0],
-                    color,
-                });
-            }
-        }
-    }
-
-    /// A marker of `size_px` pixels at a world point.
-    pub fn marker(&mut self, at: DVec2, shape: Marker, size_px: f32, color: [f32; 4]) {
-        let anchor = f2(at);
-        let mut tri = |a: [f32; 2], b: [f32; 2], c: [f32; 2]| {
-            for offset_px in [a, b, c] {
-                self.markers.push(MarkerVertex {
-                    anchor,
-                    offset_px,
-                    color,
-                });
-            }
-        };
+impl Marker {
+    /// The marker's triangles as pixel offsets from its anchor (y up), for a
+    /// marker of "radius" `size_px`.
+    pub fn triangles(self, size_px: f32) -> Vec<[[f32; 2]; 3]> {
         let s = size_px;
-        match shape {
-            Marker::Triangle { heading } => {
+        match self {
+            Self::Triangle { heading } => {
                 let (sn, cs) = (heading.sin() as f32, heading.cos() as f32);
                 let rot = |x: f32, y: f32| [x * cs - y * sn, x * sn + y * cs];
-                tri(
+                vec![[
                     rot(s, 0.0),
                     rot(-0.6 * s, 0.55 * s),
                     rot(-0.6 * s, -0.55 * s),
-                );
+                ]]
             }
-            Marker::Diamond => {
-                tri([s, 0.0], [0.0, s], [-s, 0.0]);
-                tri([s, 0.0], [-s, 0.0], [0.0, -s]);
-            }
-            Marker::Dot => {
+            Self::Diamond => vec![
+                [[s, 0.0], [0.0, s], [-s, 0.0]],
+                [[s, 0.0], [-s, 0.0], [0.0, -s]],
+            ],
+            Self::Dot => {
                 const N: usize = 16;
-                for i in 0..N {
-                    let a0 = i as f32 / N as f32 * std::f32::consts::TAU;
-                    let a1 = (i + 1) as f32 / N as f32 * std::f32::consts::TAU;
-                    tri(
-                        [0.0, 0.0],
-                        [s * a0.cos(), s * a0.sin()],
-                        [s * a1.cos(), s * a1.sin()],
-                    );
+                let at = |i: usize| {
+                    let a = i as f32 / N as f32 * std::f32::consts::TAU;
+                    [s * a.cos(), s * a.sin()]
+                };
+                (0..N).map(|i| [[0.0, 0.0], at(i), at(i + 1)]).collect()
+            }
+        }
+    }
+}
+
+/// How many points a path's outline has at most.
+pub const PATH_POINTS: usize = 720;
+
+/// How far a line path is drawn either side of the target.
+pub const LINE_HALF_LENGTH: f64 = 1e4;
+
+/// `points` moved `by` along each point's normal (the left of the direction
+/// of travel for `by > 0`; the normal from the neighbours, wrapping round
+/// when the polyline closes on itself).
+fn offset_polyline(points: &[DVec2], by: f64) -> Vec<DVec2> {
+    let n = points.len();
+    let closed = n > 2 && points[0] == points[n - 1];
+    (0..n)
+        .map(|i| {
+            let before = match (i, closed) {
+                (0, true) => points[n - 2],
+                (0, false) => points[0],
+                _ => points[i - 1],
+            };
+            let after = match (i + 1 == n, closed) {
+                (true, true) => points[1],
+                (true, false) => points[n - 1],
+                _ => points[i + 1],
+            };
+            let normal = (after - before).perp().normalize_or_zero();
+            points[i] + by * normal
+        })
+        .collect()
+}
+
+/// An item's geometry, in world coordinates; widths and marker sizes in
+/// pixels.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Shape {
+    /// An open polyline (stroke); a circle's outline is one of
+    /// [`CIRCLE_SEGMENTS`] segments ([`circle_points`]).
+    Polyline {
+        /// Its points.
+        points: Vec<DVec2>,
+        /// Line width, pixels.
+        width_px: f32,
+    },
+    /// A filled convex polygon (fill): a disk, a rectangle.
+    Fill {
+        /// Its corners, in order around it.
+        points: Vec<DVec2>,
+    },
+    /// A marker of a pixel size at a world point (fill), over an
+    /// [`palette::OUTLINE`] copy of itself `outline_px` across when that is
+    /// larger than `size_px`.
+    Marker {
+        /// Where.
+        at: DVec2,
+        /// Which shape.
+        kind: Marker,
+        /// Its size, pixels ([`Marker::triangles`]).
+        size_px: f32,
+        /// The size of the rim behind it, pixels (0: none).
+        outline_px: f32,
+    },
+}
+
+/// One vertex of a filled triangle: a world point plus a pixel offset (y
+/// up), so markers keep their size when zooming.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FillVertex {
+    /// The world point.
+    pub at: DVec2,
+    /// Offset from it, pixels, y up.
+    pub offset_px: [f32; 2],
+}
+
+/// The points of a circle's outline, closed ([`CIRCLE_SEGMENTS`] + 1).
+pub fn circle_points(center: DVec2, radius: f64) -> impl Iterator<Item = DVec2> {
+    (0..=CIRCLE_SEGMENTS).map(move |i| {
+        let a = i as f64 / CIRCLE_SEGMENTS as f64 * std::f64::consts::TAU;
+        center + radius * DVec2::new(a.cos(), a.sin())
+    })
+}
+
+/// What a flight is called in legends and labels: its law's name, and
+/// `#k` after it for the law's vehicle k ≥ 1.
+pub fn flight_label(name: &str, id: FlightId) -> String {
+    if id.vehicle == 0 {
+        name.to_owned()
+    } else {
+        format!("{name} #{}", id.vehicle)
+    }
+}
+
+/// One thing drawn: what it is, its colour and its geometry.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Item {
+    /// What it shows.
+    pub role: Role,
+    /// Its colour.
+    pub color: Rgba,
+    /// Its geometry.
+    pub shape: Shape,
+}
+
+impl Item {
+    /// Whether it is drawn in the stroke pass (lines, outlines) rather
+    /// than the fill pass.
+    pub fn is_stroke(&self) -> bool {
+        matches!(self.shape, Shape::Polyline { .. })
+    }
+
+    /// A stroke's width in pixels (0 for a fill).
+    pub fn width_px(&self) -> f32 {
+        match self.shape {
+            Shape::Polyline { width_px, .. } => width_px,
+            _ => 0.0,
+        }
+    }
+
+    /// A stroke's straight segments, in order (none for a fill).
+    pub fn for_each_segment(&self, mut f: impl FnMut(DVec2, DVec2)) {
+        if let Shape::Polyline { points, .. } = &self.shape {
+            for w in points.windows(2) {
+                f(w[0], w[1]);
+            }
+        }
+    }
+
+    /// A fill's triangles with their colours, in drawing order (none for a
+    /// stroke): a polygon as a fan from its first corner; a marker's rim
+    /// first, then the marker.
+    pub fn for_each_triangle(&self, mut f: impl FnMut([FillVertex; 3], Rgba)) {
+        let at = |at: DVec2, offset_px: [f32; 2]| FillVertex { at, offset_px };
+        match &self.shape {
+            Shape::Fill { points } => {
+                for w in points.get(1..).unwrap_or_default().windows(2) {
+                    let z = [0.0; 2];
+                    f([at(points[0], z), at(w[0], z), at(w[1], z)], self.color);
                 }
             }
+            Shape::Marker {
+                at: p,
+                kind,
+                size_px,
+                outline_px,
+            } => {
+                let mut marker = |size: f32, color: Rgba| {
+                    for t in kind.triangles(size) {
+                        f(t.map(|o| at(*p, o)), color);
+                    }
+                };
+                if outline_px > size_px {
+                    marker(*outline_px, palette::OUTLINE);
+                }
+                marker(*size_px, self.color);
+            }
+            Shape::Polyline { .. } => {}
+        }
+    }
+}
+
+/// A text at a world point, drawn centred just above it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Label {
+    /// What it names.
+    pub role: Role,
+    /// The world point it stands on.
+    pub at: DVec2,
+    /// The text.
+    pub text: String,
+    /// Its colour.
+    pub color: Rgba,
+}
+
+/// What a world (or a plot) looks like: items, labels and the legend.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Scene {
+    /// The items, in drawing order (strokes first, then fills; see the
+    /// module's doc).
+    pub items: Vec<Item>,
+    /// Texts on the picture.
+    pub labels: Vec<Label>,
+    /// The legend: a name and a line colour each (the flights, the target).
+    pub legend: Vec<(String, Rgba)>,
+}
+
+/// Which trails a world's scene shows.
+#[derive(Clone, Copy, Debug)]
+pub enum Trails<'a> {
+    /// None.
+    None,
+    /// The world's recorded series ([`World::record_series`]), from the
+    /// start.
+    Series,
+    /// These: the target's, then one per flight in the world's order.
+    Given {
+        /// The target's trail.
+        target: &'a [DVec2],
+        /// One per flight.
+        flights: &'a [Vec<DVec2>],
+    },
+}
+
+impl Scene {
+    /// Adds an item.
+    pub fn push(&mut self, role: Role, color: Rgba, shape: Shape) {
+        self.items.push(Item { role, color, shape });
+    }
+
+    /// An open polyline (nothing for fewer than two points).
+    pub fn polyline(&mut self, role: Role, points: &[DVec2], color: Rgba, width_px: f32) {
+        if points.len() >= 2 {
+            let points = points.to_vec();
+            self.push(role, color, Shape::Polyline { points, width_px });
         }
     }
 
-    /// Grid lines at the axes' tick positions over the view.
-    pub fn grid(&mut self, view: &WorldView, color: [f32; 4]) {
-        for x in overlay::nice_ticks(view.x[0], view.x[1], 8) {
-            self.segment(
-                DVec2::new(x, view.y[0]),
-                DVec2::new(x, view.y[1]),
-                color,
-                1.0,
-            );
-        }
-        for y in overlay::nice_ticks(view.y[0], view.y[1], 8) {
-            self.segment(
-                DVec2::new(view.x[0], y),
-                DVec2::new(view.x[1], y),
-                color,
-                1.0,
-            );
-        }
+    /// One straight segment.
+    pub fn segment(&mut self, role: Role, a: DVec2, b: DVec2, color: Rgba, width_px: f32) {
+        self.polyline(role, &[a, b], color, width_px);
     }
 
-    /// The standoff circle of radius `r` around the target.
-    pub fn standoff(&mut self, center: DVec2, r: f64) {
-        self.circle(center, r, palette::STANDOFF, 2.0);
+    /// A circle's outline.
+    pub fn circle(&mut self, role: Role, center: DVec2, radius: f64, color: Rgba, width_px: f32) {
+        let points = circle_points(center, radius).collect();
+        self.push(role, color, Shape::Polyline { points, width_px });
     }
 
-    /// The target marker and its trail.
-    pub fn target(&mut self, position: DVec2, trail: &[DVec2]) {
-        self.polyline(trail, palette::TARGET_TRAIL, 1.5);
-        self.marker(position, Marker::Diamond, 7.0, palette::TARGET);
+    /// A filled axis-aligned rectangle between corners `a` and `b`.
+    pub fn rect(&mut self, role: Role, a: DVec2, b: DVec2, color: Rgba) {
+        let points = vec![a, DVec2::new(b.x, a.y), b, DVec2::new(a.x, b.y)];
+        self.push(role, color, Shape::Fill { points });
     }
 
-    /// A vehicle (heading triangle) and its trail.
-    pub fn vehicle(&mut self, position: DVec2, heading: f64, trail: &[DVec2], color: [f32; 4]) {
-        self.polyline(trail, color, 2.0);
-        self.marker(
-            position,
-            Marker::Triangle { heading },
-            11.0,
-            [0.0, 0.0, 0.0, 1.0],
-        );
-        self.marker(position, Marker::Triangle { heading }, 8.5, color);
-    }
-
-    /// An obstacle: a light keep-out fill, its keep-out circle, and a faint
-    /// ring where the activation falls to one half.
-    pub fn obstacle(&mut self, o: &Obstacle) {
-        self.disk(o.center, o.radius, palette::OBSTACLE_FILL);
-        self.circle(o.center, o.radius, palette::OBSTACLE, 2.0);
-        self.circle(
-            o.center,
-            o.radius * o.activation.half_radius_fraction(),
-            palette::OBSTACLE_HALF,
-            1.0,
-        );
-        self.marker(o.center, Marker::Dot, 2.5, palette::OBSTACLE);
-    }
-
-    /// The whole world now: standoff circle, obstacles, target and every
-    /// vehicle (colours by [`palette::law_color_by_name`]); with `trails`,
-    /// the recorded series (see [`World::record_series`]) as trails.
-    pub fn from_world(world: &World, trails: bool) -> Self {
-        let mut s = Self::default();
-        let target = world.target();
-        let scenario = world.scenario();
-        for o in &scenario.obstacles {
-            s.obstacle(o);
-        }
-        s.standoff(target.position, scenario.path_scale());
-        let target_trail: Vec<DVec2> = if trails {
-            world
-                .flights()
-                .first()
-                .map(|f| {
-                    std::iter::once(scenario.target.start)
-                        .chain(f.series().iter().map(|x| x.target))
-                        .collect()
-                })
-                .unwrap_or_default()
-        } else {
-            Vec::new()
+    /// A marker of `size_px` pixels at a world point, without a rim.
+    pub fn marker(&mut self, role: Role, at: DVec2, kind: Marker, size_px: f32, color: Rgba) {
+        let shape = Shape::Marker {
+            at,
+            kind,
+            size_px,
+            outline_px: 0.0,
         };
-        s.target(target.position, &target_trail);
-        for (i, f) in world.flights().iter().enumerate() {
-            let trail: Vec<DVec2> = if trails {
-                std::iter::once(scenario.vehicle.start)
-                    .chain(f.series().iter().map(|x| x.position))
-                    .collect()
-            } else {
-                Vec::new()
-            };
-            s.vehicle(
-                f.vehicle.position,
-                f.vehicle.heading,
-                &trail,
-                palette::law_color_by_name(f.name(), i),
-            );
+        self.push(role, color, shape);
+    }
+
+    /// Grid lines at the axes' ticks over the view, put first (under
+    /// everything else).
+    pub fn grid(&mut self, view: &WorldView) {
+        let [xs, ys] = view.ticks();
+        let mut grid = Self::default();
+        for x in xs {
+            let (a, b) = (DVec2::new(x, view.y[0]), DVec2::new(x, view.y[1]));
+            grid.segment(Role::Grid, a, b, palette::GRID, 1.0);
         }
+        for y in ys {
+            let (a, b) = (DVec2::new(view.x[0], y), DVec2::new(view.x[1], y));
+            grid.segment(Role::Grid, a, b, palette::GRID, 1.0);
+        }
+        self.items.splice(0..0, grid.items);
+    }
+
+    /// The path: the standoff circle of radius `r` around the target.
+    pub fn standoff(&mut self, center: DVec2, r: f64) {
+        self.circle(Role::Path, center, r, palette::PATH, 2.0);
+    }
+
+    /// The path around the target at `center`, and its band `|e| ≤ ε`: a
+    /// circle as [`Self::standoff`] and [`Self::band`]; another shape as
+    /// its outline ([`PathGeometry::outline`], a line [`LINE_HALF_LENGTH`]
+    /// either side of the target) with the band's edges offset ε along the
+    /// outline's normals.
+    pub fn path(&mut self, geometry: &PathGeometry, center: DVec2, epsilon: f64) {
+        if let Some(r) = geometry.path().circle_radius() {
+            self.standoff(center, r);
+            self.band(center, r, epsilon);
+            return;
+        }
+        for line in geometry.outline(PATH_POINTS, LINE_HALF_LENGTH) {
+            let points: Vec<DVec2> = line.iter().map(|&p| p + center).collect();
+            self.polyline(Role::Path, &points, palette::PATH, 2.0);
+            for side in [-epsilon, epsilon] {
+                let edge = offset_polyline(&points, side);
+                self.polyline(Role::Band, &edge, palette::BAND, 1.0);
+            }
+        }
+    }
+
+    /// The band `|e| ≤ ε` around the standoff circle: circles at `r ± ε`
+    /// (the inner one only where it has a radius).
+    pub fn band(&mut self, center: DVec2, r: f64, epsilon: f64) {
+        if r - epsilon > 0.0 {
+            self.circle(Role::Band, center, r - epsilon, palette::BAND, 1.0);
+        }
+        self.circle(Role::Band, center, r + epsilon, palette::BAND, 1.0);
+    }
+
+    /// Obstacle `i`: a light keep-out fill, its keep-out circle, a faint
+    /// ring where the activation falls to one half, its centre and its
+    /// name.
+    pub fn obstacle(&mut self, i: usize, o: &Obstacle) {
+        let role = Role::Obstacle(i);
+        let points = circle_points(o.center, o.radius).collect();
+        self.push(role, palette::OBSTACLE_FILL, Shape::Fill { points });
+        self.circle(role, o.center, o.radius, palette::OBSTACLE, 2.0);
+        let half = o.radius * o.activation.half_radius_fraction();
+        self.circle(role, o.center, half, palette::OBSTACLE_HALF, 1.0);
+        self.marker(role, o.center, Marker::Dot, 2.5, palette::OBSTACLE);
+        self.labels.push(Label {
+            role,
+            at: o.center + DVec2::new(0.0, o.radius),
+            text: format!("obstacle {i}"),
+            color: palette::OBSTACLE,
+        });
+    }
+
+    /// The target's trail and marker.
+    pub fn target(&mut self, position: DVec2, trail: &[DVec2]) {
+        self.polyline(Role::TargetTrail, trail, palette::TARGET_TRAIL, 1.5);
+        self.marker(
+            Role::Target,
+            position,
+            Marker::Diamond,
+            7.0,
+            palette::TARGET,
+        );
+    }
+
+    /// A flight's trail and vehicle (a heading triangle on a dark rim), in
+    /// its colour ([`palette::flight_color`]).
+    pub fn flight(&mut self, id: FlightId, position: DVec2, heading: f64, trail: &[DVec2]) {
+        let color = palette::flight_color(id);
+        self.polyline(Role::Trail(id), trail, color, 2.0);
+        let shape = Shape::Marker {
+            at: position,
+            kind: Marker::Triangle { heading },
+            size_px: 8.5,
+            outline_px: 11.0,
+        };
+        self.push(Role::Vehicle(id), color, shape);
+    }
+
+    /// The world now: obstacles, path and band, target, and (with
+    /// `vehicles`) every flight and a legend naming them; `trails` as asked.
+    pub fn world(world: &World, trails: Trails<'_>, vehicles: bool) -> Self {
+        let mut s = Self::default();
+        let scenario = world.scenario();
+        let target = world.target().position;
+        for (i, o) in scenario.obstacles.iter().enumerate() {
+            s.obstacle(i, o);
+        }
+        s.path(
+            world.geometry(),
+            target,
+            scenario.epsilon_on(world.geometry()),
+        );
+        let target_trail: Vec<DVec2> = match trails {
+            Trails::None => Vec::new(),
+            Trails::Series => {
+                let series = world.flights().first().map_or(&[][..], |f| f.series());
+                std::iter::once(scenario.target.start)
+                    .chain(series.iter().map(|x| x.target))
+                    .collect()
+            }
+            Trails::Given { target, .. } => target.to_vec(),
+        };
+        s.target(target, &target_trail);
+        if !vehicles {
+            return s;
+        }
+        for (i, f) in world.flights().iter().enumerate() {
+            let trail: Vec<DVec2> = match trails {
+                Trails::None => Vec::new(),
+                Trails::Series => std::iter::once(scenario.vehicle.start)
+                    .chain(f.series().iter().map(|x| x.position))
+                    .collect(),
+                Trails::Given { flights, .. } => flights.get(i).cloned().unwrap_or_default(),
+            };
+            s.flight(f.id, f.vehicle.position, f.vehicle.heading, &trail);
+            let entry = (flight_label(f.name(), f.id), palette::flight_color(f.id));
+            s.legend.push(entry);
+        }
+        s.legend.push(("target".to_owned(), palette::TARGET_TRAIL));
         s
+    }
+
+    /// Keeps the items and labels whose role `keep` accepts.
+    pub fn retain(&mut self, mut keep: impl FnMut(Role) -> bool) {
+        self.items.retain(|i| keep(i.role));
+        self.labels.retain(|l| keep(l.role));
+    }
+
+    /// The items of `role`, in order.
+    pub fn items_of(&self, role: Role) -> impl Iterator<Item = &Item> {
+        self.items.iter().filter(move |i| i.role == role)
     }
 }

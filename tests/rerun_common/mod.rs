@@ -20,7 +20,7 @@ pub const LAWS: [&str; 3] = ["gvf-sum", "gvf-normalized", "lyapunov"];
 
 /// The entities logged once per simulation step (k = 1..N).
 pub fn per_step_entities(laws: &[&str]) -> Vec<String> {
-    let mut v = vec!["/world/target".to_owned(), "/world/standoff".to_owned()];
+    let mut v = vec!["/world/target".to_owned(), "/world/path".to_owned()];
     for law in laws {
         v.push(format!("/world/vehicles/{law}"));
         v.push(format!("/world/vehicles/{law}/heading"));
@@ -305,4 +305,93 @@ pub fn read(rrd: &Path) -> Recording {
         radial_error_bits,
         blueprint,
     }
+}
+
+const COLOURS: &str = r#"
+import json, sys
+from rerun.experimental import RrdReader
+
+out = {}
+for chunk in RrdReader(sys.argv[1]).stream():
+    if not chunk.is_static or chunk.entity_path.startswith("/__"):
+        continue
+    batch = chunk.to_record_batch()
+    for name in batch.column_names:
+        if name.endswith(":colors"):
+            colours = [c for row in batch.column(name).to_pylist() if row for c in row]
+            out.setdefault(chunk.entity_path, {}).setdefault(name, []).extend(colours)
+json.dump(out, sys.stdout)
+"#;
+
+/// The static colours of a recording, read back with
+/// `rerun.experimental.RrdReader`: entity path → component column (e.g.
+/// `Points2D:colors`) → every colour logged there, as 8-bit sRGB RGBA.
+pub fn static_colours(rrd: &Path) -> BTreeMap<String, BTreeMap<String, Vec<[u8; 4]>>> {
+    let script = rrd.with_extension("colours.py");
+    std::fs::write(&script, COLOURS).expect("write the colour reader script");
+    let out = Command::new(venv().join("bin/python"))
+        .arg(&script)
+        .arg(rrd)
+        .output()
+        .expect("run the rerun reader");
+    let _ = std::fs::remove_file(&script);
+    assert!(
+        out.status.success(),
+        "reading the colours of {} with RrdReader failed:\n{}",
+        rrd.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: BTreeMap<String, BTreeMap<String, Vec<u32>>> =
+        serde_json::from_slice(&out.stdout).expect("reader JSON");
+    // rerun packs a colour as 0xRRGGBBAA.
+    v.into_iter()
+        .map(|(path, cols)| {
+            let cols = cols
+                .into_iter()
+                .map(|(c, list)| (c, list.into_iter().map(u32::to_be_bytes).collect()))
+                .collect();
+            (path, cols)
+        })
+        .collect()
+}
+
+const ARROWS: &str = r#"
+import json, sys
+from rerun.experimental import RrdReader
+
+rows = []
+for chunk in RrdReader(sys.argv[1]).stream():
+    if chunk.is_static or chunk.entity_path != sys.argv[2]:
+        continue
+    batch = chunk.to_record_batch()
+    steps = batch.column("step").to_pylist()
+    origins = batch.column("Arrows2D:origins").to_pylist()
+    vectors = batch.column("Arrows2D:vectors").to_pylist()
+    rows.extend([s, o, v] for s, o, v in zip(steps, origins, vectors))
+rows.sort(key=lambda r: r[0])
+json.dump(rows, sys.stdout)
+"#;
+
+/// One row of logged arrows: the step, then each arrow's origin and vector.
+pub type ArrowRow = (i64, Vec<[f32; 2]>, Vec<[f32; 2]>);
+
+/// The temporal `Arrows2D` rows of `entity` (e.g. `/world/field`), by step,
+/// read back with `rerun.experimental.RrdReader`.
+pub fn arrows(rrd: &Path, entity: &str) -> Vec<ArrowRow> {
+    let script = rrd.with_extension("arrows.py");
+    std::fs::write(&script, ARROWS).expect("write the arrow reader script");
+    let out = Command::new(venv().join("bin/python"))
+        .arg(&script)
+        .arg(rrd)
+        .arg(entity)
+        .output()
+        .expect("run the rerun reader");
+    let _ = std::fs::remove_file(&script);
+    assert!(
+        out.status.success(),
+        "reading the arrows of {} with RrdReader failed:\n{}",
+        rrd.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("reader JSON")
 }
