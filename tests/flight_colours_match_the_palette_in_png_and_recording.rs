@@ -41,8 +41,9 @@ fn vehicles_in_png(
     size: [u32; 2],
 ) -> (World, Vec<[f32; 2]>, image::RgbaImage) {
     let summary = circumnav::render::cli::run(args).expect("field command");
-    let img = image::open(&args.png).expect("the PNG").to_rgba8();
-    let _ = std::fs::remove_file(&args.png);
+    let png = args.png.as_ref().expect("a PNG");
+    let img = image::open(png).expect("the PNG").to_rgba8();
+    let _ = std::fs::remove_file(png);
     let scenario = circumnav::presets::load_scenario(&args.scenario)
         .expect("preset")
         .scenario;

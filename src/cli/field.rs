@@ -7,7 +7,7 @@ use crate::field::{LawKind, Part};
 
 use super::{Failure, choice};
 
-/// `circumnav field` arguments. Only `--png` is required: by default the
+/// `circumnav field` arguments. Only `--png` (or `--csv`) is required: by default the
 /// picture is gvf-normalized's total field (as a recording's quiver),
 /// 32 arrows a side, 800×800, log colour scale, at T = 0, centred on the
 /// target and wide enough for the orbit and the obstacles.
@@ -58,8 +58,13 @@ pub(super) struct FieldFlags {
     #[arg(long, value_name = "TEXT")]
     title: Option<String>,
     /// The PNG to write.
+    #[arg(long, value_name = "FILE", required_unless_present = "csv")]
+    png: Option<PathBuf>,
+    /// Also (or instead) write the field's vectors as CSV, `x,y,vx,vy` for
+    /// every grid point, in f64 (for gvf-parametric each point with the η
+    /// of its closest path point).
     #[arg(long, value_name = "FILE")]
-    png: PathBuf,
+    csv: Option<PathBuf>,
 }
 
 impl FieldFlags {
@@ -68,7 +73,16 @@ impl FieldFlags {
         #[cfg(feature = "app")]
         {
             let args = self.into_args()?;
-            crate::render::cli::run(&args).map(drop).map_err(failure)
+            let summary = crate::render::cli::run(&args).map_err(failure)?;
+            if summary.non_finite > 0 {
+                eprintln!(
+                    "warning: the path's φ is NaN or infinite at {} of {} grid points; \
+                     the field is zero there",
+                    summary.non_finite,
+                    u64::from(args.grid) * u64::from(args.grid)
+                );
+            }
+            Ok(())
         }
         #[cfg(not(feature = "app"))]
         {
@@ -100,6 +114,7 @@ impl FieldFlags {
             activation: self.activation,
             title: self.title,
             png: self.png,
+            csv: self.csv,
         })
     }
 }
@@ -155,6 +170,7 @@ mod tests {
         else {
             panic!("`field seed-pulse --png f.png` does not parse");
         };
+        assert_eq!(f.png, Some(PathBuf::from("f.png")));
         assert_eq!(
             (f.law, f.part, f.grid, f.size),
             (LawKind::GvfNormalized, Part::Total, 32, [800, 800])

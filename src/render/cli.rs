@@ -6,7 +6,9 @@ use std::path::PathBuf;
 
 use glam::DVec2;
 
-use crate::field::batch::BatchSpec;
+use std::fmt::Write as _;
+
+use crate::field::batch::{BatchSpec, BatchStats};
 use crate::field::{Activation, LawKind, Part};
 use crate::output::AtomicFile;
 use crate::presets;
@@ -54,8 +56,11 @@ pub struct FieldArgs {
     pub activation: bool,
     /// The picture's title (`None`: scenario, law, part, arrows, time).
     pub title: Option<String>,
-    /// The PNG to write.
-    pub png: PathBuf,
+    /// The PNG to write (`None`: no picture, only [`FieldArgs::csv`]).
+    pub png: Option<PathBuf>,
+    /// The CSV to write: `x,y,vx,vy` for every grid point of the law and
+    /// part, in f64 (`None`: none). At least one of `png` and `csv`.
+    pub csv: Option<PathBuf>,
 }
 
 /// Why `circumnav field` failed.
@@ -67,10 +72,10 @@ pub enum FieldError {
     /// Rendering failed.
     #[error(transparent)]
     Render(#[from] RenderError),
-    /// Writing the PNG failed.
-    #[error("writing the PNG file {path}: {source}")]
+    /// Writing the PNG or the CSV failed.
+    #[error("writing {path}: {source}")]
     Io {
-        /// The PNG path.
+        /// The file's path.
         path: String,
         /// The cause.
         source: std::io::Error,
@@ -88,8 +93,11 @@ pub struct FieldSummary {
     pub arrows: usize,
     /// The world extent.
     pub view: WorldView,
-    /// The adapter used.
-    pub adapter: String,
+    /// The adapter used (`None`: no picture was drawn).
+    pub adapter: Option<String>,
+    /// Grid points where a typed φ was NaN or infinite, so that the field
+    /// is zero there (maths §10.4).
+    pub non_finite: usize,
 }
 
 /// The inputs of `circumnav field`, parsed and checked.
@@ -104,6 +112,16 @@ struct Checked {
 
 /// Checks every input of `args` and loads the scenario.
 fn check(args: &FieldArgs) -> Result<Checked, FieldError> {
+    if args.png.is_none() && args.csv.is_none() {
+        return Err(input(
+            "nothing to write: give --png FILE, --csv FILE or both",
+        ));
+    }
+    if args.activation && args.csv.is_some() {
+        return Err(input(
+            "--csv writes a field's vectors; --activation draws curves, not a field",
+        ));
+    }
     let (law, part) = if args.activation {
         (None, None)
     } else if args.part.applies_to(args.law) {
@@ -142,6 +160,21 @@ fn check(args: &FieldArgs) -> Result<Checked, FieldError> {
         )));
     }
     let loaded = presets::load_scenario(&args.scenario).map_err(|e| input(format!("{e}")))?;
+    let shape = loaded.scenario.path.shape;
+    if let Some(law) = law.filter(|l| !l.flies(shape)) {
+        let flies: Vec<&str> = LawKind::ALL
+            .into_iter()
+            .filter(|l| l.flies(shape))
+            .map(LawKind::name)
+            .collect();
+        return Err(input(format!(
+            "{}: law `{}` does not fly a {} path (maths §10); --law {}",
+            args.scenario,
+            law.name(),
+            shape.name(),
+            flies.join(" or ")
+        )));
+    }
     Ok(Checked {
         law,
         part,
@@ -153,45 +186,114 @@ fn check(args: &FieldArgs) -> Result<Checked, FieldError> {
 }
 
 /// Runs `circumnav field`: checks every input before any work, proves the
-/// PNG path writable, renders, writes the PNG. Nothing is written on error.
+/// output paths writable, evaluates the field in f64 (the CSV, and the
+/// count of points where a typed φ is not finite), renders and writes the
+/// PNG. Nothing is written on error.
 pub fn run(args: &FieldArgs) -> Result<FieldSummary, FieldError> {
     let checked = check(args)?;
     let [w, h] = checked.size;
-    let file = AtomicFile::create(&args.png).map_err(|e| {
-        input(format!(
-            "cannot write the PNG file {}: {e}",
-            args.png.display()
-        ))
-    })?;
+    let create = |path: &PathBuf, what: &str| {
+        AtomicFile::create(path).map_err(|e| {
+            input(format!(
+                "cannot write the {what} file {}: {e}",
+                path.display()
+            ))
+        })
+    };
+    let png_file = args.png.as_ref().map(|p| create(p, "PNG")).transpose()?;
+    let csv_file = args.csv.as_ref().map(|p| create(p, "CSV")).transpose()?;
 
-    let gpu = Gpu::fallback()?;
-    let adapter = gpu.describe();
-    let mut offscreen = OffscreenRenderer::new(gpu, w, h)?;
-
-    let (figure, arrows) = build_figure(args, &checked)?;
-    let image = offscreen.render(&figure)?;
-    let path = args.png.display().to_string();
-    write_png(&image, file).map_err(|source| FieldError::Io { path, source })?;
+    let (figure, arrows, at) = build(args, &checked)?;
+    let mut non_finite = 0;
+    if let Some((world, law, part)) = &at {
+        let grid = QuiverGrid::covering(&figure.frame.view, args.grid);
+        let (text, stats) = grid_csv(world, *law, *part, &grid)?;
+        non_finite = stats.non_finite;
+        if let (Some(file), Some(path)) = (csv_file, &args.csv) {
+            let io = |source| FieldError::Io {
+                path: path.display().to_string(),
+                source,
+            };
+            let mut file = file;
+            std::io::Write::write_all(&mut file, text.as_bytes()).map_err(io)?;
+            file.commit().map_err(io)?;
+        }
+    }
+    let mut adapter = None;
+    if let (Some(file), Some(path)) = (png_file, &args.png) {
+        let gpu = Gpu::fallback()?;
+        adapter = Some(gpu.describe());
+        let mut offscreen = OffscreenRenderer::new(gpu, w, h)?;
+        let image = offscreen.render(&figure)?;
+        let path = path.display().to_string();
+        write_png(&image, file).map_err(|source| FieldError::Io { path, source })?;
+    }
     Ok(FieldSummary {
         arrows,
         view: figure.frame.view,
         adapter,
+        non_finite,
     })
+}
+
+/// The field of `law` and `part` at every point of `grid` (row by row from
+/// the bottom), evaluated in f64 for the world's target now, as CSV:
+/// `x,y,vx,vy`, numbers in shortest round-trip form; for `gvf-parametric`
+/// each point takes the η of its closest path point (maths §10.6).
+pub fn grid_csv(
+    world: &World,
+    law: LawKind,
+    part: Part,
+    grid: &QuiverGrid,
+) -> Result<(String, BatchStats), FieldError> {
+    grid.check()?;
+    let n = grid.nx as usize * grid.ny as usize;
+    let (mut xs, mut ys) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    for j in 0..grid.ny {
+        for i in 0..grid.nx {
+            let p = grid.point(i, j);
+            xs.push(p.x);
+            ys.push(p.y);
+        }
+    }
+    let (mut vx, mut vy) = (vec![0.0; n], vec![0.0; n]);
+    let spec = BatchSpec {
+        config: world.field_config(),
+        target: world.target(),
+        law: law.law(),
+        part,
+    };
+    let stats = spec
+        .eval_par(&xs, &ys, &mut vx, &mut vy)
+        .map_err(|e| FieldError::Render(RenderError::Batch(e)))?;
+    let mut out = String::with_capacity(n * 64);
+    out.push_str("x,y,vx,vy\n");
+    for k in 0..n {
+        let _ = writeln!(out, "{},{},{},{}", xs[k], ys[k], vx[k], vy[k]);
+    }
+    Ok((out, stats))
 }
 
 /// The figure `circumnav field` draws for `args` and its arrow count,
 /// without rendering it or writing anything (the picture tests change its
 /// scene before rendering).
 pub fn figure(args: &FieldArgs) -> Result<(Figure, usize), FieldError> {
-    build_figure(args, &check(args)?)
+    build(args, &check(args)?).map(|(fig, n, _)| (fig, n))
 }
 
-/// Flies the scenario to `--time` and builds the figure.
-fn build_figure(args: &FieldArgs, checked: &Checked) -> Result<(Figure, usize), FieldError> {
+/// A field's world at `--time`, its law and its part.
+type FieldAt = (World, LawKind, Part);
+
+/// Flies the scenario to `--time` and builds the figure; returns the world
+/// it drew (none for the activation curves).
+fn build(
+    args: &FieldArgs,
+    checked: &Checked,
+) -> Result<(Figure, usize, Option<FieldAt>), FieldError> {
     let scenario = &checked.scenario;
     let [w, h] = checked.size;
     if args.activation {
-        return Ok((activation_figure(scenario, args.title.as_deref()), 0));
+        return Ok((activation_figure(scenario, args.title.as_deref()), 0, None));
     }
     let (Some(law), Some(part)) = (checked.law, checked.part) else {
         return Err(input("--law and --part are required"));
@@ -259,7 +361,7 @@ fn build_figure(args: &FieldArgs, checked: &Checked) -> Result<(Figure, usize), 
         title,
     );
     fig.legend = Some(legend);
-    Ok((fig, n))
+    Ok((fig, n, Some((world, law, part))))
 }
 
 /// The extent centred on the target, wide enough for the orbit, the

@@ -84,6 +84,7 @@ pub fn golden_args(png: std::path::PathBuf) -> circumnav::render::cli::FieldArgs
         trajectory: true,
         activation: false,
         title: None,
-        png,
+        png: Some(png),
+        csv: None,
     }
 }
