@@ -182,6 +182,63 @@ fn missing(at: &At, key: &str, shape: ShapeKind) -> Invalid {
 }
 
 impl PathSpec {
+    /// This table turned into a `kind`: the new shape's own parameters kept
+    /// where they are set, the required ones filled in from `scale` (the
+    /// path's half-size now, as [`Scenario::path_scale`](super::Scenario::path_scale)
+    /// gives it), so the new path is about as large as the old: an ellipse
+    /// 1.5 × 1 scale, a superellipse 2 × 1 (n = 4), a Cassini oval of one
+    /// loop (a = 0.8, b = 1), a Gerono figure-8 and a Lissajous curve 2
+    /// scales wide (1 : 2), a trefoil R = scale, r = scale/2, a typed circle
+    /// of radius scale. The app's path picker does this.
+    pub fn reshaped(&self, kind: ShapeKind, scale: f64) -> Self {
+        // Keys of other shapes would be refused: start from none of them.
+        let mut p = Self {
+            shape: kind,
+            orientation_rad: self.orientation_rad,
+            ..Self::default()
+        };
+        let keep = |v: Option<f64>, x: f64| Some(v.unwrap_or(x));
+        match kind {
+            ShapeKind::Circle => {}
+            ShapeKind::Line => p.offset = self.offset,
+            ShapeKind::Ellipse => {
+                p.a = keep(self.a, 1.5 * scale);
+                p.b = keep(self.b, scale);
+            }
+            ShapeKind::Superellipse => {
+                p.a = keep(self.a, 2.0 * scale);
+                p.b = keep(self.b, scale);
+                p.n = keep(self.n, 4.0);
+            }
+            ShapeKind::Cassini => {
+                p.a = keep(self.a, 0.8 * scale);
+                p.b = keep(self.b, scale);
+            }
+            ShapeKind::Gerono => p.a = keep(self.a, 2.0 * scale),
+            ShapeKind::Lissajous => {
+                p.ax = keep(self.ax, 2.0 * scale);
+                p.ay = keep(self.ay, scale);
+                p.fx = keep(self.fx, 1.0);
+                p.fy = keep(self.fy, 2.0);
+                p.phase_rad = self.phase_rad;
+            }
+            ShapeKind::Trefoil => {
+                p.big_r = keep(self.big_r, scale);
+                p.small_r = keep(self.small_r, 0.5 * scale);
+                p.w1 = self.w1;
+                p.w2 = self.w2;
+            }
+            ShapeKind::Expression => {
+                p.phi = if self.phi.trim().is_empty() {
+                    format!("x^2 + y^2 - {}", crate::decl::fmt_num(scale * scale))
+                } else {
+                    self.phi.clone()
+                };
+            }
+        }
+        p
+    }
+
     /// The path this table describes, with `standoff_radius` for a circle;
     /// `at` is the table's key path (`path`), and an out-of-range value is
     /// named by its key there (the circle's radius by

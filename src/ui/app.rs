@@ -96,6 +96,10 @@ pub struct App {
     past_end: bool,
     selected: Option<usize>,
     path_text: String,
+    /// The expression box's text (what was typed, parsed or not).
+    phi_text: String,
+    /// Why the typed φ does not parse (the last good path flies on).
+    phi_error: Option<String>,
     message: Option<(bool, String)>,
     view_state: WorldViewState,
     gpu: bool,
@@ -162,6 +166,7 @@ impl App {
         } else {
             source.clone()
         };
+        let scenario_phi = scenario.path.phi.clone();
         let mut settings = settings;
         if let Some(x) = options.sim_speed {
             settings.view.sim_speed = x;
@@ -186,6 +191,8 @@ impl App {
             past_end: false,
             selected: None,
             path_text,
+            phi_text: scenario_phi,
+            phi_error: None,
             message,
             view_state,
             gpu,
@@ -352,6 +359,38 @@ impl App {
                     debug_assert!(false, "choice {path}: {e}");
                 }
             }),
+            Command::SetShape(kind) => {
+                let scale = self.scenario.path_scale();
+                self.edit(|s| {
+                    s.path = s.path.reshaped(kind, scale);
+                    s.guidance.standoff_radius = (kind == crate::field::path::ShapeKind::Circle)
+                        .then(|| s.guidance.standoff_radius.unwrap_or(scale));
+                    let kept: Vec<_> = s.laws.iter().copied().filter(|l| l.flies(kind)).collect();
+                    s.laws = if kept.is_empty() {
+                        crate::field::LawKind::ALL
+                            .into_iter()
+                            .filter(|l| l.flies(kind))
+                            .collect()
+                    } else {
+                        kept
+                    };
+                });
+                self.phi_text = self.scenario.path.phi.clone();
+                self.phi_error = None;
+            }
+            Command::SetPhi(text) => {
+                self.phi_text = text.clone();
+                let mut candidate = self.scenario.clone();
+                candidate.path.phi = text;
+                match candidate.validate("the expression box") {
+                    Ok(()) => {
+                        self.phi_error = None;
+                        let phi = candidate.path.phi;
+                        self.edit(|s| s.path.phi = phi);
+                    }
+                    Err(e) => self.phi_error = Some(e.to_string()),
+                }
+            }
             Command::SetLawFlown(law, on) => self.edit(|s| {
                 let mut laws: Vec<_> = crate::field::LawKind::ALL
                     .into_iter()
@@ -506,6 +545,8 @@ impl App {
     fn load(&mut self, s: Scenario, source: String) {
         self.message = Some((false, format!("loaded {}", s.name)));
         self.base_legs = s.target.legs.clone();
+        self.phi_text = s.path.phi.clone();
+        self.phi_error = None;
         self.scenario = s;
         self.source = source;
         if !self.source.starts_with("preset:") {
@@ -756,6 +797,7 @@ impl eframe::App for App {
             end_mark: self.end_mark,
             message: self.message.as_ref(),
             gpu_quiver: self.view_state.gpu_quiver || !self.gpu,
+            phi_error: self.phi_error.as_deref(),
         };
         egui::Panel::left("controls")
             .resizable(true)
@@ -767,6 +809,7 @@ impl eframe::App for App {
                     &controls_input,
                     &mut self.settings.view,
                     &mut self.path_text,
+                    &mut self.phi_text,
                     &mut cmds,
                 );
             });

@@ -8,6 +8,7 @@
 
 use glam::DVec2;
 
+use crate::field::path::ShapeKind;
 use crate::field::{LawKind, Part};
 pub use crate::sim::params::Param;
 
@@ -21,6 +22,15 @@ pub enum Command {
     SetChoice(String, String),
     /// Fly (or stop flying) a law.
     SetLawFlown(LawKind, bool),
+    /// Turn the path into another shape ([`PathSpec::reshaped`]: about as
+    /// large as now), flying the laws of the old that fly the new (or all
+    /// that do).
+    ///
+    /// [`PathSpec::reshaped`]: crate::sim::path::PathSpec::reshaped
+    SetShape(ShapeKind),
+    /// Type the expression path's `φ(x, y)`: applied when it parses, else
+    /// its error (with the column) is shown and the last good path flies on.
+    SetPhi(String),
     /// Move obstacle `index`'s centre to `to` (world).
     MoveObstacle {
         /// Which obstacle.

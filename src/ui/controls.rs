@@ -6,6 +6,7 @@
 use eframe::egui;
 use egui::{Color32, RichText};
 
+use crate::field::path::ShapeKind;
 use crate::field::{LawKind, Part};
 use crate::presets::SCENARIO_PRESETS;
 use crate::render::{painter::to_color32, palette};
@@ -40,15 +41,19 @@ pub struct ControlsInput<'a> {
     pub message: Option<&'a (bool, String)>,
     /// Whether the quiver goes through the GPU renderer.
     pub gpu_quiver: bool,
+    /// Why the typed φ in the expression box does not parse.
+    pub phi_error: Option<&'a str>,
 }
 
-/// Shows the panel. `path` is the path field's text; view settings that
-/// touch no scenario are edited in place.
+/// Shows the panel. `path` is the path field's text and `phi` the
+/// expression box's; view settings that touch no scenario are edited in
+/// place.
 pub fn show(
     ui: &mut egui::Ui,
     input: &ControlsInput<'_>,
     view: &mut ViewSettings,
     path: &mut String,
+    phi: &mut String,
     cmds: &mut Vec<Command>,
 ) {
     let s = input.scenario;
@@ -244,6 +249,43 @@ pub fn show(
         let sliders = params::sliders();
         let choices = params::choice_paths();
         let guidance = |p: &str| p.starts_with("guidance.");
+        let on_path = |p: &str| p.starts_with("path.");
+        section(ui, "Path", |ui| {
+            let now = s.path.shape;
+            let mut picked = now;
+            egui::ComboBox::from_label("shape")
+                .selected_text(now.name())
+                .show_ui(ui, |ui| {
+                    for kind in ShapeKind::ALL {
+                        ui.selectable_value(&mut picked, kind, kind.name());
+                    }
+                });
+            if picked != now {
+                cmds.push(Command::SetShape(picked));
+            }
+            for p in sliders.iter().filter(|p| on_path(&p.to_string())) {
+                param_slider(ui, s, p.clone(), cmds);
+            }
+            if now == ShapeKind::Expression {
+                ui.label("φ(x, y) =");
+                let r = ui.add(
+                    egui::TextEdit::singleline(phi)
+                        .code_editor()
+                        .desired_width(f32::INFINITY),
+                );
+                if r.changed() {
+                    cmds.push(Command::SetPhi(phi.clone()));
+                }
+                if let Some(e) = input.phi_error {
+                    ui.label(
+                        RichText::new(e)
+                            .color(Color32::from_rgb(190, 30, 30))
+                            .small(),
+                    );
+                    ui.label(RichText::new("the last good path flies on").small().weak());
+                }
+            }
+        });
         section(ui, "Guidance", |ui| {
             for p in sliders.iter().filter(|p| guidance(&p.to_string())) {
                 param_slider(ui, s, p.clone(), cmds);
@@ -254,12 +296,15 @@ pub fn show(
         });
 
         section(ui, "Vehicle, target, wind", |ui| {
-            for p in sliders.iter().filter(|p| !guidance(&p.to_string())) {
+            for p in sliders
+                .iter()
+                .filter(|p| !guidance(&p.to_string()) && !on_path(&p.to_string()))
+            {
                 param_slider(ui, s, p.clone(), cmds);
             }
             for path in choices
                 .iter()
-                .filter(|p| !guidance(p) && !p.contains("[i]"))
+                .filter(|p| !guidance(p) && !on_path(p) && !p.contains("[i]"))
             {
                 choice_radios(ui, s, path, cmds);
             }
