@@ -4,6 +4,8 @@
 
 mod app_support;
 
+use circumnav::field::path::ShapeKind;
+
 use circumnav::sim::params::sliders;
 use circumnav::ui::{Command, Param};
 use glam::DVec2;
@@ -31,8 +33,16 @@ fn each_slider_at_each_end() {
         let Some(r) = p.info().meta.slider else {
             panic!("{p} has no slider")
         };
+        // A shape's own parameter: on that shape (the first it belongs to).
+        let shape = p.info().meta.only_for.first().map(|name| {
+            ShapeKind::from_name(name).unwrap_or_else(|| panic!("{p}: no shape {name}"))
+        });
         for end in [r.lo, r.hi] {
             h.state_mut().apply(Command::Reset);
+            if let Some(kind) = shape {
+                h.state_mut().apply(Command::SetShape(kind));
+                assert_eq!(h.state().scenario().path.shape, kind, "{p}");
+            }
             h.state_mut().apply(Command::SetParam(p.clone(), end));
             let s = h.state().scenario().clone();
             assert!(s.validate("test").is_ok(), "{p} = {end}");

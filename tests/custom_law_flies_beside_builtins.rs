@@ -46,6 +46,21 @@ impl GuidanceLaw for Delegate {
     fn law_vector(&self, c: &FieldConfig, t: &TargetState, p: DVec2) -> LawSample {
         BuiltinLaw(self.0).law_vector(c, t, p)
     }
+    // A law with a virtual coordinate (gvf-parametric's η) says so through
+    // these two; the world carries the coordinate for it as for its own.
+    fn start_eta(&self, c: &FieldConfig, t: &TargetState, p: DVec2) -> Option<f64> {
+        BuiltinLaw(self.0).start_eta(c, t, p)
+    }
+    fn law_vector_with_eta(
+        &self,
+        c: &FieldConfig,
+        t: &TargetState,
+        p: DVec2,
+        eta: f64,
+        speed: f64,
+    ) -> (LawSample, f64) {
+        BuiltinLaw(self.0).law_vector_with_eta(c, t, p, eta, speed)
+    }
 }
 
 #[test]

@@ -202,7 +202,9 @@ mod tests {
         assert_eq!(
             law("pid"),
             Err(
-                "unknown law \"pid\": expected one of gvf-sum, gvf-normalized, lyapunov".to_owned()
+                "unknown law \"pid\": expected one of gvf-sum, gvf-normalized, lyapunov, \
+                 gvf-parametric"
+                    .to_owned()
             )
         );
     }

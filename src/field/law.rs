@@ -385,8 +385,17 @@ impl GuidanceLaw for BuiltinLaw {
         if self.0 != LawKind::GvfParametric {
             return None;
         }
-        let geometry = config.geometry.as_ref()?;
         let path = config.path();
+        // The config's geometry, else built for this call (a config made by
+        // hand has none).
+        let built;
+        let geometry = match &config.geometry {
+            Some(g) => &**g,
+            None => {
+                built = super::path::PathGeometry::new(&path).ok()?;
+                &built
+            }
+        };
         let field =
             ParametricField::new(&path, config, config.guidance.parametric_gains(), target)?;
         Some(field.eta_of_w(geometry.closest_param(p - target.position)?))
