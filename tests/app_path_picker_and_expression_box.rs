@@ -27,7 +27,12 @@ fn picker_sliders_and_expression_box() {
 
     // Circle → ellipse: about as large (1.5 r × r), Lyapunov (circles
     // only) no longer flown, the world flies the ellipse.
-    let r = h.state().scenario().guidance.standoff_radius.unwrap();
+    let r = h
+        .state()
+        .scenario()
+        .guidance
+        .standoff_radius
+        .expect("the test's own set-up");
     h.state_mut().apply(Command::SetShape(ShapeKind::Ellipse));
     h.run_steps(3);
     let s = h.state().scenario().clone();
@@ -40,7 +45,10 @@ fn picker_sliders_and_expression_box() {
     assert_eq!(s.laws, vec![LawKind::GvfSum, LawKind::GvfNormalized]);
     let on_ellipse = |h: &egui_kittest::Harness<'static, circumnav::ui::App>, x: f64| {
         let g = h.state().world().geometry();
-        g.distance(DVec2::new(x, 0.0)).unwrap().abs() < 1e-9
+        g.distance(DVec2::new(x, 0.0))
+            .expect("the test's own set-up")
+            .abs()
+            < 1e-9
     };
     assert!(
         on_ellipse(&h, 1.5 * r),
@@ -81,7 +89,7 @@ fn picker_sliders_and_expression_box() {
             .world()
             .geometry()
             .distance(DVec2::new(30.0, 0.0))
-            .unwrap()
+            .expect("the test's own set-up")
             .abs()
             < 1e-9
     );

@@ -60,7 +60,7 @@ fn csv_alone_is_every_grid_point_of_the_law_in_f64() {
         "--grid",
         "8",
         "--csv",
-        csv.to_str().unwrap(),
+        csv.to_str().expect("the test's own set-up"),
     ]);
     assert!(
         out.status.success(),
@@ -81,7 +81,7 @@ fn csv_alone_is_every_grid_point_of_the_law_in_f64() {
     // Each vector is gvf-sum's law vector at that point, as the
     // simulation's scalar law computes it.
     let s = circumnav::presets::load_scenario("seed-pulse")
-        .unwrap()
+        .expect("the test's own set-up")
         .scenario;
     let w = World::new(&s);
     let law = LawKind::GvfSum.law();
@@ -110,9 +110,9 @@ fn csv_beside_png_and_a_parametric_path() {
         "--size",
         "320x320",
         "--csv",
-        csv.to_str().unwrap(),
+        csv.to_str().expect("the test's own set-up"),
         "--png",
-        png.to_str().unwrap(),
+        png.to_str().expect("the test's own set-up"),
     ]);
     assert!(
         out.status.success(),
@@ -137,7 +137,7 @@ fn a_nan_region_of_a_typed_phi_is_zero_and_counted() {
     let text = circumnav::presets::SCENARIO_PRESETS
         .iter()
         .find(|(n, _)| *n == "racetrack")
-        .unwrap()
+        .expect("the test's own set-up")
         .1
         .replace(
             "shape = \"superellipse\"\na = 40.0\nb = 15.0\nn = 4.0",
@@ -146,10 +146,10 @@ fn a_nan_region_of_a_typed_phi_is_zero_and_counted() {
             "shape = \"expression\"\nphi = \"x^2 + y^2 - 400 + sqrt(x + 100) - sqrt(x + 100)\"",
         );
     assert!(text.contains("expression"));
-    std::fs::write(&scenario, text).unwrap();
+    std::fs::write(&scenario, text).expect("the test's own set-up");
     let csv = d.join("f.csv");
     let out = field(&[
-        scenario.to_str().unwrap(),
+        scenario.to_str().expect("the test's own set-up"),
         "--law",
         "gvf-sum",
         "--grid",
@@ -158,7 +158,7 @@ fn a_nan_region_of_a_typed_phi_is_zero_and_counted() {
         "--size",
         "400x400",
         "--csv",
-        csv.to_str().unwrap(),
+        csv.to_str().expect("the test's own set-up"),
     ]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{stderr}");
@@ -185,7 +185,7 @@ fn a_law_that_does_not_fly_the_shape_and_nothing_to_write_exit_2() {
         "--law",
         "gvf-sum",
         "--csv",
-        csv.to_str().unwrap(),
+        csv.to_str().expect("the test's own set-up"),
     ]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{stderr}");
@@ -197,7 +197,12 @@ fn a_law_that_does_not_fly_the_shape_and_nothing_to_write_exit_2() {
     );
     let out = field(&["seed-pulse"]);
     assert_eq!(out.status.code(), Some(2));
-    let out = field(&["seed-pulse", "--activation", "--csv", csv.to_str().unwrap()]);
+    let out = field(&[
+        "seed-pulse",
+        "--activation",
+        "--csv",
+        csv.to_str().expect("the test's own set-up"),
+    ]);
     assert_eq!(out.status.code(), Some(2));
     assert!(files(&d).is_empty(), "{:?}", files(&d));
 }

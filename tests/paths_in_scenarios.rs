@@ -71,7 +71,7 @@ fn every_pairing_the_spec_refuses_is_an_error_naming_law_and_shape() {
     ] {
         let text = with_path(&format!("laws = [\"{law}\"]"), "", shape);
         let err = parse(&text).expect_err(&format!("{law} on {shape}"));
-        let name = shape.split('"').nth(1).unwrap();
+        let name = shape.split('"').nth(1).expect("the test's own set-up");
         assert!(
             err.contains(law) && err.contains(name) && err.contains("laws[0]"),
             "{law} on {name}: {err}"
@@ -97,7 +97,11 @@ fn every_pairing_the_spec_refuses_is_an_error_naming_law_and_shape() {
 
 #[test]
 fn without_laws_a_circle_flies_the_seed_laws_and_other_shapes_every_law_that_applies() {
-    let laws = |guidance: &str, path: &str| parse(&with_path("", guidance, path)).unwrap().laws;
+    let laws = |guidance: &str, path: &str| {
+        parse(&with_path("", guidance, path))
+            .expect("the test's own set-up")
+            .laws
+    };
     assert_eq!(
         laws("standoff_radius = 20.0", "shape = \"circle\""),
         LawKind::SEED.to_vec()
@@ -127,7 +131,7 @@ fn a_standoff_radius_on_another_shape_is_ignored_with_a_warning() {
         "standoff_radius = 20.0",
         "shape = \"ellipse\"\na = 30.0\nb = 20.0",
     ))
-    .unwrap();
+    .expect("the test's own set-up");
     let w = feasibility_warnings(&s);
     assert!(
         w.iter()
@@ -135,7 +139,7 @@ fn a_standoff_radius_on_another_shape_is_ignored_with_a_warning() {
         "{w:?}"
     );
     // A circle without one is an error naming it.
-    let err = parse(&with_path("", "", "shape = \"circle\"")).unwrap_err();
+    let err = parse(&with_path("", "", "shape = \"circle\"")).expect_err("an error");
     assert!(err.contains("guidance.standoff_radius"), "{err}");
 }
 
@@ -166,7 +170,7 @@ fn shape_parameters_out_of_range_name_their_key() {
         "",
         "shape = \"expression\"\nphi = \"x^2 + q - 1\"",
     ))
-    .unwrap_err();
+    .expect_err("an error");
     assert!(err.contains("column"), "{err}");
 }
 
@@ -180,7 +184,10 @@ fn the_path_presets_are_flyable_by_the_curvature_rule() {
         let w = feasibility_warnings(&s);
         assert!(w.is_empty(), "{name}: {w:?}");
         let r_min = s.vehicle.speed / s.vehicle.turn_rate_max_rad_s;
-        let bend = s.geometry().min_radius_of_curvature().unwrap();
+        let bend = s
+            .geometry()
+            .min_radius_of_curvature()
+            .expect("the test's own set-up");
         assert!(bend >= r_min, "{name}: {bend} < {r_min}");
         if name == "figure8" {
             // The issue: Gerono a = 20's tightest bend is about 1.46 R_min.
@@ -191,7 +198,8 @@ fn the_path_presets_are_flyable_by_the_curvature_rule() {
         }
     }
     // One bend too tight: the same Gerono at a = 10 (bend 2.09 < 2.857).
-    let s = parse(&with_path("", "", "shape = \"gerono\"\na = 10.0")).unwrap();
+    let s =
+        parse(&with_path("", "", "shape = \"gerono\"\na = 10.0")).expect("the test's own set-up");
     let w = feasibility_warnings(&s);
     assert!(
         w.iter()
@@ -225,7 +233,7 @@ fn orbit_sets_the_direction_of_travel_for_every_law() {
             "shape = \"ellipse\"\na = 30.0\nb = 20.0",
         )
         .replace("orbit = \"ccw\"", &format!("orbit = \"{orbit}\""));
-        let s = parse(&text).unwrap();
+        let s = parse(&text).expect("the test's own set-up");
         let mut w = World::new(&s);
         w.record_series();
         w.run_to_end();
@@ -246,7 +254,7 @@ fn orbit_sets_the_direction_of_travel_for_every_law() {
 #[test]
 fn a_settled_orbit_covers_the_whole_path() {
     let s = common::preset("ellipse-convoy");
-    let length = s.geometry().length().unwrap();
+    let length = s.geometry().length().expect("the test's own set-up");
     assert!(300.0 * 0.8 > length, "{length}");
     let mut w = World::new(&s);
     w.run_to_end();
@@ -256,10 +264,19 @@ fn a_settled_orbit_covers_the_whole_path() {
     }
     // And e_k is signed by φ: outside the ellipse positive, inside negative.
     let g = s.geometry();
-    assert!(g.distance(DVec2::new(50.0, 0.0)).unwrap() > 0.0);
-    assert!(g.distance(DVec2::new(40.0, 0.0)).unwrap() < 0.0);
+    assert!(
+        g.distance(DVec2::new(50.0, 0.0))
+            .expect("the test's own set-up")
+            > 0.0
+    );
+    assert!(
+        g.distance(DVec2::new(40.0, 0.0))
+            .expect("the test's own set-up")
+            < 0.0
+    );
     common::assert_close(
-        g.distance(DVec2::new(50.0, 0.0)).unwrap(),
+        g.distance(DVec2::new(50.0, 0.0))
+            .expect("the test's own set-up"),
         5.0,
         1e-9,
         "e at (50, 0)",
@@ -278,7 +295,7 @@ fn the_parametric_field_settles_on_self_intersecting_paths() {
             .metrics()
             .into_iter()
             .find(|m| m.law == "gvf-parametric")
-            .unwrap();
+            .expect("the test's own set-up");
         assert!(m.convergence_time_s.is_some(), "{name}: {m:?}");
         println!(
             "{name}: gvf-parametric settles at {:?} s, steady rms {:?}, coverage {:?}",

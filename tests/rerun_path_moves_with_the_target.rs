@@ -38,13 +38,13 @@ fn the_ellipse_is_recorded_around_the_target_and_moves_with_it() {
             "--duration",
             "20",
             "--rrd",
-            rrd.to_str().unwrap(),
+            rrd.to_str().expect("the test's own set-up"),
         ],
         &[],
     );
     assert!(out.status.success(), "{}", stderr(&out));
     let script = dir.path("read.py");
-    std::fs::write(&script, READER).unwrap();
+    std::fs::write(&script, READER).expect("the test's own set-up");
     let read = Command::new(venv().join("bin/python"))
         .arg(&script)
         .arg(&rrd)
@@ -55,7 +55,7 @@ fn the_ellipse_is_recorded_around_the_target_and_moves_with_it() {
         "{}",
         String::from_utf8_lossy(&read.stderr)
     );
-    let v: serde_json::Value = serde_json::from_slice(&read.stdout).unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&read.stdout).expect("the test's own set-up");
 
     // Three strips: the ellipse a = 45, b = 15 around the origin, and its
     // band's edges ε = 0.05 × 90 = 4.5 either side (by the normal offset:
@@ -65,9 +65,14 @@ fn the_ellipse_is_recorded_around_the_target_and_moves_with_it() {
     let pts = |k: usize| -> Vec<[f64; 2]> {
         strips[k]
             .as_array()
-            .unwrap()
+            .expect("the test's own set-up")
             .iter()
-            .map(|p| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()])
+            .map(|p| {
+                [
+                    p[0].as_f64().expect("the test's own set-up"),
+                    p[1].as_f64().expect("the test's own set-up"),
+                ]
+            })
             .collect()
     };
     let outline = pts(0);
@@ -85,12 +90,12 @@ fn the_ellipse_is_recorded_around_the_target_and_moves_with_it() {
     );
 
     // One translation a step, the target's position: east at 0.2.
-    let moves = v["moves"].as_array().unwrap();
+    let moves = v["moves"].as_array().expect("the test's own set-up");
     assert_eq!(moves.len(), 200, "one per step of 20 s at dt 0.1");
     for m in moves {
-        let k = m[0].as_f64().unwrap();
+        let k = m[0].as_f64().expect("the test's own set-up");
         let t = &m[1][0];
-        let x = t[0].as_f64().unwrap();
+        let x = t[0].as_f64().expect("the test's own set-up");
         assert!((x - 0.2 * 0.1 * k).abs() < 1e-4, "step {k}: {t}");
         assert_eq!(t[1].as_f64(), Some(0.0));
     }

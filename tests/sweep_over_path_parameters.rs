@@ -39,10 +39,13 @@ fn shape_parameters_sweep_and_each_row_is_its_own_run() {
         assert_eq!(w.metrics(), r.laws, "point {}", r.index);
     }
     // The turned ellipse is another path: its geometry says so.
-    let g0 = sweep.scenario(0).unwrap().geometry();
-    let g1 = sweep.scenario(1).unwrap().geometry();
+    let g0 = sweep.scenario(0).expect("the test's own set-up").geometry();
+    let g1 = sweep.scenario(1).expect("the test's own set-up").geometry();
     let p = glam::DVec2::new(31.0, 0.0);
-    assert!(g0.distance(p).unwrap().abs() < 2.0 && g1.distance(p).unwrap() > 5.0);
+    assert!(
+        g0.distance(p).expect("the test's own set-up").abs() < 2.0
+            && g1.distance(p).expect("the test's own set-up") > 5.0
+    );
 }
 
 #[test]
