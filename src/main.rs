@@ -44,6 +44,63 @@ enum Command {
     Sweep(SweepArgs),
     /// Join shard CSVs of one sweep into the file an unsharded run writes.
     Merge(MergeArgs),
+    /// Basins of convergence: a grid of starts × headings, each flown; the
+    /// verdicts as CSV, the share converging and its time as a PNG.
+    Basin(BasinCli),
+    /// The singular points of a law's field: position, Poincaré index, kind.
+    Singular(SingularCli),
+}
+
+#[derive(clap::Args)]
+struct BasinCli {
+    /// A scenario file (TOML) or a preset name.
+    scenario: String,
+    /// Fly only this law (repeatable; default: the scenario's laws).
+    #[arg(long = "law", value_name = "NAME")]
+    laws: Vec<String>,
+    /// Cells a side (1 to 1024).
+    #[arg(long, value_name = "N")]
+    grid: u32,
+    /// Headings per cell, 2πj/K (1 to 360).
+    #[arg(long, value_name = "K")]
+    headings: u32,
+    /// World extent x0,x1,y0,y1 (default: a square of 3 × the path's size
+    /// centred on the target's start).
+    #[arg(long, value_name = "x0,x1,y0,y1", allow_hyphen_values = true)]
+    extent: Option<String>,
+    /// Override the scenario's duration, in seconds.
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    duration: Option<f64>,
+    /// f32 (the fast path, default) or f64 (the world's own arithmetic).
+    #[arg(long, value_name = "P", default_value = "f32")]
+    precision: String,
+    /// The picture: share converging and median time per cell, per law.
+    #[arg(long, value_name = "FILE")]
+    png: Option<PathBuf>,
+    /// One row per start and law.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+}
+
+#[derive(clap::Args)]
+struct SingularCli {
+    /// A scenario file (TOML) or a preset name.
+    scenario: String,
+    /// The law.
+    #[arg(long, value_name = "NAME")]
+    law: String,
+    /// law (the law's own vector) or total (Eq. 22, with obstacles).
+    #[arg(long, value_name = "PART", default_value = "total")]
+    part: String,
+    /// World extent x0,x1,y0,y1 (default: the basin's square).
+    #[arg(long, value_name = "x0,x1,y0,y1", allow_hyphen_values = true)]
+    extent: Option<String>,
+    /// Search cells a side (1 to 1024).
+    #[arg(long, value_name = "N", default_value_t = 64)]
+    cells: u32,
+    /// Print {"points": [{"x", "y", "index", "kind"}, ...]}.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(clap::Args)]
@@ -166,6 +223,8 @@ fn main() -> ExitCode {
         }
         Some(Command::Sweep(args)) => sweep(args),
         Some(Command::Merge(args)) => merge(args),
+        Some(Command::Basin(args)) => basin(args),
+        Some(Command::Singular(args)) => singular(args),
         Some(Command::Presets) => {
             for (name, description) in presets::describe_presets() {
                 println!("{name:16} {description}");
@@ -332,6 +391,92 @@ fn run(args: RunArgs) -> Result<(), Failure> {
             code: 130,
             error: anyhow::anyhow!("{note} (exit code 130)"),
         });
+    }
+    Ok(())
+}
+
+fn parse_law_name(s: &str) -> Result<LawKind, Failure> {
+    LawKind::from_name(s).ok_or_else(|| {
+        let names: Vec<&str> = LawKind::ALL.iter().map(|l| l.name()).collect();
+        Failure::input(anyhow::anyhow!(
+            "--law {s:?}: not a law (laws: {})",
+            names.join(", ")
+        ))
+    })
+}
+
+fn command_failure(e: circumnav::render::basin::CommandError) -> Failure {
+    Failure {
+        code: e.exit_code(),
+        error: e.into(),
+    }
+}
+
+fn basin(args: BasinCli) -> Result<(), Failure> {
+    let interrupt = ctrl_c_flag();
+    let precision =
+        circumnav::sim::batch::Precision::from_name(&args.precision).ok_or_else(|| {
+            Failure::input(anyhow::anyhow!(
+                "--precision {:?}: must be f32 or f64",
+                args.precision
+            ))
+        })?;
+    let laws = args
+        .laws
+        .iter()
+        .map(|l| parse_law_name(l))
+        .collect::<Result<Vec<_>, _>>()?;
+    let a = circumnav::render::basin::BasinArgs {
+        scenario: args.scenario,
+        laws,
+        grid: args.grid,
+        headings: args.headings,
+        extent: args.extent,
+        duration_s: args.duration,
+        precision,
+        png: args.png,
+        csv: args.csv,
+        progress: true,
+    };
+    let summary = circumnav::render::basin::run_basin(&a, &interrupt).map_err(command_failure)?;
+    for b in &summary.basins {
+        println!(
+            "{:16} converged {:6.2} %  ({} starts)",
+            b.law.name(),
+            100.0 * b.converged_fraction(),
+            b.outcomes.len()
+        );
+    }
+    Ok(())
+}
+
+fn singular(args: SingularCli) -> Result<(), Failure> {
+    let law = parse_law_name(&args.law)?;
+    let part = circumnav::field::Part::from_name(&args.part)
+        .filter(|p| {
+            matches!(
+                p,
+                circumnav::field::Part::Law | circumnav::field::Part::Total
+            )
+        })
+        .ok_or_else(|| {
+            Failure::input(anyhow::anyhow!(
+                "--part {:?}: must be law or total",
+                args.part
+            ))
+        })?;
+    let a = circumnav::render::basin::SingularArgs {
+        scenario: args.scenario,
+        law,
+        part,
+        extent: args.extent,
+        cells: args.cells,
+    };
+    let points = circumnav::render::basin::run_singular(&a).map_err(command_failure)?;
+    if args.json {
+        println!("{}", circumnav::field::singular::to_json(&points));
+    } else {
+        print!("{}", circumnav::render::basin::singular_table(&points));
     }
     Ok(())
 }

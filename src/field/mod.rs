@@ -36,6 +36,7 @@ pub mod lyapunov;
 pub mod obstacle;
 pub mod path;
 mod real;
+pub mod singular;
 
 pub use law::{
     BuiltinLaw, FieldConfig, GuidanceLaw, GuidanceParams, LawKind, LawSample, LyapunovMode, Orbit,
@@ -43,6 +44,7 @@ pub use law::{
 };
 pub use obstacle::{Activation, Obstacle};
 pub use real::Real;
+pub(crate) use real::V2;
 
 /// Wraps an angle to `[−π, π)`.
 pub fn wrap_angle(a: f64) -> f64 {

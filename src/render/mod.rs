@@ -68,6 +68,7 @@
 //! format is an `*Srgb` one.
 
 pub mod app;
+pub mod basin;
 pub mod cli;
 pub mod colormap;
 pub mod gpu_types;

@@ -4,6 +4,8 @@
 //! law side by side and accumulates each one's [`LawMetrics`];
 //! [`feasibility_warnings`] says when the scenario cannot be flown.
 
+pub mod basin;
+pub mod batch;
 pub mod estimate;
 pub mod feasibility;
 pub mod metrics;

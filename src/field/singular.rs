@@ -1,0 +1,297 @@
+//! Singular points of a horizontal field (maths §11.3): the cells of a grid
+//! whose boundary winds the field's direction a nonzero number of times
+//! (the Poincaré index), each refined by Newton's method with a
+//! central-difference Jacobian and classified by that Jacobian's
+//! eigenvalues — or, where Newton cannot make the field vanish (it jumps
+//! there instead), called a discontinuity.
+//!
+//! The grid is offset from the extent's corner by a fixed irrational share
+//! of a cell, so that a singular point at a round position (the target at
+//! the origin) lies inside a cell, not on a node or an edge.
+
+use glam::DVec2;
+
+use super::law::{FieldConfig, GuidanceLaw, Part, TargetState};
+
+crate::decl::choice! {
+    /// What a singular point is (maths §11.3).
+    pub enum SingularKind {
+        /// Index −1: the Jacobian's eigenvalues are real, of opposite signs.
+        Saddle = "saddle",
+        /// Real negative eigenvalues.
+        StableNode = "stable-node",
+        /// Real positive eigenvalues.
+        UnstableNode = "unstable-node",
+        /// Complex eigenvalues with a negative real part.
+        StableFocus = "stable-focus",
+        /// Complex eigenvalues with a positive real part.
+        UnstableFocus = "unstable-focus",
+        /// Purely imaginary eigenvalues (trace zero, determinant positive).
+        Centre = "centre",
+        /// A zero Jacobian determinant.
+        Degenerate = "degenerate",
+        /// The field jumps there instead of vanishing (Newton cannot reach
+        /// a zero).
+        Discontinuity = "discontinuity",
+    }
+}
+
+/// One singular point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SingularPoint {
+    /// Where it is (Newton's zero; for a discontinuity, the centre of its
+    /// cell).
+    pub position: DVec2,
+    /// The Poincaré index: the winding number of the field around its cell.
+    pub index: i32,
+    /// What it is.
+    pub kind: SingularKind,
+}
+
+/// Where and how finely to search.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SearchGrid {
+    /// `[x0, x1, y0, y1]`.
+    pub extent: [f64; 4],
+    /// Cells a side.
+    pub cells: u32,
+}
+
+/// Samples per cell edge for the winding number: enough that the field's
+/// direction turns by less than π between two of them wherever it is
+/// smooth on the cell scale.
+const EDGE_SAMPLES: usize = 8;
+/// The grid's offset from the extent's corner, in cells (1 − 1/φ).
+const OFFSET: f64 = 0.381_966_011_250_105;
+/// Newton's iterations at most.
+const NEWTON_ITERATIONS: usize = 60;
+
+/// The singular points of `field` (any horizontal field) in `grid`'s
+/// extent, sorted by position (x, then y).
+pub fn find(field: &(dyn Fn(DVec2) -> DVec2 + Sync), grid: &SearchGrid) -> Vec<SingularPoint> {
+    let [x0, x1, y0, y1] = grid.extent;
+    let n = grid.cells.max(1) as usize;
+    let (hx, hy) = ((x1 - x0) / n as f64, (y1 - y0) / n as f64);
+    // One more cell than asked, so the offset grid still covers the extent.
+    let m = n + 1;
+    let ox = x0 - OFFSET * hx;
+    let oy = y0 - OFFSET * hy;
+    let s = EDGE_SAMPLES;
+    // Angles on the lattice of edge samples: (m·s + 1)² points, evaluated
+    // once each (every edge sample lies on a horizontal or a vertical line
+    // of this lattice; the interior points are never used but the layout
+    // keeps indices simple for rows).
+    let side = m * s + 1;
+    let point = |i: usize, j: usize| {
+        DVec2::new(ox + i as f64 * hx / s as f64, oy + j as f64 * hy / s as f64)
+    };
+    use rayon::prelude::*;
+    let rows: Vec<Vec<Option<f64>>> = (0..side)
+        .into_par_iter()
+        .map(|j| {
+            (0..side)
+                .map(|i| {
+                    // Only points on a cell's edge are needed.
+                    if i % s != 0 && j % s != 0 {
+                        return None;
+                    }
+                    let v = field(point(i, j));
+                    (v != DVec2::ZERO && v.is_finite()).then(|| v.y.atan2(v.x))
+                })
+                .collect()
+        })
+        .collect();
+    let scale = field_scale(field, &point, side, s);
+    let mut found: Vec<SingularPoint> = Vec::new();
+    for cj in 0..m {
+        for ci in 0..m {
+            let Some(index) = winding(&rows, ci * s, cj * s, s) else {
+                continue;
+            };
+            if index == 0 {
+                continue;
+            }
+            let lo = point(ci * s, cj * s);
+            let hi = point((ci + 1) * s, (cj + 1) * s);
+            let p = classify(field, lo, hi, index, scale);
+            let inside = (x0..=x1).contains(&p.position.x) && (y0..=y1).contains(&p.position.y);
+            // A zero found from two cells (on their shared edge) is one.
+            let dup = found.iter().any(|q| {
+                (q.position - p.position)
+                    .abs()
+                    .cmple(DVec2::new(0.5 * hx, 0.5 * hy))
+                    .all()
+                    && q.kind == p.kind
+            });
+            if inside && !dup {
+                found.push(p);
+            }
+        }
+    }
+    found.sort_by(|a, b| {
+        a.position
+            .x
+            .total_cmp(&b.position.x)
+            .then(a.position.y.total_cmp(&b.position.y))
+    });
+    found
+}
+
+/// A typical size of the field on the grid (the median of its lengths on
+/// the corner lattice), for Newton's tolerance.
+fn field_scale(
+    field: &(dyn Fn(DVec2) -> DVec2 + Sync),
+    point: &dyn Fn(usize, usize) -> DVec2,
+    side: usize,
+    s: usize,
+) -> f64 {
+    let mut lengths: Vec<f64> = (0..side)
+        .step_by(s)
+        .flat_map(|j| (0..side).step_by(s).map(move |i| (i, j)))
+        .map(|(i, j)| field(point(i, j)).length())
+        .filter(|l| l.is_finite())
+        .collect();
+    if lengths.is_empty() {
+        return 1.0;
+    }
+    lengths.sort_by(f64::total_cmp);
+    let med = lengths[lengths.len() / 2];
+    if med > 0.0 { med } else { 1.0 }
+}
+
+/// The winding number of the field's angle around the cell whose
+/// bottom-left lattice sample is `(i0, j0)` (`None` where the field is zero
+/// or not finite on its boundary).
+fn winding(rows: &[Vec<Option<f64>>], i0: usize, j0: usize, s: usize) -> Option<i32> {
+    let mut path: Vec<(usize, usize)> = Vec::with_capacity(4 * s + 1);
+    for k in 0..s {
+        path.push((i0 + k, j0));
+    }
+    for k in 0..s {
+        path.push((i0 + s, j0 + k));
+    }
+    for k in 0..s {
+        path.push((i0 + s - k, j0 + s));
+    }
+    for k in 0..s {
+        path.push((i0, j0 + s - k));
+    }
+    path.push((i0, j0));
+    let mut total = 0.0;
+    let mut prev = rows[j0][i0]?;
+    for &(i, j) in &path[1..] {
+        let a = rows[j][i]?;
+        total += super::wrap_angle(a - prev);
+        prev = a;
+    }
+    Some((total / std::f64::consts::TAU).round() as i32)
+}
+
+/// The central-difference Jacobian of `field` at `p` with step `h`.
+fn jacobian(field: &dyn Fn(DVec2) -> DVec2, p: DVec2, h: DVec2) -> [[f64; 2]; 2] {
+    let dx = (field(p + DVec2::new(h.x, 0.0)) - field(p - DVec2::new(h.x, 0.0))) / (2.0 * h.x);
+    let dy = (field(p + DVec2::new(0.0, h.y)) - field(p - DVec2::new(0.0, h.y))) / (2.0 * h.y);
+    [[dx.x, dy.x], [dx.y, dy.y]]
+}
+
+/// Newton from the cell's centre, kept within the cell and half a cell
+/// around it; the point's kind from the Jacobian at the zero, or
+/// `discontinuity` where no zero is reached.
+fn classify(
+    field: &(dyn Fn(DVec2) -> DVec2 + Sync),
+    lo: DVec2,
+    hi: DVec2,
+    index: i32,
+    scale: f64,
+) -> SingularPoint {
+    let size = hi - lo;
+    let center = 0.5 * (lo + hi);
+    let h = size * 1e-6;
+    let tolerance = 1e-9 * scale;
+    let mut p = center;
+    let mut reached = false;
+    for _ in 0..NEWTON_ITERATIONS {
+        let v = field(p);
+        if !v.is_finite() {
+            break;
+        }
+        if v.length() < tolerance {
+            reached = true;
+            break;
+        }
+        let [[a, b], [c, d]] = jacobian(field, p, h);
+        let det = a * d - b * c;
+        if det == 0.0 || !det.is_finite() {
+            break;
+        }
+        let step = DVec2::new((d * v.x - b * v.y) / det, (a * v.y - c * v.x) / det);
+        p -= step;
+        if ((p - center).abs() - size).max_element() > 0.0 {
+            break;
+        }
+    }
+    if !reached {
+        return SingularPoint {
+            position: center,
+            index,
+            kind: SingularKind::Discontinuity,
+        };
+    }
+    let [[a, b], [c, d]] = jacobian(field, p, h);
+    SingularPoint {
+        position: p,
+        index,
+        kind: kind_of(a, b, c, d),
+    }
+}
+
+/// The kind of a zero with Jacobian `[[a, b], [c, d]]`.
+pub fn kind_of(a: f64, b: f64, c: f64, d: f64) -> SingularKind {
+    let det = a * d - b * c;
+    let tr = a + d;
+    let norm2 = a * a + b * b + c * c + d * d;
+    if !(norm2 > 0.0) || det.abs() <= 1e-8 * norm2 {
+        return SingularKind::Degenerate;
+    }
+    if det < 0.0 {
+        return SingularKind::Saddle;
+    }
+    if tr.abs() <= 1e-5 * det.sqrt() {
+        return SingularKind::Centre;
+    }
+    let disc = tr * tr - 4.0 * det;
+    match (disc >= 0.0, tr < 0.0) {
+        (true, true) => SingularKind::StableNode,
+        (true, false) => SingularKind::UnstableNode,
+        (false, true) => SingularKind::StableFocus,
+        (false, false) => SingularKind::UnstableFocus,
+    }
+}
+
+/// The singular points of one law's `part` (`law` or `total`) at the
+/// target's state `target`.
+pub fn find_in(
+    config: &FieldConfig,
+    law: &dyn GuidanceLaw,
+    part: Part,
+    target: &TargetState,
+    grid: &SearchGrid,
+) -> Vec<SingularPoint> {
+    let f = |p: DVec2| config.part(law, part, target, p).unwrap_or(DVec2::ZERO);
+    find(&f, grid)
+}
+
+/// `{"points": [{"x", "y", "index", "kind"}, ...]}` (positions are
+/// finite, so Rust's shortest round-trip formatting is valid JSON).
+pub fn to_json(points: &[SingularPoint]) -> String {
+    let list: Vec<String> = points
+        .iter()
+        .map(|p| {
+            format!(
+                "{{\"x\": {:?}, \"y\": {:?}, \"index\": {}, \"kind\": \"{}\"}}",
+                p.position.x, p.position.y, p.index, p.kind
+            )
+        })
+        .collect();
+    format!("{{\"points\": [{}]}}", list.join(", "))
+}

@@ -1,0 +1,777 @@
+//! Batch flights (maths §11.1): many independent vehicles of one law in one
+//! scenario, stepped together by §5's rules with the same field code.
+//!
+//! Vehicles are held as a structure of arrays, a chunk of
+//! [`CHUNK_LANES`] of them at a time; chunks fly in parallel (rayon) and
+//! each vehicle's numbers depend on nothing but its own start, so a batch
+//! gives the same numbers to the bit whatever the thread count.
+//!
+//! Two precisions:
+//! - [`Precision::F64`] performs, for each vehicle, the very operations
+//!   [`crate::sim::World`] performs for its one vehicle of the law (the law's
+//!   vector through [`GuidanceLaw`], Eq. 22 through
+//!   [`FieldConfig::total_of`], the turn and the move through
+//!   [`Vehicle::step`], the error through [`PathGeometry::distance`]), so its
+//!   flights equal the world's bit for bit.
+//! - [`Precision::F32`] is the fast path: the law in `f32` through the same
+//!   generic field code, the heading held as a unit vector and turned by a
+//!   fixed rotation of `±ω_max dt` (no trigonometry), branch-free so that
+//!   the compiler vectorizes it. It reorders the arithmetic and is judged by
+//!   the verdicts it reaches (maths §11.2). Laws that carry a virtual
+//!   coordinate (gvf-parametric) have no `f32` field code and fly the `f64`
+//!   step in either precision.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+
+use glam::DVec2;
+use rayon::prelude::*;
+
+use crate::field::law::Prepared;
+use crate::field::path::{GvfMode, ImplicitField, PathGeometry};
+use crate::field::{FieldConfig, GuidanceLaw, LawKind, Obstacle, TargetState, V2};
+
+use super::estimate::Estimator;
+use super::scenario::{Scenario, VehicleConfig};
+use super::target::TargetTrack;
+use super::vehicle::{HeadingMode, Vehicle};
+
+/// Vehicles in one chunk: the unit of parallel work and of the structure of
+/// arrays (small enough to stay in the L1 cache in `f32`).
+pub const CHUNK_LANES: usize = 256;
+
+/// The most steps a batch flies (its target schedule is precomputed, 64
+/// bytes a step): longer scenarios are refused with [`BatchError::TooLong`].
+pub const MAX_BATCH_STEPS: u64 = 1 << 22;
+
+crate::decl::choice! {
+    /// The arithmetic a batch flies in.
+    #[derive(Default)]
+    pub enum Precision {
+        /// The fast path: `f32`, rotation of the heading vector, vectorized.
+        #[default]
+        F32 = "f32",
+        /// The world's own arithmetic, bit for bit.
+        F64 = "f64",
+    }
+}
+
+crate::decl::choice! {
+    /// What became of one start (maths §11.2).
+    pub enum Verdict {
+        /// Settled on the path (§7's convergence time exists) and never
+        /// entered an obstacle.
+        Converged = "converged",
+        /// Entered an obstacle's keep-out radius `R` at some step.
+        Collided = "collided",
+        /// Neither.
+        NotConverged = "not-converged",
+    }
+}
+
+/// One vehicle's start.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Start {
+    /// Start position.
+    pub position: DVec2,
+    /// Start heading (radians, counter-clockwise from +x).
+    pub heading_rad: f64,
+}
+
+/// What one flight of a batch came to.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outcome {
+    /// The verdict.
+    pub verdict: Verdict,
+    /// §7's settled convergence time `t_j` (`None`: none within the steps
+    /// flown).
+    pub convergence_time_s: Option<f64>,
+    /// The closest approach to any obstacle's keep-out circle, `ρ_o − R`
+    /// (negative inside), over the samples flown; `None` without obstacles.
+    pub min_obstacle_distance: Option<f64>,
+    /// The vehicle where it stopped.
+    pub position: DVec2,
+    /// Its heading there (radians, wrapped to [−π, π)).
+    pub heading: f64,
+    /// Steps flown (fewer than asked when the flight stopped at a final
+    /// verdict).
+    pub steps: u64,
+}
+
+/// Why a batch did not fly.
+#[derive(Debug, thiserror::Error)]
+pub enum BatchError {
+    /// The law does not fly the scenario's path.
+    #[error("law `{law}` does not fly the scenario's path (a {shape})")]
+    LawDoesNotFly {
+        /// The law.
+        law: LawKind,
+        /// The path's shape name.
+        shape: &'static str,
+    },
+    /// More steps than [`MAX_BATCH_STEPS`].
+    #[error("the scenario has {steps} steps; a batch flies at most {max}", max = MAX_BATCH_STEPS)]
+    TooLong {
+        /// The scenario's steps.
+        steps: u64,
+    },
+    /// The interrupt flag was set; nothing is returned.
+    #[error("interrupted")]
+    Interrupted,
+}
+
+/// How a batch flies.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FlyOptions {
+    /// Steps to fly (`None`: the scenario's `N`; at most `N`).
+    pub steps: Option<u64>,
+    /// Whether a flight may stop once its verdict is final (collided; or
+    /// converged in a scenario without obstacles; or too late to converge
+    /// in one without obstacles).
+    pub stop_when_final: bool,
+    /// The arithmetic.
+    pub precision: Precision,
+}
+
+impl Default for FlyOptions {
+    fn default() -> Self {
+        Self {
+            steps: None,
+            stop_when_final: true,
+            precision: Precision::F32,
+        }
+    }
+}
+
+/// One law in one scenario, ready to fly any number of starts: the field's
+/// constants, the path's geometry and the target as the guidance sees it
+/// and as it is, at every step.
+pub struct BatchSetup {
+    law: LawKind,
+    config: FieldConfig,
+    geometry: Arc<PathGeometry>,
+    vehicle: VehicleConfig,
+    wind: DVec2,
+    dt_s: f64,
+    steps: u64,
+    epsilon: f64,
+    orbit_steps: u64,
+    obstacles: Vec<(DVec2, f64)>,
+    /// What step `k + 1` commands from: the target (or its estimate) at
+    /// `t_k`.
+    before: Vec<TargetState>,
+    /// The true target at `t_{k+1}`, where step `k + 1` is sampled.
+    now: Vec<TargetState>,
+    target0: TargetState,
+    eta0: Option<f64>,
+}
+
+impl BatchSetup {
+    /// The setup of `law` in `scenario` (a validated one).
+    pub fn new(scenario: &Scenario, law: LawKind) -> Result<Self, BatchError> {
+        let shape = scenario.path.shape;
+        if !law.flies(shape) {
+            return Err(BatchError::LawDoesNotFly {
+                law,
+                shape: shape.name(),
+            });
+        }
+        let steps = scenario.steps();
+        if steps > MAX_BATCH_STEPS {
+            return Err(BatchError::TooLong { steps });
+        }
+        let config = scenario.field_config();
+        let geometry = config
+            .geometry
+            .clone()
+            .unwrap_or_else(|| scenario.geometry());
+        let v = scenario.vehicle;
+        // One traversal, as the world's metrics count it (maths §7.2, §10.8).
+        let traversal = match (geometry.path().circle_radius(), geometry.length()) {
+            (Some(r), _) => 2.0 * std::f64::consts::PI * r,
+            (None, Some(length)) => length,
+            (None, None) => 2.0 * std::f64::consts::PI * v.min_turn_radius(),
+        };
+        let dt = scenario.dt_s;
+        let track = TargetTrack::new(&scenario.target);
+        let mut estimator = scenario.estimate.map(Estimator::new);
+        let mut before = Vec::with_capacity(steps as usize);
+        let mut now = Vec::with_capacity(steps as usize);
+        let mut truth = track.state_at(0.0);
+        for k in 0..steps {
+            before.push(match &mut estimator {
+                Some(e) => e.estimate(&track, k as f64 * dt),
+                None => truth,
+            });
+            truth = track.state_at((k + 1) as f64 * dt);
+            now.push(truth);
+        }
+        Ok(Self {
+            law,
+            epsilon: scenario.epsilon_on(&geometry),
+            orbit_steps: (traversal / (v.speed * dt)).ceil() as u64,
+            obstacles: scenario
+                .obstacles
+                .iter()
+                .map(|o| (o.center, o.radius))
+                .collect(),
+            target0: track.state_at(0.0),
+            eta0: scenario.path.eta0,
+            config,
+            geometry,
+            vehicle: v,
+            wind: scenario.wind.vector(),
+            dt_s: dt,
+            steps,
+            before,
+            now,
+        })
+    }
+
+    /// The law flown.
+    pub fn law(&self) -> LawKind {
+        self.law
+    }
+
+    /// Steps in the scenario, `N`.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// The tracking band `ε`.
+    pub fn epsilon(&self) -> f64 {
+        self.epsilon
+    }
+
+    /// One traversal of the path in steps, `m` (maths §7.2).
+    pub fn orbit_steps(&self) -> u64 {
+        self.orbit_steps
+    }
+
+    /// The time step.
+    pub fn dt_s(&self) -> f64 {
+        self.dt_s
+    }
+
+    /// The field's constants.
+    pub fn field_config(&self) -> &FieldConfig {
+        &self.config
+    }
+
+    /// The path's geometry.
+    pub fn geometry(&self) -> &PathGeometry {
+        &self.geometry
+    }
+
+    /// The target's true state at `t_0`.
+    pub fn target0(&self) -> TargetState {
+        self.target0
+    }
+
+    /// Whether the f32 fast path has field code for this law.
+    pub fn has_f32_path(&self) -> bool {
+        self.law != LawKind::GvfParametric
+    }
+
+    /// Flies every start (in parallel chunks) and returns one outcome per
+    /// start, in order. `progress`, when given, is raised by the number of
+    /// starts of each chunk as it ends; `interrupt` is looked at between
+    /// chunks and ends the batch with [`BatchError::Interrupted`].
+    pub fn fly(
+        &self,
+        starts: &[Start],
+        options: &FlyOptions,
+        progress: Option<&AtomicU64>,
+        interrupt: Option<&AtomicBool>,
+    ) -> Result<Vec<Outcome>, BatchError> {
+        let steps = options.steps.unwrap_or(self.steps).min(self.steps);
+        let f32_path = options.precision == Precision::F32 && self.has_f32_path();
+        let chunks: Vec<Option<Vec<Outcome>>> = starts
+            .par_chunks(CHUNK_LANES)
+            .map(|chunk| {
+                if interrupt.is_some_and(|i| i.load(Ordering::Relaxed)) {
+                    return None;
+                }
+                let out = if f32_path {
+                    self.fly_chunk_f32(chunk, steps, options.stop_when_final)
+                } else {
+                    self.fly_chunk_f64(chunk, steps, options.stop_when_final)
+                };
+                if let Some(p) = progress {
+                    p.fetch_add(chunk.len() as u64, Ordering::Relaxed);
+                }
+                Some(out)
+            })
+            .collect();
+        let mut all = Vec::with_capacity(starts.len());
+        for c in chunks {
+            all.extend(c.ok_or(BatchError::Interrupted)?);
+        }
+        Ok(all)
+    }
+
+    /// A flight can stop: its verdict cannot change any more.
+    fn is_final(&self, collided: bool, converged: bool, k: u64, streak: u64, steps: u64) -> bool {
+        if collided {
+            return true;
+        }
+        if !self.obstacles.is_empty() {
+            return false;
+        }
+        // Without obstacles: settled, or too few steps left to settle.
+        converged || k + (self.orbit_steps + 1 - streak.min(self.orbit_steps + 1)) > steps
+    }
+
+    /// The world's step, vehicle by vehicle (maths §5.2), in f64.
+    fn fly_chunk_f64(&self, starts: &[Start], steps: u64, stop: bool) -> Vec<Outcome> {
+        let law: &dyn GuidanceLaw = self.law.law();
+        let v = self.vehicle;
+        let dt = self.dt_s;
+        let cfg = &self.config;
+        let n = starts.len();
+        let mut x: Vec<f64> = starts.iter().map(|s| s.position.x).collect();
+        let mut y: Vec<f64> = starts.iter().map(|s| s.position.y).collect();
+        let mut heading: Vec<f64> = starts
+            .iter()
+            .map(|s| crate::field::wrap_angle(s.heading_rad))
+            .collect();
+        let mut eta: Vec<Option<f64>> = starts
+            .iter()
+            .map(|s| {
+                law.start_eta(cfg, &self.target0, s.position)
+                    .map(|e| self.eta0.unwrap_or(e))
+            })
+            .collect();
+        let mut track = vec![Tracker::default(); n];
+        let mut flown = vec![0u64; n];
+        let mut done = vec![false; n];
+        let mut active = n;
+        for k in 0..steps {
+            if active == 0 {
+                break;
+            }
+            let (tb, tn) = (&self.before[k as usize], &self.now[k as usize]);
+            for i in 0..n {
+                if done[i] {
+                    continue;
+                }
+                let p0 = DVec2::new(x[i], y[i]);
+                let sample = match eta[i] {
+                    None => law.law_vector(cfg, tb, p0),
+                    Some(e) => {
+                        let ground = v.speed * DVec2::from_angle(heading[i]) + self.wind;
+                        let u = (ground - tb.velocity).length();
+                        let (s, rate) = law.law_vector_with_eta(cfg, tb, p0, e, u);
+                        eta[i] = Some(e + rate * dt);
+                        s
+                    }
+                };
+                let (total, _) = cfg.total_of(sample, p0);
+                let command = (total != DVec2::ZERO).then(|| total.y.atan2(total.x));
+                let mut veh = Vehicle {
+                    position: p0,
+                    heading: heading[i],
+                };
+                veh.step(
+                    command,
+                    v.heading_mode,
+                    v.speed,
+                    v.turn_rate_max_rad_s,
+                    self.wind,
+                    dt,
+                );
+                (x[i], y[i], heading[i]) = (veh.position.x, veh.position.y, veh.heading);
+                let p = veh.position;
+                let error = self.geometry.distance(p - tn.position).unwrap_or(f64::NAN);
+                let t = &mut track[i];
+                t.push(k + 1, error, self.epsilon, self.orbit_steps);
+                for &(c, r) in &self.obstacles {
+                    let d = (p - c).length();
+                    t.min_obstacle = t.min_obstacle.min(d - r);
+                    t.collided |= d < r;
+                }
+                flown[i] = k + 1;
+                if stop && self.is_final(t.collided, t.converged.is_some(), k + 1, t.streak, steps)
+                {
+                    done[i] = true;
+                    active -= 1;
+                }
+            }
+        }
+        (0..n)
+            .map(|i| self.outcome(&track[i], DVec2::new(x[i], y[i]), heading[i], flown[i]))
+            .collect()
+    }
+
+    fn outcome(&self, t: &Tracker, position: DVec2, heading: f64, steps: u64) -> Outcome {
+        let verdict = if t.collided {
+            Verdict::Collided
+        } else if t.converged.is_some() {
+            Verdict::Converged
+        } else {
+            Verdict::NotConverged
+        };
+        Outcome {
+            verdict,
+            convergence_time_s: t.converged.map(|j| j as f64 * self.dt_s),
+            min_obstacle_distance: (!self.obstacles.is_empty()).then_some(t.min_obstacle),
+            position,
+            heading,
+            steps,
+        }
+    }
+
+    /// The fast path for the laws with f32 field code.
+    fn fly_chunk_f32(&self, starts: &[Start], steps: u64, stop: bool) -> Vec<Outcome> {
+        let cfg = &self.config;
+        let path = cfg.path();
+        let circle = cfg.circle_radius().is_some();
+        let obstacles = !cfg.obstacles.is_empty();
+        let run = |s: &Self| -> Vec<Outcome> {
+            match (self.law, self.law.gvf_mode(), circle) {
+                (LawKind::GvfParametric, _, _) => s.fly_chunk_f64(starts, steps, stop),
+                (kind, _, true) => {
+                    let make = |tb: &TargetState| Prepared::<f32>::new(cfg, tb);
+                    match (kind, obstacles) {
+                        (LawKind::GvfSum, false) => {
+                            s.kernel::<_, _, false>(starts, steps, stop, make, |f, p| {
+                                f.law(LawKind::GvfSum, p).0
+                            })
+                        }
+                        (LawKind::GvfSum, true) => {
+                            s.kernel::<_, _, true>(starts, steps, stop, make, |f, p| {
+                                f.law(LawKind::GvfSum, p).0
+                            })
+                        }
+                        (LawKind::GvfNormalized, false) => {
+                            s.kernel::<_, _, false>(starts, steps, stop, make, |f, p| {
+                                f.law(LawKind::GvfNormalized, p).0
+                            })
+                        }
+                        (LawKind::GvfNormalized, true) => {
+                            s.kernel::<_, _, true>(starts, steps, stop, make, |f, p| {
+                                f.law(LawKind::GvfNormalized, p).0
+                            })
+                        }
+                        (_, false) => s.kernel::<_, _, false>(starts, steps, stop, make, |f, p| {
+                            f.law(LawKind::Lyapunov, p).0
+                        }),
+                        (_, true) => s.kernel::<_, _, true>(starts, steps, stop, make, |f, p| {
+                            f.law(LawKind::Lyapunov, p).0
+                        }),
+                    }
+                }
+                (_, mode, false) => {
+                    let mode = mode.unwrap_or(GvfMode::Normalized);
+                    let make = |tb: &TargetState| ImplicitField::<f32>::new(&path, cfg, tb);
+                    let law = move |f: &Option<ImplicitField<'_, f32>>, p: V2<f32>| match f {
+                        Some(f) => f.law_at(mode, p, f.phi_at(p)).0,
+                        None => V2::ZERO,
+                    };
+                    if obstacles {
+                        s.kernel::<_, _, true>(starts, steps, stop, make, law)
+                    } else {
+                        s.kernel::<_, _, false>(starts, steps, stop, make, law)
+                    }
+                }
+            }
+        };
+        run(self)
+    }
+
+    /// The f32 step over one chunk: `make` builds the field's constants for
+    /// a step's target, `law` evaluates the law's vector at a point.
+    #[inline(always)]
+    fn kernel<F, L, const OBSTACLES: bool>(
+        &self,
+        starts: &[Start],
+        steps: u64,
+        stop: bool,
+        make: impl Fn(&TargetState) -> F,
+        law: L,
+    ) -> Vec<Outcome>
+    where
+        L: Fn(&F, V2<f32>) -> V2<f32>,
+    {
+        let n = starts.len().min(CHUNK_LANES);
+        let v = self.vehicle;
+        let dt = self.dt_s;
+        let max_step = v.turn_rate_max_rad_s * dt;
+        let k = StepConstants {
+            sin_a: max_step.sin() as f32,
+            cos_a: max_step.cos() as f32,
+            speed_dt: (v.speed * dt) as f32,
+            wx: (self.wind.x * dt) as f32,
+            wy: (self.wind.y * dt) as f32,
+        };
+        let rate_limited = v.heading_mode == HeadingMode::RateLimited;
+        let eps = self.epsilon as f32;
+        let m1 = (self.orbit_steps + 1).min(u64::from(u32::MAX - 1)) as u32;
+        let circle_r = self.config.circle_radius().map(|r| r as f32);
+        let obs: Vec<(f32, f32, f32)> = self
+            .obstacles
+            .iter()
+            .map(|&(c, r)| (c.x as f32, c.y as f32, r as f32))
+            .collect();
+        // Lanes past the chunk's starts fly copies of its last one and are
+        // not reported.
+        let mut lanes = Box::new(Lanes32::default());
+        for i in 0..CHUNK_LANES {
+            let st = starts[i.min(n.saturating_sub(1))];
+            lanes.x[i] = st.position.x as f32;
+            lanes.y[i] = st.position.y as f32;
+            lanes.hx[i] = st.heading_rad.cos() as f32;
+            lanes.hy[i] = st.heading_rad.sin() as f32;
+        }
+        let mut flown = steps;
+        for step in 0..steps {
+            let field = make(&self.before[step as usize]);
+            let c = self.now[step as usize].position;
+            let sample = (step + 1) as u32;
+            let l = &mut *lanes;
+            // The command and the turn, then the move.
+            if OBSTACLES {
+                command_obstacles(l, &field, &law, &self.config.obstacles);
+            } else {
+                command(l, &field, &law);
+            }
+            if rate_limited {
+                turn_and_move::<true>(l, &k);
+            } else {
+                turn_and_move::<false>(l, &k);
+            }
+            match circle_r {
+                Some(r) => {
+                    let (cx, cy) = (c.x as f32, c.y as f32);
+                    for i in 0..CHUNK_LANES {
+                        let (dx, dy) = (l.x[i] - cx, l.y[i] - cy);
+                        l.err[i] = (dx * dx + dy * dy).sqrt() - r;
+                    }
+                }
+                None => {
+                    for i in 0..n {
+                        let d = DVec2::new(f64::from(l.x[i]), f64::from(l.y[i])) - c;
+                        l.err[i] = self.geometry.distance(d).unwrap_or(f64::NAN) as f32;
+                    }
+                }
+            }
+            for i in 0..CHUNK_LANES {
+                let inb = l.err[i].abs() <= eps;
+                let st = if inb { l.streak[i] + 1 } else { 0 };
+                l.streak[i] = st;
+                let settles = (l.conv[i] == 0) & (st == m1);
+                l.conv[i] = if settles { sample + 1 - m1 } else { l.conv[i] };
+            }
+            if OBSTACLES {
+                for i in 0..CHUNK_LANES {
+                    for &(ox, oy, r) in &obs {
+                        let (dx, dy) = (l.x[i] - ox, l.y[i] - oy);
+                        let d = (dx * dx + dy * dy).sqrt();
+                        l.min_obs[i] = l.min_obs[i].min(d - r);
+                        l.collided[i] |= d < r;
+                    }
+                }
+            }
+            if stop && (step + 1) % 64 == 0 {
+                let all_final = (0..n).all(|i| {
+                    self.is_final(
+                        l.collided[i],
+                        l.conv[i] != 0,
+                        step + 1,
+                        u64::from(l.streak[i]),
+                        steps,
+                    )
+                });
+                if all_final {
+                    flown = step + 1;
+                    break;
+                }
+            }
+        }
+        let l = &*lanes;
+        (0..n)
+            .map(|i| {
+                let t = Tracker {
+                    streak: u64::from(l.streak[i]),
+                    converged: (l.conv[i] != 0).then_some(u64::from(l.conv[i])),
+                    collided: l.collided[i],
+                    min_obstacle: f64::from(l.min_obs[i]),
+                };
+                let heading =
+                    crate::field::wrap_angle(f64::from(l.hy[i]).atan2(f64::from(l.hx[i])));
+                self.outcome(
+                    &t,
+                    DVec2::new(f64::from(l.x[i]), f64::from(l.y[i])),
+                    heading,
+                    flown,
+                )
+            })
+            .collect()
+    }
+}
+
+/// The law's vector at every lane (kept apart from the turn so that the
+/// compiler vectorizes both loops).
+#[inline(never)]
+fn command<F, L: Fn(&F, V2<f32>) -> V2<f32>>(l: &mut Lanes32, field: &F, law: &L) {
+    for i in 0..CHUNK_LANES {
+        let t = law(field, V2::new(l.x[i], l.y[i]));
+        l.tx[i] = t.x;
+        l.ty[i] = t.y;
+    }
+}
+
+/// Eq. 22 at every lane: the law's unit vector plus the obstacles'
+/// repulsion.
+#[inline(never)]
+fn command_obstacles<F, L: Fn(&F, V2<f32>) -> V2<f32>>(
+    l: &mut Lanes32,
+    field: &F,
+    law: &L,
+    obstacles: &[Obstacle],
+) {
+    for i in 0..CHUNK_LANES {
+        let p = V2::new(l.x[i], l.y[i]);
+        let t = law(field, p)
+            .normalize_or_zero()
+            .add(crate::field::law::repulsion_sum(obstacles, p))
+            .finite_or_zero();
+        l.tx[i] = t.x;
+        l.ty[i] = t.y;
+    }
+}
+
+/// The turn towards each lane's command and the move with the new heading.
+#[inline(never)]
+fn turn_and_move<const RATE_LIMITED: bool>(l: &mut Lanes32, k: &StepConstants) {
+    for i in 0..CHUNK_LANES {
+        let t = V2::new(l.tx[i], l.ty[i]);
+        let (nx, ny) = if RATE_LIMITED {
+            turn_rate_limited(l.hx[i], l.hy[i], t, k)
+        } else {
+            turn_bang_bang(l.hx[i], l.hy[i], t, k)
+        };
+        l.hx[i] = nx;
+        l.hy[i] = ny;
+        l.x[i] += k.speed_dt * nx + k.wx;
+        l.y[i] += k.speed_dt * ny + k.wy;
+    }
+}
+
+/// One chunk of f32 flights, as a structure of arrays.
+struct Lanes32 {
+    x: [f32; CHUNK_LANES],
+    y: [f32; CHUNK_LANES],
+    hx: [f32; CHUNK_LANES],
+    hy: [f32; CHUNK_LANES],
+    /// The command vector of the step being taken.
+    tx: [f32; CHUNK_LANES],
+    ty: [f32; CHUNK_LANES],
+    err: [f32; CHUNK_LANES],
+    streak: [u32; CHUNK_LANES],
+    /// The settled sample index `j` (0: none yet; `j ≥ 1` always).
+    conv: [u32; CHUNK_LANES],
+    collided: [bool; CHUNK_LANES],
+    min_obs: [f32; CHUNK_LANES],
+}
+
+impl Default for Lanes32 {
+    fn default() -> Self {
+        Self {
+            x: [0.0; CHUNK_LANES],
+            y: [0.0; CHUNK_LANES],
+            hx: [1.0; CHUNK_LANES],
+            hy: [0.0; CHUNK_LANES],
+            tx: [0.0; CHUNK_LANES],
+            ty: [0.0; CHUNK_LANES],
+            err: [0.0; CHUNK_LANES],
+            streak: [0; CHUNK_LANES],
+            conv: [0; CHUNK_LANES],
+            collided: [false; CHUNK_LANES],
+            min_obs: [f32::INFINITY; CHUNK_LANES],
+        }
+    }
+}
+
+/// The f32 step's constants: the fixed rotation by `ω_max dt` and the move.
+struct StepConstants {
+    sin_a: f32,
+    cos_a: f32,
+    speed_dt: f32,
+    wx: f32,
+    wy: f32,
+}
+
+/// Bang-bang on the heading vector `h`: rotate by `±ω_max dt` towards the
+/// command `t` (the sign of `wrap(θ_c − θ) ∈ [−π, π)`: exactly opposite
+/// turns clockwise), hold where `t` is zero or aligned. One Newton step
+/// keeps `|h|` at 1 against rounding drift.
+#[inline(always)]
+fn turn_bang_bang(hx: f32, hy: f32, t: V2<f32>, k: &StepConstants) -> (f32, f32) {
+    let cross = hx * t.y - hy * t.x;
+    let dot = hx * t.x + hy * t.y;
+    let pos = cross > 0.0;
+    let neg = (cross < 0.0) | ((cross == 0.0) & (dot < 0.0));
+    let sn = if pos {
+        k.sin_a
+    } else if neg {
+        -k.sin_a
+    } else {
+        0.0
+    };
+    let cs = if pos | neg { k.cos_a } else { 1.0 };
+    let (nx, ny) = (hx * cs - hy * sn, hx * sn + hy * cs);
+    let q = 1.5 - 0.5 * (nx * nx + ny * ny);
+    (nx * q, ny * q)
+}
+
+/// Rate-limited on the heading vector: the command's direction where it is
+/// within `ω_max dt` of the heading, else the bang-bang rotation.
+#[inline(always)]
+fn turn_rate_limited(hx: f32, hy: f32, t: V2<f32>, k: &StepConstants) -> (f32, f32) {
+    let (bx, by) = turn_bang_bang(hx, hy, t, k);
+    let tl = t.length_squared().sqrt();
+    let dot = hx * t.x + hy * t.y;
+    if (tl > 0.0) & (dot >= tl * k.cos_a) {
+        (t.x / tl, t.y / tl)
+    } else {
+        (bx, by)
+    }
+}
+
+/// One flight's verdict so far (maths §7.2's settled convergence, online).
+#[derive(Clone, Copy, Debug)]
+struct Tracker {
+    /// Consecutive samples within ε up to now.
+    streak: u64,
+    /// The settled index `j`, once found.
+    converged: Option<u64>,
+    collided: bool,
+    min_obstacle: f64,
+}
+
+impl Default for Tracker {
+    fn default() -> Self {
+        Self {
+            streak: 0,
+            converged: None,
+            collided: false,
+            min_obstacle: f64::INFINITY,
+        }
+    }
+}
+
+impl Tracker {
+    /// Sample `k` with error `e`: settled at `j` once samples `j..=j+m` are
+    /// all within ε (the same rule as the world's metrics).
+    fn push(&mut self, k: u64, e: f64, epsilon: f64, m: u64) {
+        if e.abs() <= epsilon {
+            self.streak += 1;
+            if self.converged.is_none() && self.streak == m + 1 {
+                self.converged = Some(k - m);
+            }
+        } else {
+            self.streak = 0;
+        }
+    }
+}
