@@ -523,31 +523,44 @@ impl BatchSetup {
             lanes.hx[i] = st.heading_rad.cos() as f32;
             lanes.hy[i] = st.heading_rad.sin() as f32;
         }
+        #[cfg(target_arch = "x86_64")]
+        let avx2 = std::arch::is_x86_feature_detected!("avx2");
+        #[cfg(not(target_arch = "x86_64"))]
+        let avx2 = false;
         let mut flown = steps;
         for step in 0..steps {
             let field = make(&self.before[step as usize]);
             let c = self.now[step as usize].position;
             let sample = (step + 1) as u32;
             let l = &mut *lanes;
-            // The command and the turn, then the move.
-            if OBSTACLES {
-                command_obstacles(l, &field, &law, &self.config.obstacles);
-            } else {
-                command(l, &field, &law);
-            }
-            if rate_limited {
-                turn_and_move::<true>(l, &k);
-            } else {
-                turn_and_move::<false>(l, &k);
+            // The command, the turn and the move (and the circle's error),
+            // vectorized: 8 lanes at a time where the CPU has AVX2.
+            let circle = circle_r.map(|r| (c.x as f32, c.y as f32, r));
+            let obstacles = &self.config.obstacles;
+            match (rate_limited, avx2) {
+                (false, false) => {
+                    lanes_step::<F, L, OBSTACLES, false>(l, &field, &law, obstacles, &k, circle)
+                }
+                (true, false) => {
+                    lanes_step::<F, L, OBSTACLES, true>(l, &field, &law, obstacles, &k, circle)
+                }
+                #[cfg(target_arch = "x86_64")]
+                // SAFETY: `avx2` is true only where the CPU has AVX2.
+                (false, true) => unsafe {
+                    lanes_step_avx2::<F, L, OBSTACLES, false>(
+                        l, &field, &law, obstacles, &k, circle,
+                    )
+                },
+                #[cfg(target_arch = "x86_64")]
+                // SAFETY: as above.
+                (true, true) => unsafe {
+                    lanes_step_avx2::<F, L, OBSTACLES, true>(l, &field, &law, obstacles, &k, circle)
+                },
+                #[cfg(not(target_arch = "x86_64"))]
+                _ => lanes_step::<F, L, OBSTACLES, false>(l, &field, &law, obstacles, &k, circle),
             }
             match circle_r {
-                Some(r) => {
-                    let (cx, cy) = (c.x as f32, c.y as f32);
-                    for i in 0..CHUNK_LANES {
-                        let (dx, dy) = (l.x[i] - cx, l.y[i] - cy);
-                        l.err[i] = (dx * dx + dy * dy).sqrt() - r;
-                    }
-                }
+                Some(_) => {}
                 None => {
                     for i in 0..n {
                         let d = DVec2::new(f64::from(l.x[i]), f64::from(l.y[i])) - c;
@@ -610,40 +623,38 @@ impl BatchSetup {
     }
 }
 
-/// The law's vector at every lane (kept apart from the turn so that the
-/// compiler vectorizes both loops).
-#[inline(never)]
-fn command<F, L: Fn(&F, V2<f32>) -> V2<f32>>(l: &mut Lanes32, field: &F, law: &L) {
-    for i in 0..CHUNK_LANES {
-        let t = law(field, V2::new(l.x[i], l.y[i]));
-        l.tx[i] = t.x;
-        l.ty[i] = t.y;
-    }
-}
-
-/// Eq. 22 at every lane: the law's unit vector plus the obstacles'
-/// repulsion.
-#[inline(never)]
-fn command_obstacles<F, L: Fn(&F, V2<f32>) -> V2<f32>>(
+/// One step's vectorizable work over a chunk: the command (the law's
+/// vector, with Eq. 22 when there are obstacles), the turn, the move, and
+/// the error on a circle (`circle`: its centre at `t_k` and radius). Each
+/// part is a loop of its own, so that the compiler vectorizes each.
+#[inline(always)]
+fn lanes_body<F, L, const OBSTACLES: bool, const RATE_LIMITED: bool>(
     l: &mut Lanes32,
     field: &F,
     law: &L,
     obstacles: &[Obstacle],
-) {
-    for i in 0..CHUNK_LANES {
-        let p = V2::new(l.x[i], l.y[i]);
-        let t = law(field, p)
-            .normalize_or_zero()
-            .add(crate::field::law::repulsion_sum(obstacles, p))
-            .finite_or_zero();
-        l.tx[i] = t.x;
-        l.ty[i] = t.y;
+    k: &StepConstants,
+    circle: Option<(f32, f32, f32)>,
+) where
+    L: Fn(&F, V2<f32>) -> V2<f32>,
+{
+    if OBSTACLES {
+        for i in 0..CHUNK_LANES {
+            let p = V2::new(l.x[i], l.y[i]);
+            let t = law(field, p)
+                .normalize_or_zero()
+                .add(crate::field::law::repulsion_sum(obstacles, p))
+                .finite_or_zero();
+            l.tx[i] = t.x;
+            l.ty[i] = t.y;
+        }
+    } else {
+        for i in 0..CHUNK_LANES {
+            let t = law(field, V2::new(l.x[i], l.y[i]));
+            l.tx[i] = t.x;
+            l.ty[i] = t.y;
+        }
     }
-}
-
-/// The turn towards each lane's command and the move with the new heading.
-#[inline(never)]
-fn turn_and_move<const RATE_LIMITED: bool>(l: &mut Lanes32, k: &StepConstants) {
     for i in 0..CHUNK_LANES {
         let t = V2::new(l.tx[i], l.ty[i]);
         let (nx, ny) = if RATE_LIMITED {
@@ -656,6 +667,49 @@ fn turn_and_move<const RATE_LIMITED: bool>(l: &mut Lanes32, k: &StepConstants) {
         l.x[i] += k.speed_dt * nx + k.wx;
         l.y[i] += k.speed_dt * ny + k.wy;
     }
+    if let Some((cx, cy, r)) = circle {
+        for i in 0..CHUNK_LANES {
+            let (dx, dy) = (l.x[i] - cx, l.y[i] - cy);
+            l.err[i] = (dx * dx + dy * dy).sqrt() - r;
+        }
+    }
+}
+
+/// [`lanes_body`] for any x86-64 (SSE2: 4 lanes at a time).
+#[inline(never)]
+fn lanes_step<F, L, const OBSTACLES: bool, const RATE_LIMITED: bool>(
+    l: &mut Lanes32,
+    field: &F,
+    law: &L,
+    obstacles: &[Obstacle],
+    k: &StepConstants,
+    circle: Option<(f32, f32, f32)>,
+) where
+    L: Fn(&F, V2<f32>) -> V2<f32>,
+{
+    lanes_body::<F, L, OBSTACLES, RATE_LIMITED>(l, field, law, obstacles, k, circle);
+}
+
+/// [`lanes_body`] compiled for AVX2 (8 lanes at a time). The same IEEE
+/// operations in the same order as [`lanes_step`] (Rust never fuses a
+/// multiply and an add on its own), so the numbers are the same.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline(never)]
+unsafe fn lanes_step_avx2<F, L, const OBSTACLES: bool, const RATE_LIMITED: bool>(
+    l: &mut Lanes32,
+    field: &F,
+    law: &L,
+    obstacles: &[Obstacle],
+    k: &StepConstants,
+    circle: Option<(f32, f32, f32)>,
+) where
+    L: Fn(&F, V2<f32>) -> V2<f32>,
+{
+    lanes_body::<F, L, OBSTACLES, RATE_LIMITED>(l, field, law, obstacles, k, circle);
 }
 
 /// One chunk of f32 flights, as a structure of arrays.
