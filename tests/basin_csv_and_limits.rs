@@ -109,10 +109,10 @@ fn limits_are_refused_with_the_estimate() {
         BasinGrid::new([0.0, f64::NAN, 0.0, 1.0], 8, 8),
         Err(BasinError::Extent(_))
     ));
-    // 1024² × 360 starts × 3000 steps ≈ 1.1e15.
+    // 1024² × 360 starts × 3000 steps ≈ 1.13e12.
     let g = BasinGrid::new(e, 1024, 360).expect("grid");
     let err = g.check_size(1, 3000, false).expect_err("too big");
-    assert!(err.to_string().contains("1.132e15"), "{err}");
+    assert!(err.to_string().contains("1.132e12"), "{err}");
     // 256² × 8 × 3000 ≈ 1.6e9 steps, fine; its CSV (524,288 rows) too.
     let g = BasinGrid::new(e, 256, 8).expect("grid");
     assert!(g.check_size(3, 3000, true).is_ok());

@@ -52,10 +52,28 @@ fn seed_pulse() {
 }
 
 #[test]
-fn seed_obstacles_sees_every_verdict() {
+fn seed_obstacles_collides_everywhere() {
+    // The pulse drags the orbit through both keep-out circles: every start
+    // enters one at some step.
     let s = common::preset("seed-obstacles");
     check(&s);
-    // The extent holds both obstacles: some starts begin inside one.
+    let g = BasinGrid::new(BasinGrid::default_extent(&s), 5, 3).expect("grid");
+    let b = basin::compute(&s, &s.laws, &g, Precision::F64, None, None).expect("basin");
+    assert!(
+        b.iter()
+            .flat_map(|b| &b.outcomes)
+            .all(|o| o.verdict == Verdict::Collided)
+    );
+}
+
+#[test]
+fn an_obstacle_beside_a_still_orbit_sees_every_verdict() {
+    let mut s = common::preset("seed-obstacles");
+    s.target = circumnav::sim::TargetPath::still(glam::DVec2::ZERO);
+    s.obstacles.truncate(1);
+    s.obstacles[0].center = glam::DVec2::new(9.0, 0.0);
+    s.obstacles[0].radius = 2.5;
+    check(&s);
     let g = BasinGrid::new(BasinGrid::default_extent(&s), 5, 3).expect("grid");
     let b = basin::compute(&s, &s.laws, &g, Precision::F64, None, None).expect("basin");
     let all: Vec<_> = b.iter().flat_map(|b| b.outcomes.iter()).collect();

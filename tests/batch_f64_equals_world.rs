@@ -79,9 +79,13 @@ fn check(s: &Scenario, law: LawKind, scale: f64, tag: &str) {
             );
             if steps == n {
                 let m = f.metrics();
+                let entered = m
+                    .obstacles
+                    .iter()
+                    .any(|c| c.time_inside_s.is_some_and(|t| t > 0.0));
                 assert_eq!(
                     o.convergence_time_s.map(f64::to_bits),
-                    m.convergence_time_s.map(f64::to_bits),
+                    m.convergence_time_s.filter(|_| !entered).map(f64::to_bits),
                     "{what}: convergence time"
                 );
                 let world_min = m

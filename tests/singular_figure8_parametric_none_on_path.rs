@@ -8,8 +8,12 @@ use circumnav::field::singular::{self, SearchGrid};
 use circumnav::field::{LawKind, Part, TargetState};
 use circumnav::sim::basin::BasinGrid;
 
-#[test]
-fn parametric_none_on_the_path_implicit_one_at_the_crossing() {
+/// The parametric picture's points (discontinuities where the closest
+/// path point jumps, on the medial axis) and the implicit field's, in
+/// `extent` searched with 64 cells a side: no parametric point within 1 %
+/// of the path's size (40) of the path; the implicit field's within one
+/// cell of the crossing.
+fn check(extent: [f64; 4]) {
     let s = common::preset("figure8");
     let config = s.field_config();
     let geometry = s.geometry();
@@ -17,15 +21,12 @@ fn parametric_none_on_the_path_implicit_one_at_the_crossing() {
         position: s.target.start,
         velocity: glam::DVec2::ZERO,
     };
-    let grid = SearchGrid {
-        extent: BasinGrid::default_extent(&s),
-        cells: 64,
-    };
-    let cell = (grid.extent[1] - grid.extent[0]) / 64.0;
-    let near_path = |p: &singular::SingularPoint| {
+    let grid = SearchGrid { extent, cells: 64 };
+    let cell = (extent[1] - extent[0]) / 64.0;
+    let distance = |p: &singular::SingularPoint| {
         geometry
             .distance(p.position - target.position)
-            .is_some_and(|d| d.abs() < cell)
+            .map_or(f64::INFINITY, f64::abs)
     };
     let par = singular::find_in(
         &config,
@@ -35,7 +36,7 @@ fn parametric_none_on_the_path_implicit_one_at_the_crossing() {
         &grid,
     );
     assert!(
-        !par.iter().any(near_path),
+        par.iter().all(|p| distance(p) > 0.4),
         "gvf-parametric has singular points on the path: {par:?}"
     );
     let imp = singular::find_in(
@@ -47,7 +48,17 @@ fn parametric_none_on_the_path_implicit_one_at_the_crossing() {
     );
     assert!(
         imp.iter()
-            .any(|p| near_path(p) && (p.position - target.position).length() < cell),
+            .any(|p| (p.position - target.position).length() < cell),
         "gvf-normalized should have one at the crossing: {imp:?}"
     );
+}
+
+#[test]
+fn whole_view() {
+    check(BasinGrid::default_extent(&common::preset("figure8")));
+}
+
+#[test]
+fn around_the_crossing() {
+    check([-4.0, 4.0, -4.0, 4.0]);
 }

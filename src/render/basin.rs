@@ -4,8 +4,8 @@
 //! The basin's PNG is rasterized on the CPU (a cell is a block of pixels,
 //! which needs no GPU): one row per law, two maps per row — the share of
 //! headings that converge in each cell (viridis, 0 to 1) and the median
-//! convergence time of those that do (viridis, 0 to the scenario's
-//! duration; grey where none converges) — with the path at the target's
+//! convergence time of those that do (viridis, 0 to the longest median
+//! time of the picture; grey where none converges) — with the path at the target's
 //! start, the target's start (a cross) and the obstacles' keep-out circles
 //! drawn over both. It uses the render module's colour map
 //! ([`super::colormap::viridis`]), palette and atomic PNG writer
@@ -244,6 +244,15 @@ pub fn basin_image(s: &Scenario, basins: &[Basin]) -> image::RgbaImage {
     let h = rows * MAP_PX + (rows + 1) * GAP_PX;
     let bg = rgba(palette::BACKGROUND);
     let mut img = image::RgbaImage::from_pixel(w, h, bg);
+    // One time scale for every law: 0 to the longest median time.
+    let t_max = basins
+        .iter()
+        .flat_map(|b| {
+            let n = b.grid.grid;
+            (0..n * n).filter_map(move |i| b.summary(i % n, i / n).median_convergence_time_s)
+        })
+        .fold(0.0_f64, f64::max)
+        .max(s.dt_s);
     let geometry = s.geometry();
     let outline: Vec<Vec<DVec2>> = geometry
         .outline(2048, 1e3)
@@ -251,6 +260,8 @@ pub fn basin_image(s: &Scenario, basins: &[Basin]) -> image::RgbaImage {
         .map(|line| line.into_iter().map(|p| p + s.target.start).collect())
         .collect();
     for (row, b) in basins.iter().enumerate() {
+        let n = b.grid.grid;
+        let cells: Vec<basin::CellSummary> = (0..n * n).map(|i| b.summary(i % n, i / n)).collect();
         let y0 = GAP_PX + row as u32 * (MAP_PX + GAP_PX);
         for col in 0..2u32 {
             let x0 = GAP_PX + col * (MAP_PX + GAP_PX);
@@ -258,20 +269,19 @@ pub fn basin_image(s: &Scenario, basins: &[Basin]) -> image::RgbaImage {
                 origin: [x0, y0],
                 extent: b.grid.extent,
             };
-            let n = b.grid.grid;
             for py in 0..MAP_PX {
                 for px in 0..MAP_PX {
                     let ix = (px * n / MAP_PX).min(n - 1);
                     // Pixel rows go down; cell rows go up.
                     let iy = ((MAP_PX - 1 - py) * n / MAP_PX).min(n - 1);
-                    let sum = b.summary(ix, iy);
+                    let sum = cells[(iy * n + ix) as usize];
                     let c = if col == 0 {
                         let [r, g, bl] = viridis(sum.converged_share as f32);
                         [r, g, bl, 1.0]
                     } else {
                         match sum.median_convergence_time_s {
                             Some(t) => {
-                                let [r, g, bl] = viridis((t / s.duration_s).clamp(0.0, 1.0) as f32);
+                                let [r, g, bl] = viridis((t / t_max).clamp(0.0, 1.0) as f32);
                                 [r, g, bl, 1.0]
                             }
                             None => [0.6, 0.6, 0.6, 1.0],

@@ -13,13 +13,15 @@
 //!   [`FieldConfig::total_of`], the turn and the move through
 //!   [`Vehicle::step`], the error through [`PathGeometry::distance`]), so its
 //!   flights equal the world's bit for bit.
-//! - [`Precision::F32`] is the fast path: the law in `f32` through the same
-//!   generic field code, the heading held as a unit vector and turned by a
-//!   fixed rotation of `±ω_max dt` (no trigonometry), branch-free so that
-//!   the compiler vectorizes it. It reorders the arithmetic and is judged by
-//!   the verdicts it reaches (maths §11.2). Laws that carry a virtual
-//!   coordinate (gvf-parametric) have no `f32` field code and fly the `f64`
-//!   step in either precision.
+//! - [`Precision::F32`] is the fast path: the law through the same generic
+//!   field code, the heading held as a unit vector and turned by a fixed
+//!   rotation of `±ω_max dt` (no trigonometry), branch-free so that the
+//!   compiler vectorizes it. On the circle it runs in `f32`; on other
+//!   implicit paths the same kernel runs in `f64` (in `f32`, the figure-8's
+//!   crossing amplified rounding into 3.5 % of the verdicts). It reorders
+//!   the arithmetic and is judged by the verdicts it reaches (maths §11.2).
+//!   Laws that carry a virtual coordinate (gvf-parametric) have no fast
+//!   path and fly the world's `f64` step in either precision.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -29,7 +31,7 @@ use rayon::prelude::*;
 
 use crate::field::law::Prepared;
 use crate::field::path::{GvfMode, ImplicitField, PathGeometry};
-use crate::field::{FieldConfig, GuidanceLaw, LawKind, Obstacle, TargetState, V2};
+use crate::field::{FieldConfig, GuidanceLaw, LawKind, Obstacle, Real, TargetState, V2};
 
 use super::estimate::Estimator;
 use super::scenario::{Scenario, VehicleConfig};
@@ -83,8 +85,8 @@ pub struct Start {
 pub struct Outcome {
     /// The verdict.
     pub verdict: Verdict,
-    /// §7's settled convergence time `t_j` (`None`: none within the steps
-    /// flown).
+    /// §7's settled convergence time `t_j` of a converged flight (`None`
+    /// for the other verdicts: a collided flight may have settled first).
     pub convergence_time_s: Option<f64>,
     /// The closest approach to any obstacle's keep-out circle, `ρ_o − R`
     /// (negative inside), over the samples flown; `None` without obstacles.
@@ -268,7 +270,7 @@ impl BatchSetup {
         self.target0
     }
 
-    /// Whether the f32 fast path has field code for this law.
+    /// Whether the fast path has field code for this law.
     pub fn has_f32_path(&self) -> bool {
         self.law != LawKind::GvfParametric
     }
@@ -413,7 +415,10 @@ impl BatchSetup {
         };
         Outcome {
             verdict,
-            convergence_time_s: t.converged.map(|j| j as f64 * self.dt_s),
+            convergence_time_s: t
+                .converged
+                .filter(|_| verdict == Verdict::Converged)
+                .map(|j| j as f64 * self.dt_s),
             min_obstacle_distance: (!self.obstacles.is_empty()).then_some(t.min_obstacle),
             position,
             heading,
@@ -421,7 +426,8 @@ impl BatchSetup {
         }
     }
 
-    /// The fast path for the laws with f32 field code.
+    /// The fast path: the circle's laws in f32, other implicit paths in
+    /// f64.
     fn fly_chunk_f32(&self, starts: &[Start], steps: u64, stop: bool) -> Vec<Outcome> {
         let cfg = &self.config;
         let path = cfg.path();
@@ -434,44 +440,48 @@ impl BatchSetup {
                     let make = |tb: &TargetState| Prepared::<f32>::new(cfg, tb);
                     match (kind, obstacles) {
                         (LawKind::GvfSum, false) => {
-                            s.kernel::<_, _, false>(starts, steps, stop, make, |f, p| {
+                            s.kernel::<_, _, _, false>(starts, steps, stop, make, |f, p| {
                                 f.law(LawKind::GvfSum, p).0
                             })
                         }
                         (LawKind::GvfSum, true) => {
-                            s.kernel::<_, _, true>(starts, steps, stop, make, |f, p| {
+                            s.kernel::<_, _, _, true>(starts, steps, stop, make, |f, p| {
                                 f.law(LawKind::GvfSum, p).0
                             })
                         }
                         (LawKind::GvfNormalized, false) => {
-                            s.kernel::<_, _, false>(starts, steps, stop, make, |f, p| {
+                            s.kernel::<_, _, _, false>(starts, steps, stop, make, |f, p| {
                                 f.law(LawKind::GvfNormalized, p).0
                             })
                         }
                         (LawKind::GvfNormalized, true) => {
-                            s.kernel::<_, _, true>(starts, steps, stop, make, |f, p| {
+                            s.kernel::<_, _, _, true>(starts, steps, stop, make, |f, p| {
                                 f.law(LawKind::GvfNormalized, p).0
                             })
                         }
-                        (_, false) => s.kernel::<_, _, false>(starts, steps, stop, make, |f, p| {
-                            f.law(LawKind::Lyapunov, p).0
-                        }),
-                        (_, true) => s.kernel::<_, _, true>(starts, steps, stop, make, |f, p| {
-                            f.law(LawKind::Lyapunov, p).0
-                        }),
+                        (_, false) => {
+                            s.kernel::<_, _, _, false>(starts, steps, stop, make, |f, p| {
+                                f.law(LawKind::Lyapunov, p).0
+                            })
+                        }
+                        (_, true) => {
+                            s.kernel::<_, _, _, true>(starts, steps, stop, make, |f, p| {
+                                f.law(LawKind::Lyapunov, p).0
+                            })
+                        }
                     }
                 }
                 (_, mode, false) => {
                     let mode = mode.unwrap_or(GvfMode::Normalized);
-                    let make = |tb: &TargetState| ImplicitField::<f32>::new(&path, cfg, tb);
-                    let law = move |f: &Option<ImplicitField<'_, f32>>, p: V2<f32>| match f {
+                    let make = |tb: &TargetState| ImplicitField::<f64>::new(&path, cfg, tb);
+                    let law = move |f: &Option<ImplicitField<'_, f64>>, p: V2<f64>| match f {
                         Some(f) => f.law_at(mode, p, f.phi_at(p)).0,
                         None => V2::ZERO,
                     };
                     if obstacles {
-                        s.kernel::<_, _, true>(starts, steps, stop, make, law)
+                        s.kernel::<_, _, _, true>(starts, steps, stop, make, law)
                     } else {
-                        s.kernel::<_, _, false>(starts, steps, stop, make, law)
+                        s.kernel::<_, _, _, false>(starts, steps, stop, make, law)
                     }
                 }
             }
@@ -479,10 +489,10 @@ impl BatchSetup {
         run(self)
     }
 
-    /// The f32 step over one chunk: `make` builds the field's constants for
+    /// The fast step over one chunk, in `T`: `make` builds the field's constants for
     /// a step's target, `law` evaluates the law's vector at a point.
     #[inline(always)]
-    fn kernel<F, L, const OBSTACLES: bool>(
+    fn kernel<T: Real, F, L, const OBSTACLES: bool>(
         &self,
         starts: &[Start],
         steps: u64,
@@ -491,37 +501,38 @@ impl BatchSetup {
         law: L,
     ) -> Vec<Outcome>
     where
-        L: Fn(&F, V2<f32>) -> V2<f32>,
+        L: Fn(&F, V2<T>) -> V2<T>,
     {
         let n = starts.len().min(CHUNK_LANES);
         let v = self.vehicle;
         let dt = self.dt_s;
         let max_step = v.turn_rate_max_rad_s * dt;
         let k = StepConstants {
-            sin_a: max_step.sin() as f32,
-            cos_a: max_step.cos() as f32,
-            speed_dt: (v.speed * dt) as f32,
-            wx: (self.wind.x * dt) as f32,
-            wy: (self.wind.y * dt) as f32,
+            sin_a: T::from_f64(max_step.sin()),
+            cos_a: T::from_f64(max_step.cos()),
+            speed_dt: T::from_f64(v.speed * dt),
+            wx: T::from_f64(self.wind.x * dt),
+            wy: T::from_f64(self.wind.y * dt),
         };
         let rate_limited = v.heading_mode == HeadingMode::RateLimited;
-        let eps = self.epsilon as f32;
+        let eps = T::from_f64(self.epsilon);
         let m1 = (self.orbit_steps + 1).min(u64::from(u32::MAX - 1)) as u32;
-        let circle_r = self.config.circle_radius().map(|r| r as f32);
-        let obs: Vec<(f32, f32, f32)> = self
+        let circle_r = self.config.circle_radius().map(T::from_f64);
+        let f = T::from_f64;
+        let obs: Vec<(T, T, T)> = self
             .obstacles
             .iter()
-            .map(|&(c, r)| (c.x as f32, c.y as f32, r as f32))
+            .map(|&(c, r)| (f(c.x), f(c.y), f(r)))
             .collect();
         // Lanes past the chunk's starts fly copies of its last one and are
         // not reported.
-        let mut lanes = Box::new(Lanes32::default());
+        let mut lanes = Box::new(Lanes::<T>::default());
         for i in 0..CHUNK_LANES {
             let st = starts[i.min(n.saturating_sub(1))];
-            lanes.x[i] = st.position.x as f32;
-            lanes.y[i] = st.position.y as f32;
-            lanes.hx[i] = st.heading_rad.cos() as f32;
-            lanes.hy[i] = st.heading_rad.sin() as f32;
+            lanes.x[i] = f(st.position.x);
+            lanes.y[i] = f(st.position.y);
+            lanes.hx[i] = f(st.heading_rad.cos());
+            lanes.hy[i] = f(st.heading_rad.sin());
         }
         #[cfg(target_arch = "x86_64")]
         let avx2 = std::arch::is_x86_feature_detected!("avx2");
@@ -535,41 +546,45 @@ impl BatchSetup {
             let l = &mut *lanes;
             // The command, the turn and the move (and the circle's error),
             // vectorized: 8 lanes at a time where the CPU has AVX2.
-            let circle = circle_r.map(|r| (c.x as f32, c.y as f32, r));
+            let circle = circle_r.map(|r| (f(c.x), f(c.y), r));
             let obstacles = &self.config.obstacles;
             match (rate_limited, avx2) {
                 (false, false) => {
-                    lanes_step::<F, L, OBSTACLES, false>(l, &field, &law, obstacles, &k, circle)
+                    lanes_step::<T, F, L, OBSTACLES, false>(l, &field, &law, obstacles, &k, circle)
                 }
                 (true, false) => {
-                    lanes_step::<F, L, OBSTACLES, true>(l, &field, &law, obstacles, &k, circle)
+                    lanes_step::<T, F, L, OBSTACLES, true>(l, &field, &law, obstacles, &k, circle)
                 }
                 #[cfg(target_arch = "x86_64")]
                 // SAFETY: `avx2` is true only where the CPU has AVX2.
                 (false, true) => unsafe {
-                    lanes_step_avx2::<F, L, OBSTACLES, false>(
+                    lanes_step_avx2::<T, F, L, OBSTACLES, false>(
                         l, &field, &law, obstacles, &k, circle,
                     )
                 },
                 #[cfg(target_arch = "x86_64")]
                 // SAFETY: as above.
                 (true, true) => unsafe {
-                    lanes_step_avx2::<F, L, OBSTACLES, true>(l, &field, &law, obstacles, &k, circle)
+                    lanes_step_avx2::<T, F, L, OBSTACLES, true>(
+                        l, &field, &law, obstacles, &k, circle,
+                    )
                 },
                 #[cfg(not(target_arch = "x86_64"))]
-                _ => lanes_step::<F, L, OBSTACLES, false>(l, &field, &law, obstacles, &k, circle),
+                _ => {
+                    lanes_step::<T, F, L, OBSTACLES, false>(l, &field, &law, obstacles, &k, circle)
+                }
             }
             match circle_r {
                 Some(_) => {}
                 None => {
                     for i in 0..n {
-                        let d = DVec2::new(f64::from(l.x[i]), f64::from(l.y[i])) - c;
-                        l.err[i] = self.geometry.distance(d).unwrap_or(f64::NAN) as f32;
+                        let d = DVec2::new(l.x[i].to_f64(), l.y[i].to_f64()) - c;
+                        l.err[i] = f(self.geometry.distance(d).unwrap_or(f64::NAN));
                     }
                 }
             }
             for i in 0..CHUNK_LANES {
-                let inb = l.err[i].abs() <= eps;
+                let inb = (l.err[i] <= eps) & (-l.err[i] <= eps);
                 let st = if inb { l.streak[i] + 1 } else { 0 };
                 l.streak[i] = st;
                 let settles = (l.conv[i] == 0) & (st == m1);
@@ -580,7 +595,12 @@ impl BatchSetup {
                     for &(ox, oy, r) in &obs {
                         let (dx, dy) = (l.x[i] - ox, l.y[i] - oy);
                         let d = (dx * dx + dy * dy).sqrt();
-                        l.min_obs[i] = l.min_obs[i].min(d - r);
+                        let gap = d - r;
+                        l.min_obs[i] = if gap < l.min_obs[i] {
+                            gap
+                        } else {
+                            l.min_obs[i]
+                        };
                         l.collided[i] |= d < r;
                     }
                 }
@@ -608,13 +628,12 @@ impl BatchSetup {
                     streak: u64::from(l.streak[i]),
                     converged: (l.conv[i] != 0).then_some(u64::from(l.conv[i])),
                     collided: l.collided[i],
-                    min_obstacle: f64::from(l.min_obs[i]),
+                    min_obstacle: l.min_obs[i].to_f64(),
                 };
-                let heading =
-                    crate::field::wrap_angle(f64::from(l.hy[i]).atan2(f64::from(l.hx[i])));
+                let heading = crate::field::wrap_angle(l.hy[i].to_f64().atan2(l.hx[i].to_f64()));
                 self.outcome(
                     &t,
-                    DVec2::new(f64::from(l.x[i]), f64::from(l.y[i])),
+                    DVec2::new(l.x[i].to_f64(), l.y[i].to_f64()),
                     heading,
                     flown,
                 )
@@ -628,15 +647,15 @@ impl BatchSetup {
 /// the error on a circle (`circle`: its centre at `t_k` and radius). Each
 /// part is a loop of its own, so that the compiler vectorizes each.
 #[inline(always)]
-fn lanes_body<F, L, const OBSTACLES: bool, const RATE_LIMITED: bool>(
-    l: &mut Lanes32,
+fn lanes_body<T: Real, F, L, const OBSTACLES: bool, const RATE_LIMITED: bool>(
+    l: &mut Lanes<T>,
     field: &F,
     law: &L,
     obstacles: &[Obstacle],
-    k: &StepConstants,
-    circle: Option<(f32, f32, f32)>,
+    k: &StepConstants<T>,
+    circle: Option<(T, T, T)>,
 ) where
-    L: Fn(&F, V2<f32>) -> V2<f32>,
+    L: Fn(&F, V2<T>) -> V2<T>,
 {
     if OBSTACLES {
         for i in 0..CHUNK_LANES {
@@ -664,8 +683,8 @@ fn lanes_body<F, L, const OBSTACLES: bool, const RATE_LIMITED: bool>(
         };
         l.hx[i] = nx;
         l.hy[i] = ny;
-        l.x[i] += k.speed_dt * nx + k.wx;
-        l.y[i] += k.speed_dt * ny + k.wy;
+        l.x[i] = l.x[i] + (k.speed_dt * nx + k.wx);
+        l.y[i] = l.y[i] + (k.speed_dt * ny + k.wy);
     }
     if let Some((cx, cy, r)) = circle {
         for i in 0..CHUNK_LANES {
@@ -677,17 +696,17 @@ fn lanes_body<F, L, const OBSTACLES: bool, const RATE_LIMITED: bool>(
 
 /// [`lanes_body`] for any x86-64 (SSE2: 4 lanes at a time).
 #[inline(never)]
-fn lanes_step<F, L, const OBSTACLES: bool, const RATE_LIMITED: bool>(
-    l: &mut Lanes32,
+fn lanes_step<T: Real, F, L, const OBSTACLES: bool, const RATE_LIMITED: bool>(
+    l: &mut Lanes<T>,
     field: &F,
     law: &L,
     obstacles: &[Obstacle],
-    k: &StepConstants,
-    circle: Option<(f32, f32, f32)>,
+    k: &StepConstants<T>,
+    circle: Option<(T, T, T)>,
 ) where
-    L: Fn(&F, V2<f32>) -> V2<f32>,
+    L: Fn(&F, V2<T>) -> V2<T>,
 {
-    lanes_body::<F, L, OBSTACLES, RATE_LIMITED>(l, field, law, obstacles, k, circle);
+    lanes_body::<T, F, L, OBSTACLES, RATE_LIMITED>(l, field, law, obstacles, k, circle);
 }
 
 /// [`lanes_body`] compiled for AVX2 (8 lanes at a time). The same IEEE
@@ -699,61 +718,61 @@ fn lanes_step<F, L, const OBSTACLES: bool, const RATE_LIMITED: bool>(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline(never)]
-unsafe fn lanes_step_avx2<F, L, const OBSTACLES: bool, const RATE_LIMITED: bool>(
-    l: &mut Lanes32,
+unsafe fn lanes_step_avx2<T: Real, F, L, const OBSTACLES: bool, const RATE_LIMITED: bool>(
+    l: &mut Lanes<T>,
     field: &F,
     law: &L,
     obstacles: &[Obstacle],
-    k: &StepConstants,
-    circle: Option<(f32, f32, f32)>,
+    k: &StepConstants<T>,
+    circle: Option<(T, T, T)>,
 ) where
-    L: Fn(&F, V2<f32>) -> V2<f32>,
+    L: Fn(&F, V2<T>) -> V2<T>,
 {
-    lanes_body::<F, L, OBSTACLES, RATE_LIMITED>(l, field, law, obstacles, k, circle);
+    lanes_body::<T, F, L, OBSTACLES, RATE_LIMITED>(l, field, law, obstacles, k, circle);
 }
 
-/// One chunk of f32 flights, as a structure of arrays.
-struct Lanes32 {
-    x: [f32; CHUNK_LANES],
-    y: [f32; CHUNK_LANES],
-    hx: [f32; CHUNK_LANES],
-    hy: [f32; CHUNK_LANES],
+/// One chunk of fast-path flights, as a structure of arrays.
+struct Lanes<T> {
+    x: [T; CHUNK_LANES],
+    y: [T; CHUNK_LANES],
+    hx: [T; CHUNK_LANES],
+    hy: [T; CHUNK_LANES],
     /// The command vector of the step being taken.
-    tx: [f32; CHUNK_LANES],
-    ty: [f32; CHUNK_LANES],
-    err: [f32; CHUNK_LANES],
+    tx: [T; CHUNK_LANES],
+    ty: [T; CHUNK_LANES],
+    err: [T; CHUNK_LANES],
     streak: [u32; CHUNK_LANES],
     /// The settled sample index `j` (0: none yet; `j ≥ 1` always).
     conv: [u32; CHUNK_LANES],
     collided: [bool; CHUNK_LANES],
-    min_obs: [f32; CHUNK_LANES],
+    min_obs: [T; CHUNK_LANES],
 }
 
-impl Default for Lanes32 {
+impl<T: Real> Default for Lanes<T> {
     fn default() -> Self {
         Self {
-            x: [0.0; CHUNK_LANES],
-            y: [0.0; CHUNK_LANES],
-            hx: [1.0; CHUNK_LANES],
-            hy: [0.0; CHUNK_LANES],
-            tx: [0.0; CHUNK_LANES],
-            ty: [0.0; CHUNK_LANES],
-            err: [0.0; CHUNK_LANES],
+            x: [T::ZERO; CHUNK_LANES],
+            y: [T::ZERO; CHUNK_LANES],
+            hx: [T::ONE; CHUNK_LANES],
+            hy: [T::ZERO; CHUNK_LANES],
+            tx: [T::ZERO; CHUNK_LANES],
+            ty: [T::ZERO; CHUNK_LANES],
+            err: [T::ZERO; CHUNK_LANES],
             streak: [0; CHUNK_LANES],
             conv: [0; CHUNK_LANES],
             collided: [false; CHUNK_LANES],
-            min_obs: [f32::INFINITY; CHUNK_LANES],
+            min_obs: [T::from_f64(f64::INFINITY); CHUNK_LANES],
         }
     }
 }
 
-/// The f32 step's constants: the fixed rotation by `ω_max dt` and the move.
-struct StepConstants {
-    sin_a: f32,
-    cos_a: f32,
-    speed_dt: f32,
-    wx: f32,
-    wy: f32,
+/// The fast step's constants: the fixed rotation by `ω_max dt` and the move.
+struct StepConstants<T> {
+    sin_a: T,
+    cos_a: T,
+    speed_dt: T,
+    wx: T,
+    wy: T,
 }
 
 /// Bang-bang on the heading vector `h`: rotate by `±ω_max dt` towards the
@@ -761,32 +780,34 @@ struct StepConstants {
 /// turns clockwise), hold where `t` is zero or aligned. One Newton step
 /// keeps `|h|` at 1 against rounding drift.
 #[inline(always)]
-fn turn_bang_bang(hx: f32, hy: f32, t: V2<f32>, k: &StepConstants) -> (f32, f32) {
+fn turn_bang_bang<T: Real>(hx: T, hy: T, t: V2<T>, k: &StepConstants<T>) -> (T, T) {
     let cross = hx * t.y - hy * t.x;
     let dot = hx * t.x + hy * t.y;
-    let pos = cross > 0.0;
-    let neg = (cross < 0.0) | ((cross == 0.0) & (dot < 0.0));
+    let zero = T::ZERO;
+    let pos = cross > zero;
+    let neg = (cross < zero) | ((cross == zero) & (dot < zero));
     let sn = if pos {
         k.sin_a
     } else if neg {
         -k.sin_a
     } else {
-        0.0
+        zero
     };
-    let cs = if pos | neg { k.cos_a } else { 1.0 };
+    let cs = if pos | neg { k.cos_a } else { T::ONE };
     let (nx, ny) = (hx * cs - hy * sn, hx * sn + hy * cs);
-    let q = 1.5 - 0.5 * (nx * nx + ny * ny);
+    let half = T::from_f64(0.5);
+    let q = T::from_f64(1.5) - half * (nx * nx + ny * ny);
     (nx * q, ny * q)
 }
 
 /// Rate-limited on the heading vector: the command's direction where it is
 /// within `ω_max dt` of the heading, else the bang-bang rotation.
 #[inline(always)]
-fn turn_rate_limited(hx: f32, hy: f32, t: V2<f32>, k: &StepConstants) -> (f32, f32) {
+fn turn_rate_limited<T: Real>(hx: T, hy: T, t: V2<T>, k: &StepConstants<T>) -> (T, T) {
     let (bx, by) = turn_bang_bang(hx, hy, t, k);
     let tl = t.length_squared().sqrt();
     let dot = hx * t.x + hy * t.y;
-    if (tl > 0.0) & (dot >= tl * k.cos_a) {
+    if (tl > T::ZERO) & (dot >= tl * k.cos_a) {
         (t.x / tl, t.y / tl)
     } else {
         (bx, by)
