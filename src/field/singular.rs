@@ -250,7 +250,7 @@ pub fn kind_of(a: f64, b: f64, c: f64, d: f64) -> SingularKind {
     let det = a * d - b * c;
     let tr = a + d;
     let norm2 = a * a + b * b + c * c + d * d;
-    if !(norm2 > 0.0) || det.abs() <= 1e-8 * norm2 {
+    if norm2.is_nan() || norm2 <= 0.0 || det.abs() <= 1e-8 * norm2 {
         return SingularKind::Degenerate;
     }
     if det < 0.0 {
