@@ -91,8 +91,22 @@ fn bad_input_exits_2_and_writes_nothing() {
     );
     expect_exit_2(
         "law",
-        &with(&["--grid", "4", "--headings", "4", "--law", "gvf-parametric"]),
+        &[
+            "basin",
+            "figure8",
+            "--grid",
+            "4",
+            "--headings",
+            "4",
+            "--law",
+            "lyapunov",
+        ],
         "does not fly",
+    );
+    expect_exit_2(
+        "law-name",
+        &with(&["--grid", "4", "--headings", "4", "--law", "pid"]),
+        "not a law",
     );
     expect_exit_2(
         "precision",
