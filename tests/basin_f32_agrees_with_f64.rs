@@ -10,6 +10,11 @@ use circumnav::sim::batch::{BatchSetup, Precision};
 fn check(name: &str, grid: u32, headings: u32, max_duration_s: f64) {
     let mut s = common::preset(name);
     s.duration_s = s.duration_s.min(max_duration_s);
+    check_scenario(&s, name, grid, headings);
+}
+
+fn check_scenario(s: &circumnav::sim::Scenario, name: &str, grid: u32, headings: u32) {
+    let s = s.clone();
     let g = BasinGrid::new(BasinGrid::default_extent(&s), grid, headings).expect("grid");
     let laws = s.laws.clone();
     let f32s = basin::compute(&s, &laws, &g, Precision::F32, None, None).expect("f32");
@@ -48,7 +53,19 @@ fn seed_pulse() {
 
 #[test]
 fn seed_obstacles() {
+    // Every start collides here (the pulse drags the orbit through both
+    // keep-out circles); the still orbit below has every verdict.
     check("seed-obstacles", 24, 8, f64::INFINITY);
+}
+
+#[test]
+fn an_obstacle_beside_a_still_orbit() {
+    let mut s = common::preset("seed-obstacles");
+    s.target = circumnav::sim::TargetPath::still(glam::DVec2::ZERO);
+    s.obstacles.truncate(1);
+    s.obstacles[0].center = glam::DVec2::new(9.0, 0.0);
+    s.obstacles[0].radius = 2.5;
+    check_scenario(&s, "still orbit + obstacle", 24, 8);
 }
 
 #[test]
