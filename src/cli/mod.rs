@@ -14,6 +14,7 @@
 //! rather than as an unknown argument.
 
 mod app;
+mod basin;
 mod field;
 mod run;
 mod sweep;
@@ -55,15 +56,23 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// Join shard CSVs of one sweep into the file an unsharded run writes.
     Merge(sweep::MergeArgs),
+    /// Basins of convergence (maths §11): a grid of starts × headings, each
+    /// flown; the verdicts as CSV, the share converging and its time as a
+    /// PNG.
+    Basin(basin::BasinArgs),
+    /// The singular points of a law's field (maths §11): position, Poincaré
+    /// index, kind.
+    Singular(basin::SingularArgs),
 }
 
 impl Cli {
     /// Whether the command answers Ctrl-C by itself (a run stops, reports
-    /// the steps flown and exits 130), so the binary should catch it and
+    /// the steps flown and exits 130; a basin stops with nothing written
+    /// and exits 130), so the binary should catch it and
     /// set the flag given to [`Cli::run`]; every other command is left to
     /// the default, which ends the process.
     pub fn is_interruptible(&self) -> bool {
-        matches!(self.command, Some(Command::Run(_)))
+        matches!(self.command, Some(Command::Run(_) | Command::Basin(_)))
     }
 
     /// Whether the command runs without a window (every subcommand; only
@@ -81,6 +90,8 @@ impl Cli {
             Some(Command::Field(flags)) => flags.run(),
             Some(Command::Sweep(args)) => sweep::sweep(args),
             Some(Command::Merge(args)) => sweep::merge(args),
+            Some(Command::Basin(args)) => basin::basin(args, interrupt),
+            Some(Command::Singular(args)) => basin::singular(args),
             Some(Command::Presets) => {
                 for (name, description) in crate::presets::describe_presets() {
                     println!("{name:16} {description}");
@@ -112,6 +123,14 @@ impl Failure {
     pub fn interrupted(error: impl Into<anyhow::Error>) -> Self {
         Self {
             code: 130,
+            error: error.into(),
+        }
+    }
+
+    /// An error with the exit code the library gave it.
+    pub fn with_code(code: u8, error: impl Into<anyhow::Error>) -> Self {
+        Self {
+            code,
             error: error.into(),
         }
     }

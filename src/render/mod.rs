@@ -70,6 +70,7 @@ pub mod view;
 // Drawing it: wgpu (the GPU renderer, offscreen PNGs) and egui (the
 // painter, the text around the plot), for the app and `circumnav field`.
 pub mod app;
+pub mod basin;
 pub mod cli;
 pub mod offscreen;
 pub mod overlay;

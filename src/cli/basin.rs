@@ -1,0 +1,147 @@
+//! `circumnav basin` and `circumnav singular` (maths §11): the arguments,
+//! handed to [`crate::render::basin`] (the feature `app`: the picture).
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
+use crate::field::{LawKind, Part};
+
+use super::{Failure, choice};
+
+/// `circumnav basin` arguments.
+#[derive(Clone, Debug, clap::Args)]
+pub(super) struct BasinArgs {
+    /// A scenario file (TOML) or a preset name.
+    scenario: String,
+    /// Fly only this law (repeatable; default: the scenario's laws).
+    #[arg(long = "law", value_name = "NAME", value_parser = choice::<LawKind>("law"))]
+    laws: Vec<LawKind>,
+    /// Cells a side (1 to 1024).
+    #[arg(long, value_name = "N")]
+    grid: u32,
+    /// Headings per cell, 2πj/K (1 to 360).
+    #[arg(long, value_name = "K")]
+    headings: u32,
+    /// World extent x0,x1,y0,y1 (default: a square of 3 × the path's size
+    /// centred on the target's start).
+    #[arg(long, value_name = "x0,x1,y0,y1", allow_hyphen_values = true)]
+    extent: Option<String>,
+    /// Override the scenario's duration, in seconds.
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    duration: Option<f64>,
+    /// f32 (the fast path, default) or f64 (the world's own arithmetic).
+    #[arg(long, value_name = "P", default_value = "f32")]
+    precision: String,
+    /// The picture: share converging and median time per cell, per law.
+    #[arg(long, value_name = "FILE")]
+    png: Option<PathBuf>,
+    /// One row per start and law.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+}
+
+/// `circumnav singular` arguments.
+#[derive(Clone, Debug, clap::Args)]
+pub(super) struct SingularArgs {
+    /// A scenario file (TOML) or a preset name.
+    scenario: String,
+    /// The law.
+    #[arg(long, value_name = "NAME", value_parser = choice::<LawKind>("law"))]
+    law: LawKind,
+    /// law (the law's own vector) or total (Eq. 22, with obstacles).
+    #[arg(long, value_name = "PART", default_value = "total")]
+    part: String,
+    /// World extent x0,x1,y0,y1 (default: the basin's square).
+    #[arg(long, value_name = "x0,x1,y0,y1", allow_hyphen_values = true)]
+    extent: Option<String>,
+    /// Search cells a side (1 to 1024).
+    #[arg(long, value_name = "N", default_value_t = 64)]
+    cells: u32,
+    /// Print {"points": [{"x", "y", "index", "kind"}, ...]}.
+    #[arg(long)]
+    json: bool,
+}
+
+#[cfg(feature = "app")]
+fn command_failure(e: crate::render::basin::CommandError) -> Failure {
+    Failure::with_code(e.exit_code(), e)
+}
+
+/// Flies the basin; Ctrl-C (`interrupt`) stops it with nothing written.
+pub(super) fn basin(args: BasinArgs, interrupt: Arc<AtomicBool>) -> Result<(), Failure> {
+    #[cfg(feature = "app")]
+    {
+        let precision =
+            crate::sim::batch::Precision::from_name(&args.precision).ok_or_else(|| {
+                Failure::input(anyhow::anyhow!(
+                    "--precision {:?}: must be f32 or f64",
+                    args.precision
+                ))
+            })?;
+        let a = crate::render::basin::BasinArgs {
+            scenario: args.scenario,
+            laws: args.laws,
+            grid: args.grid,
+            headings: args.headings,
+            extent: args.extent,
+            duration_s: args.duration,
+            precision,
+            png: args.png,
+            csv: args.csv,
+            progress: true,
+        };
+        let summary = crate::render::basin::run_basin(&a, &interrupt).map_err(command_failure)?;
+        for b in &summary.basins {
+            println!(
+                "{:16} converged {:6.2} %  ({} starts)",
+                b.law.name(),
+                100.0 * b.converged_fraction(),
+                b.outcomes.len()
+            );
+        }
+        Ok(())
+    }
+    #[cfg(not(feature = "app"))]
+    {
+        let _ = (args, interrupt);
+        Err(super::without("app", "`circumnav basin` draws its picture"))
+    }
+}
+
+/// Lists the singular points.
+pub(super) fn singular(args: SingularArgs) -> Result<(), Failure> {
+    let part = Part::from_name(&args.part)
+        .filter(|p| matches!(p, Part::Law | Part::Total))
+        .ok_or_else(|| {
+            Failure::input(anyhow::anyhow!(
+                "--part {:?}: must be law or total",
+                args.part
+            ))
+        })?;
+    #[cfg(feature = "app")]
+    {
+        let a = crate::render::basin::SingularArgs {
+            scenario: args.scenario,
+            law: args.law,
+            part,
+            extent: args.extent,
+            cells: args.cells,
+        };
+        let points = crate::render::basin::run_singular(&a).map_err(command_failure)?;
+        if args.json {
+            println!("{}", crate::field::singular::to_json(&points));
+        } else {
+            print!("{}", crate::render::basin::singular_table(&points));
+        }
+        Ok(())
+    }
+    #[cfg(not(feature = "app"))]
+    {
+        let _ = (args, part);
+        Err(super::without(
+            "app",
+            "`circumnav singular` lives beside the basin",
+        ))
+    }
+}
