@@ -310,7 +310,7 @@ pub fn copy_par<T: Copy + Send + Sync>(xs: &[T], ys: &[T], out_x: &mut [T], out_
         });
 }
 
-#[allow(clippy::too_many_arguments)]
+#[expect(clippy::too_many_arguments)]
 fn dispatch<T: Real>(
     prep: &Prepared<T>,
     kernel: Kernel,
@@ -531,7 +531,7 @@ mod simd {
 /// The CPU must support AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-#[allow(clippy::too_many_arguments)]
+#[expect(clippy::too_many_arguments)]
 unsafe fn dispatch_avx2<T: Real>(
     prep: &Prepared<T>,
     law: LawKind,
@@ -548,7 +548,7 @@ unsafe fn dispatch_avx2<T: Real>(
 /// Specialises the loop for each (law, part) so that the branch on them is
 /// outside it; with no obstacles the repulsion drops out too.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
+#[expect(clippy::too_many_arguments)]
 fn dispatch_inline<T: Real>(
     prep: &Prepared<T>,
     law: LawKind,

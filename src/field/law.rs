@@ -237,7 +237,7 @@ pub struct FieldConfig {
     pub vehicle_speed: f64,
     /// Constant wind `w`.
     pub wind: DVec2,
-    /// Obstacles.
+    /// The obstacles whose repulsion Eq. 22 adds (maths §4).
     pub obstacles: Vec<Obstacle>,
 }
 

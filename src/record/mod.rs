@@ -139,7 +139,7 @@ pub enum RecordError {
     Output {
         /// The destination asked for.
         path: PathBuf,
-        /// Why.
+        /// The file system's error.
         source: std::io::Error,
     },
     /// A `--field-*` option is out of range or does not fit the law.
@@ -171,7 +171,7 @@ pub enum RecordError {
     Finish {
         /// The destination.
         path: PathBuf,
-        /// Why.
+        /// The file system's error.
         source: std::io::Error,
     },
 }

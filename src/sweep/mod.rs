@@ -66,7 +66,7 @@ pub enum SweepError {
     Io {
         /// The file.
         file: String,
-        /// Why.
+        /// What the file system or the parser said.
         message: String,
     },
     /// The sweep file is malformed.

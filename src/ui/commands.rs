@@ -66,9 +66,9 @@ pub enum Command {
     SaveFile(String),
     /// Restart the flight from `t = 0`.
     Reset,
-    /// Run.
+    /// Fly on at the chosen simulation speed.
     Play,
-    /// Pause.
+    /// Stop the clock (the scenario stays editable).
     Pause,
     /// Pause and take exactly one step.
     Step,

@@ -330,7 +330,7 @@ fn dispatch_inline<T: PathFloat>(
 /// One loop per (shape, mode, part): every branch on them is outside the
 /// loop.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
+#[expect(clippy::too_many_arguments)]
 fn dispatch_shapes<T: PathFloat>(
     field: &ImplicitField<'_, T>,
     mode: GvfMode,
@@ -485,7 +485,7 @@ fn imp<T>(s: Implicit<'_, T>) -> Implicit<'_, T> {
 
 /// The built-in shapes' loop: φ inlined per point.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
+#[expect(clippy::too_many_arguments)]
 fn points<T: PathFloat, F: Fn(T, T) -> Grad<T>>(
     field: &ImplicitField<'_, T>,
     mode: GvfMode,
@@ -514,7 +514,7 @@ fn points<T: PathFloat, F: Fn(T, T) -> Grad<T>>(
 /// A typed φ's loop: the tape over blocks of points, then the same
 /// per-point combination.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
+#[expect(clippy::too_many_arguments)]
 fn blocks<T: PathFloat>(
     field: &ImplicitField<'_, T>,
     tape: &Tape,

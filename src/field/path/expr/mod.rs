@@ -289,7 +289,7 @@ mod tests {
 
     /// Each expression beside the same function written in Rust, with its
     /// gradient and Hessian worked out by hand.
-    #[allow(clippy::type_complexity)]
+    #[expect(clippy::type_complexity)]
     fn cases() -> Vec<(&'static str, Box<dyn Fn(f64, f64) -> [f64; 6]>)> {
         vec![
             // x² + 3xy − y: ∇ = (2x + 3y, 3x − 1), H = [[2, 3], [3, 0]].

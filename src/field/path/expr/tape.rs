@@ -845,7 +845,7 @@ impl Hess {
     }
 
     /// `f(self, b)` with first partials `fa, fb` and second `faa, fab, fbb`.
-    #[allow(clippy::too_many_arguments)]
+    #[expect(clippy::too_many_arguments)]
     fn chain2(self, b: Self, v: f64, fa: f64, fb: f64, faa: f64, fab: f64, fbb: f64) -> Self {
         let a = self;
         Self {
