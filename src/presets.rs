@@ -7,7 +7,7 @@ use crate::sim::{Scenario, ScenarioError};
 
 /// `(name, TOML text)` of every scenario preset, in the order `presets` lists
 /// them.
-pub const SCENARIO_PRESETS: [(&str, &str); 7] = [
+pub const SCENARIO_PRESETS: [(&str, &str); 10] = [
     (
         "seed-pulse",
         include_str!("../assets/scenarios/seed-pulse.toml"),
@@ -29,6 +29,18 @@ pub const SCENARIO_PRESETS: [(&str, &str); 7] = [
     (
         "racetrack",
         include_str!("../assets/scenarios/racetrack.toml"),
+    ),
+    (
+        "formation-3",
+        include_str!("../assets/scenarios/formation-3.toml"),
+    ),
+    (
+        "formation-6-lossy",
+        include_str!("../assets/scenarios/formation-6-lossy.toml"),
+    ),
+    (
+        "formation-moving",
+        include_str!("../assets/scenarios/formation-moving.toml"),
     ),
 ];
 

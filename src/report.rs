@@ -8,6 +8,7 @@ use serde::Serialize;
 use sha2::{Digest, Sha256};
 
 use crate::decl::Metrics as _;
+use crate::sim::formation::FormationMetrics;
 use crate::sim::{LawMetrics, ObstacleClearance, Scenario, Warning, World, feasibility_warnings};
 
 /// Which build computed a result, from which scenario.
@@ -52,9 +53,28 @@ pub struct RunReport {
     /// Feasibility warnings (maths §5.4).
     pub warnings: Vec<Warning>,
     /// Metrics per law, in the scenario's order.
-    pub laws: Vec<LawMetrics>,
+    pub laws: Vec<LawReport>,
     /// Build and scenario.
     pub provenance: Provenance,
+}
+
+/// One law's report: its §7 metrics (in a formation, vehicle 0's), and
+/// its formation's (maths §12) when it flies one.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LawReport {
+    /// The metrics of maths §7.
+    #[serde(flatten)]
+    pub metrics: LawMetrics,
+    /// The formation's metrics, with every vehicle's (absent: one vehicle).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub formation: Option<FormationMetrics>,
+}
+
+impl std::ops::Deref for LawReport {
+    type Target = LawMetrics;
+    fn deref(&self) -> &LawMetrics {
+        &self.metrics
+    }
 }
 
 impl RunReport {
@@ -64,7 +84,15 @@ impl RunReport {
         Self {
             scenario: s.name.clone(),
             warnings: feasibility_warnings(s),
-            laws: world.metrics(),
+            laws: world
+                .metrics()
+                .into_iter()
+                .enumerate()
+                .map(|(i, metrics)| LawReport {
+                    metrics,
+                    formation: world.formation_metrics(i),
+                })
+                .collect(),
             provenance: Provenance::of(s),
         }
     }
@@ -76,17 +104,21 @@ impl RunReport {
 
     /// The metrics as a text table, one column per law, warnings below:
     /// every declared metric with its label and precision, then each
-    /// obstacle's clearance.
+    /// obstacle's clearance; in a formation, vehicle 0's figures, then the
+    /// formation's, then each vehicle's tracking figures.
     pub fn to_table(&self) -> String {
         let mut rows: Vec<(String, Vec<String>)> = LawMetrics::METRICS
             .iter()
             .map(|d| {
                 (
                     d.label.to_owned(),
-                    self.laws.iter().map(|m| d.show(m)).collect(),
+                    self.laws.iter().map(|m| d.show(&m.metrics)).collect(),
                 )
             })
             .collect();
+        if self.laws.iter().any(|l| l.formation.is_some()) {
+            rows.extend(self.formation_rows());
+        }
         let n_obstacles = self.laws.first().map_or(0, |m| m.obstacles.len());
         for i in 0..n_obstacles {
             for d in ObstacleClearance::METRICS {
@@ -120,6 +152,13 @@ impl RunReport {
             .collect();
         let mut out = String::new();
         let _ = writeln!(out, "scenario {}", self.scenario);
+        if let Some(f) = self.laws.iter().find_map(|l| l.formation.as_ref()) {
+            let _ = writeln!(
+                out,
+                "formation of {} vehicles per law (figures above: vehicle 0's)",
+                f.vehicles_count
+            );
+        }
         let _ = write!(out, "{:label_w$}", "");
         for (m, w) in self.laws.iter().zip(&col_w) {
             let _ = write!(out, "  {:>w$}", m.law);
@@ -143,14 +182,71 @@ impl RunReport {
     }
 }
 
+impl RunReport {
+    /// The text table's formation rows: the formation's metrics, whether
+    /// the order held, then each vehicle's convergence and steady error.
+    fn formation_rows(&self) -> Vec<(String, Vec<String>)> {
+        let cell = |l: &LawReport, f: &dyn Fn(&FormationMetrics) -> String| {
+            l.formation.as_ref().map_or_else(|| "—".to_owned(), f)
+        };
+        let mut rows: Vec<(String, Vec<String>)> = FormationMetrics::METRICS
+            .iter()
+            .map(|d| {
+                (
+                    d.label.to_owned(),
+                    self.laws.iter().map(|l| cell(l, &|f| d.show(f))).collect(),
+                )
+            })
+            .collect();
+        rows.push((
+            "order ok".to_owned(),
+            self.laws
+                .iter()
+                .map(|l| cell(l, &|f| if f.order_ok { "yes" } else { "NO" }.to_owned()))
+                .collect(),
+        ));
+        let n = self
+            .laws
+            .iter()
+            .filter_map(|l| l.formation.as_ref())
+            .map(|f| f.vehicles.len())
+            .max()
+            .unwrap_or(0);
+        let picked: Vec<_> = LawMetrics::METRICS
+            .iter()
+            .filter(|d| matches!(d.key, "convergence_time_s" | "steady_rms_error"))
+            .collect();
+        for i in 0..n {
+            for d in &picked {
+                rows.push((
+                    format!("vehicle {i} {}", d.label),
+                    self.laws
+                        .iter()
+                        .map(|l| {
+                            cell(l, &|f| {
+                                f.vehicles.get(i).map_or_else(|| "—".to_owned(), |m| d.show(m))
+                            })
+                        })
+                        .collect(),
+                ));
+            }
+        }
+        rows
+    }
+}
+
 /// The CSV header of the time series.
 pub const CSV_HEADER: &str = "t,law,x,y,heading,turn_rate,target_x,target_y,radial_error";
 
 /// Writes the recorded time series as CSV: the provenance comment (the
 /// run's, e.g. [`RunReport::provenance`]), the header, then one row per law
-/// per step (step-major), floats in shortest round-trip form.
+/// per step (step-major), floats in shortest round-trip form. A formation
+/// writes [`write_formation_csv`]'s rows instead.
 pub fn write_csv(world: &World, provenance: &Provenance, out: &mut impl Write) -> io::Result<()> {
     let s = world.scenario();
+    if world.formation_plan().is_some() {
+        return write_formation_csv(world, provenance, out);
+    }
     writeln!(out, "{}", provenance.comment_line(&s.name))?;
     writeln!(out, "{CSV_HEADER}")?;
     let flights = world.flights();
@@ -171,6 +267,83 @@ pub fn write_csv(world: &World, provenance: &Provenance, out: &mut impl Write) -
                     x.target.y,
                     x.radial_error
                 )?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The CSV header of a formation's time series, for `edges` (each edge's
+/// `(i, j)`): [`CSV_HEADER`] with the vehicle's index after the law, then
+/// its phase, correction (degrees), radius and speed flown, then each
+/// edge's true phase error `e_ij` (degrees).
+pub fn formation_csv_header(edges: &[(usize, usize)]) -> String {
+    let mut h = String::from(
+        "t,law,vehicle,x,y,heading,turn_rate,target_x,target_y,radial_error,\
+         phase_deg,correction_deg,radius,speed",
+    );
+    for (i, j) in edges {
+        let _ = write!(h, ",e_{i}_{j}_deg");
+    }
+    h
+}
+
+/// Writes a formation's recorded time series: the provenance comment, the
+/// header ([`formation_csv_header`]), then one row per step per law per
+/// vehicle (step-major, then law, then vehicle), each with the law's edge
+/// errors at that step.
+pub fn write_formation_csv(
+    world: &World,
+    provenance: &Provenance,
+    out: &mut impl Write,
+) -> io::Result<()> {
+    let s = world.scenario();
+    writeln!(out, "{}", provenance.comment_line(&s.name))?;
+    let edges: Vec<(usize, usize)> = world
+        .formation_edges()
+        .iter()
+        .map(|e| (e.receiver, e.sender))
+        .collect();
+    writeln!(out, "{}", formation_csv_header(&edges))?;
+    let laws = s.laws.len().max(world.flights().len() / world.vehicles_per_law().max(1));
+    let series: Vec<_> = (0..laws).map(|l| world.formation_series(l)).collect();
+    let n = world.flights().iter().map(|f| f.series().len()).max().unwrap_or(0);
+    for k in 0..n {
+        for (law, rows) in series.iter().enumerate() {
+            let row = rows.get(k);
+            for (v, f) in world.law_flights(law).iter().enumerate() {
+                let Some(x) = f.series().get(k) else { continue };
+                write!(
+                    out,
+                    "{:?},{},{v},{:?},{:?},{:?},{:?},{:?},{:?},{:?}",
+                    x.t,
+                    f.name(),
+                    x.position.x,
+                    x.position.y,
+                    x.heading,
+                    x.turn_rate,
+                    x.target.x,
+                    x.target.y,
+                    x.radial_error
+                )?;
+                match row.and_then(|r| r.vehicles.get(4 * v..4 * v + 4)) {
+                    Some([phase, correction, radius, speed]) => write!(
+                        out,
+                        ",{:?},{:?},{:?},{:?}",
+                        phase.to_degrees(),
+                        correction.to_degrees(),
+                        radius,
+                        speed
+                    )?,
+                    _ => write!(out, ",,,,")?,
+                }
+                for i in 0..edges.len() {
+                    match row.and_then(|r| r.edges.get(i)) {
+                        Some(e) => write!(out, ",{:?}", e.to_degrees())?,
+                        None => write!(out, ",")?,
+                    }
+                }
+                writeln!(out)?;
             }
         }
     }

@@ -26,6 +26,8 @@ pub enum WarningKind {
     /// A typed φ that is positive at the target was negated, so that `cw`
     /// means clockwise (maths §10.4).
     PhiNegated,
+    /// Two vehicles of a formation start at the same point (maths §12).
+    FormationSameStart,
 }
 
 /// One warning, with a message that gives the numbers.
@@ -63,6 +65,12 @@ pub fn feasibility_warnings_on(s: &Scenario, geometry: &PathGeometry) -> Vec<War
         .map(|cdot| (cdot - w).length())
         .fold(0.0, f64::max);
     let mut out = path_warnings(s, geometry);
+    if let Some(message) = super::formation::same_start_warning(s) {
+        out.push(Warning {
+            code: WarningKind::FormationSameStart,
+            message,
+        });
+    }
     if let Some(r) = curvature.filter(|&r| r < r_min) {
         out.push(Warning {
             code: WarningKind::OrbitBelowMinTurnRadius,

@@ -6,6 +6,7 @@
 
 pub mod estimate;
 pub mod feasibility;
+pub mod formation;
 pub mod metrics;
 pub mod params;
 pub mod path;

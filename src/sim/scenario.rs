@@ -18,6 +18,7 @@ use crate::field::{FieldConfig, GuidanceParams, LawKind, Obstacle};
 use super::path::PathSpec;
 
 use super::estimate::EstimateConfig;
+use super::formation::FormationSpec;
 use super::target::TargetPath;
 use super::vehicle::HeadingMode;
 
@@ -175,6 +176,8 @@ crate::decl::section! {
         obstacles "obstacles": Vec<Obstacle> = Meta::new().derived("none"),
         /// A delayed, noisy target estimate for the guidance (absent: the truth).
         estimate "estimate": Option<EstimateConfig> = Meta::new().derived("the truth"),
+        /// Several vehicles per law, spaced in phase over a radio (absent: one vehicle per law).
+        formation "formation": Option<FormationSpec> = Meta::new().derived("one vehicle per law"),
     }
 }
 
@@ -235,6 +238,9 @@ impl crate::decl::Section for Scenario {
                     format!("`{law}` flies {flies}, and the path is a {}", shape.name()),
                 ));
             }
+        }
+        if let Some(f) = &self.formation {
+            f.check_in(self, &at.sub("formation"))?;
         }
         Ok(())
     }

@@ -1,7 +1,8 @@
-//! The world: one vehicle per law, all flying the same scenario side by side,
-//! stepped in the order of maths §5.2: all together one step at a time
-//! ([`World::step`]), or each vehicle on a thread of its own
-//! ([`World::run_parallel`]), with the same numbers to the bit.
+//! The world: one vehicle per law (or a formation of N per law, maths §12),
+//! all flying the same scenario side by side, stepped in the order of maths
+//! §5.2: all together one step at a time ([`World::step`]), or each vehicle
+//! on a thread of its own ([`World::run_parallel`]), with the same numbers
+//! to the bit.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
@@ -12,6 +13,7 @@ use crate::field::path::PathGeometry;
 use crate::field::{BuiltinLaw, FieldConfig, GuidanceLaw, TargetState};
 
 use super::estimate::Estimator;
+use super::formation::{Command, Coordinator, FormationAccumulator, FormationMetrics, Plan};
 use super::metrics::{LawMetrics, MetricsAccumulator, MetricsSetup, OnPath, StepSample};
 use super::scenario::{Scenario, VehicleConfig};
 use super::target::TargetTrack;
@@ -53,7 +55,7 @@ pub struct FlightId {
 pub struct Flight {
     /// Which flight this is.
     pub id: FlightId,
-    law: Box<dyn GuidanceLaw>,
+    law: Arc<dyn GuidanceLaw>,
     /// The vehicle's state now.
     pub vehicle: Vehicle,
     /// The latest sample (`None` before the first step).
@@ -63,6 +65,16 @@ pub struct Flight {
     /// The law's virtual coordinate along the path (gvf-parametric's η,
     /// maths §10.6); `None` for a law without one.
     pub eta: Option<f64>,
+    /// In a formation: the field's constants and airspeed this vehicle
+    /// flies now (its radius or speed corrected, maths §12).
+    own: Option<Box<Own>>,
+}
+
+/// A formation vehicle's own constants, rewritten each step.
+struct Own {
+    config: FieldConfig,
+    speed: f64,
+    command: Command,
 }
 
 impl Flight {
@@ -86,6 +98,13 @@ impl Flight {
         self.series.as_deref().unwrap_or(&[])
     }
 
+    /// In a formation, what the vehicle flew in its last step: its
+    /// correction and the radius or speed that follows (`None`: no
+    /// formation).
+    pub fn formation_command(&self) -> Option<Command> {
+        self.own.as_ref().map(|o| o.command)
+    }
+
     /// One step of maths §5.2 for this vehicle: the command from the field at
     /// its position with the target as the guidance sees it at `t_{k−1}`
     /// (`target_before`), the turn and the move, then the sample against
@@ -98,28 +117,33 @@ impl Flight {
         t: f64,
     ) {
         let (v, dt) = (setup.vehicle, setup.dt_s);
+        // A formation vehicle flies its own radius or speed (maths §12).
+        let (config, speed) = match &self.own {
+            Some(own) => (&own.config, own.speed),
+            None => (setup.config, v.speed),
+        };
         // 1. The command from the field at p, target at t_{k−1} (a law that
         // carries η reads it there and moves it on, maths §10.6).
         let p0 = self.vehicle.position;
         let law_sample = match self.eta {
-            None => self.law.law_vector(setup.config, target_before, p0),
+            None => self.law.law_vector(config, target_before, p0),
             Some(eta) => {
-                let ground = v.speed * DVec2::from_angle(self.vehicle.heading) + setup.wind;
+                let ground = speed * DVec2::from_angle(self.vehicle.heading) + setup.wind;
                 let u = (ground - target_before.velocity).length();
-                let (sample, rate) =
-                    self.law
-                        .law_vector_with_eta(setup.config, target_before, p0, eta, u);
+                let (sample, rate) = self
+                    .law
+                    .law_vector_with_eta(config, target_before, p0, eta, u);
                 self.eta = Some(eta + rate * dt);
                 sample
             }
         };
-        let (total, law_sample) = setup.config.total_of(law_sample, p0);
+        let (total, law_sample) = config.total_of(law_sample, p0);
         let command = (total != DVec2::ZERO).then(|| total.y.atan2(total.x));
         // 2–3. Turn, then move.
         let turn = self.vehicle.step(
             command,
             v.heading_mode,
-            v.speed,
+            speed,
             v.turn_rate_max_rad_s,
             setup.wind,
             dt,
@@ -305,6 +329,36 @@ pub enum RunEnd {
     Interrupted,
 }
 
+/// The formations of a world (one per law) and their measurements.
+struct Formations {
+    plan: Plan,
+    coordinators: Vec<Coordinator>,
+    accumulators: Vec<FormationAccumulator>,
+    /// Per law, per step: each vehicle's (phase, correction, radius,
+    /// speed), then each edge's true e_ij (when recording).
+    series: Option<Vec<Vec<f64>>>,
+    phases: Vec<f64>,
+    positions: Vec<DVec2>,
+}
+
+impl Formations {
+    /// Numbers per law per step in [`Formations::series`].
+    fn stride(&self) -> usize {
+        4 * self.plan.vehicles + self.plan.edges.len()
+    }
+}
+
+/// One law's formation as recorded: what each step's row holds.
+#[derive(Clone, Copy, Debug)]
+pub struct FormationRow<'a> {
+    /// Each vehicle's (true phase λ_i, correction Σ e_ij, radius, speed)
+    /// after the step, radians and file units.
+    pub vehicles: &'a [f64],
+    /// Each edge's true phase error e_ij (radians), in
+    /// [`World::formation_edges`] order.
+    pub edges: &'a [f64],
+}
+
 /// All vehicles, the target and the clock.
 pub struct World {
     scenario: Scenario,
@@ -315,6 +369,7 @@ pub struct World {
     wind: DVec2,
     flights: Vec<Flight>,
     estimator: Option<Estimator>,
+    formations: Option<Formations>,
     k: u64,
     n: u64,
 }
@@ -330,7 +385,8 @@ impl World {
         Self::with_laws(scenario, laws)
     }
 
-    /// A world flying the given laws (built-in or a researcher's own).
+    /// A world flying the given laws (built-in or a researcher's own), each
+    /// by a formation of the scenario's N vehicles (one without `[formation]`).
     pub fn with_laws(scenario: &Scenario, laws: Vec<Box<dyn GuidanceLaw>>) -> Self {
         let n = scenario.steps();
         let v = &scenario.vehicle;
@@ -365,29 +421,68 @@ impl World {
             reports_fallback: false,
         };
         let target0 = TargetTrack::new(&scenario.target).state_at(0.0);
-        let flights = laws
-            .into_iter()
-            .enumerate()
-            .map(|(i, law)| {
-                let mut s = setup.clone();
-                s.reports_fallback = law.reports_exact_fallback(&config);
+        let plan = Plan::of(scenario, &geometry);
+        let starts = match (&plan, &scenario.formation) {
+            (Some(_), Some(spec)) => spec.starts_in(scenario, target0.position),
+            _ => vec![super::formation::Pose {
+                position: v.start,
+                heading_rad: v.start_heading_rad,
+            }],
+        };
+        let n_laws = laws.len();
+        let mut flights = Vec::with_capacity(n_laws * starts.len());
+        for (i, law) in laws.into_iter().enumerate() {
+            let law: Arc<dyn GuidanceLaw> = Arc::from(law);
+            let mut s = setup.clone();
+            s.reports_fallback = law.reports_exact_fallback(&config);
+            for (j, start) in starts.iter().enumerate() {
+                // The scenario's own start keeps its η (`path.eta0`); the
+                // others start from their closest path point.
                 let eta = law
-                    .start_eta(&config, &target0, v.start)
-                    .map(|eta| scenario.path.eta0.unwrap_or(eta));
-                Flight {
-                    id: FlightId { law: i, vehicle: 0 },
-                    law,
+                    .start_eta(&config, &target0, start.position)
+                    .map(|eta| scenario.path.eta0.filter(|_| j == 0).unwrap_or(eta));
+                flights.push(Flight {
+                    id: FlightId { law: i, vehicle: j },
+                    law: Arc::clone(&law),
                     vehicle: Vehicle {
-                        position: v.start,
-                        heading: crate::field::wrap_angle(v.start_heading_rad),
+                        position: start.position,
+                        heading: crate::field::wrap_angle(start.heading_rad),
                     },
                     last: None,
-                    metrics: MetricsAccumulator::new(s),
+                    metrics: MetricsAccumulator::new(s.clone()),
                     series: None,
                     eta,
-                }
-            })
-            .collect();
+                    own: plan.as_ref().map(|p| {
+                        Box::new(Own {
+                            config: config.clone(),
+                            speed: v.speed,
+                            command: Command {
+                                correction: 0.0,
+                                radius: p.radius,
+                                speed: p.speed,
+                            },
+                        })
+                    }),
+                });
+            }
+        }
+        let formations = plan.map(|plan| Formations {
+            coordinators: (0..n_laws).map(|_| Coordinator::new(&plan)).collect(),
+            accumulators: (0..n_laws)
+                .map(|_| {
+                    FormationAccumulator::new(
+                        plan.vehicles,
+                        setup.orbit_steps,
+                        setup.steady_start_k,
+                        scenario.dt_s,
+                    )
+                })
+                .collect(),
+            series: None,
+            phases: vec![0.0; plan.vehicles],
+            positions: vec![DVec2::ZERO; plan.vehicles],
+            plan,
+        });
         let track = TargetTrack::new(&scenario.target);
         Self {
             config,
@@ -398,6 +493,7 @@ impl World {
             scenario: scenario.clone(),
             flights,
             estimator: scenario.estimate.map(Estimator::new),
+            formations,
             k: 0,
             n,
         }
@@ -411,6 +507,12 @@ impl World {
         let cap = (self.n - self.k.min(self.n)).min(RESERVE_MAX) as usize;
         for f in &mut self.flights {
             f.series.get_or_insert_with(|| Vec::with_capacity(cap));
+        }
+        if let Some(fm) = &mut self.formations {
+            let len = cap * fm.stride();
+            let laws = fm.coordinators.len();
+            fm.series
+                .get_or_insert_with(|| (0..laws).map(|_| Vec::with_capacity(len)).collect());
         }
     }
 
@@ -454,9 +556,65 @@ impl World {
         self.target
     }
 
-    /// The vehicles.
+    /// The vehicles, law-major: law 0's N vehicles, then law 1's, …
     pub fn flights(&self) -> &[Flight] {
         &self.flights
+    }
+
+    /// How many vehicles fly each law (1 without a formation).
+    pub fn vehicles_per_law(&self) -> usize {
+        self.formations.as_ref().map_or(1, |f| f.plan.vehicles)
+    }
+
+    /// The vehicles of law `law`.
+    pub fn law_flights(&self, law: usize) -> &[Flight] {
+        let n = self.vehicles_per_law();
+        self.flights.get(law * n..(law + 1) * n).unwrap_or(&[])
+    }
+
+    /// The formation's plan (links, edges, limits); `None` without one.
+    pub fn formation_plan(&self) -> Option<&Plan> {
+        self.formations.as_ref().map(|f| &f.plan)
+    }
+
+    /// The formation's edges `(i, j, σ_ij)`, each once (empty without one).
+    pub fn formation_edges(&self) -> &[super::formation::Link] {
+        self.formations.as_ref().map_or(&[], |f| &f.plan.edges)
+    }
+
+    /// The radio of law `law`'s formation (news on each link).
+    pub fn formation_radio(&self, law: usize) -> Option<&Coordinator> {
+        self.formations.as_ref()?.coordinators.get(law)
+    }
+
+    /// Law `law`'s formation metrics so far, with each vehicle's (`None`
+    /// without a formation).
+    pub fn formation_metrics(&self, law: usize) -> Option<FormationMetrics> {
+        let fm = self.formations.as_ref()?;
+        let vehicles = self.law_flights(law).iter().map(Flight::metrics).collect();
+        Some(fm.accumulators.get(law)?.report(&fm.plan, vehicles))
+    }
+
+    /// Law `law`'s recorded formation rows, one per step (empty unless
+    /// recording was on and the world has a formation).
+    pub fn formation_series(&self, law: usize) -> Vec<FormationRow<'_>> {
+        let Some(fm) = &self.formations else {
+            return Vec::new();
+        };
+        let stride = fm.stride();
+        let split = 4 * fm.plan.vehicles;
+        fm.series
+            .as_ref()
+            .and_then(|s| s.get(law))
+            .map(|s| {
+                s.chunks_exact(stride)
+                    .map(|row| FormationRow {
+                        vehicles: &row[..split],
+                        edges: &row[split..],
+                    })
+                    .collect()
+            })
+            .unwrap_or_default()
     }
 
     /// One step of `dt` for every vehicle (maths §5.2). Can step past the
@@ -469,12 +627,24 @@ impl World {
             Some(e) => e.estimate(&self.track, self.k as f64 * dt),
             None => self.target,
         };
+        if let Some(fm) = &mut self.formations {
+            coordinate(
+                fm,
+                &mut self.flights,
+                &self.geometry,
+                &target_before,
+                self.k as f64 * dt,
+            );
+        }
         self.k += 1;
         let t = self.k as f64 * dt;
         self.target = self.track.state_at(t);
         let setup = StepSetup::new(&self.config, &self.geometry, &self.scenario, self.wind);
         for f in &mut self.flights {
             f.step(&setup, &target_before, &self.target, t);
+        }
+        if let Some(fm) = &mut self.formations {
+            measure(fm, &self.flights, &self.geometry, &self.target);
         }
     }
 
@@ -513,7 +683,13 @@ impl World {
         progress: &mut dyn FnMut(u64, f64),
     ) -> RunEnd {
         let chunk_steps = chunk_steps.max(1);
-        let workers = threads.clamp(1, self.flights.len().max(1));
+        // A formation's vehicles hear each other every step: they fly on
+        // one thread, in step order.
+        let workers = if self.formations.is_some() {
+            1
+        } else {
+            threads.clamp(1, self.flights.len().max(1))
+        };
         if self.flights.is_empty() || workers == 1 {
             // One thread: the step loop itself, the interrupt seen between
             // chunks.
@@ -594,8 +770,74 @@ impl World {
         }
     }
 
-    /// Every vehicle's metrics so far.
+    /// Each law's metrics so far, in the scenario's order: its vehicle's,
+    /// or in a formation its vehicle 0's (every vehicle's are in
+    /// [`World::formation_metrics`]).
     pub fn metrics(&self) -> Vec<LawMetrics> {
-        self.flights.iter().map(Flight::metrics).collect()
+        let n = self.vehicles_per_law();
+        self.flights.iter().step_by(n).map(Flight::metrics).collect()
+    }
+}
+
+/// Before step k: each law's formation hears its radio at `t = t_{k−1}`,
+/// with each vehicle's phase as the guidance sees the target, and sets
+/// what each vehicle flies (maths §12).
+fn coordinate(
+    fm: &mut Formations,
+    flights: &mut [Flight],
+    geometry: &PathGeometry,
+    target: &TargetState,
+    t: f64,
+) {
+    let plan = &fm.plan;
+    let n = plan.vehicles;
+    for (group, coordinator) in flights.chunks_exact_mut(n).zip(&mut fm.coordinators) {
+        for (phase, f) in fm.phases.iter_mut().zip(group.iter()) {
+            *phase = plan.phase(geometry, f.vehicle.position - target.position);
+        }
+        coordinator.update(plan, t, &fm.phases);
+        for (f, c) in group.iter_mut().zip(coordinator.commands()) {
+            if let Some(own) = &mut f.own {
+                own.command = *c;
+                own.speed = c.speed;
+                own.config.vehicle_speed = c.speed;
+                if plan.method == super::formation::Method::Radius {
+                    own.config.guidance.standoff_radius = Some(c.radius);
+                }
+            }
+        }
+    }
+}
+
+/// After step k: each formation's true phases against the true target
+/// at `t_k`, into its metrics (and series).
+fn measure(fm: &mut Formations, flights: &[Flight], geometry: &PathGeometry, target: &TargetState) {
+    let plan = &fm.plan;
+    let n = plan.vehicles;
+    for (law, (group, acc)) in flights
+        .chunks_exact(n)
+        .zip(&mut fm.accumulators)
+        .enumerate()
+    {
+        for ((phase, pos), f) in fm.phases.iter_mut().zip(&mut fm.positions).zip(group) {
+            *pos = f.vehicle.position;
+            *phase = plan.phase(geometry, f.vehicle.position - target.position);
+        }
+        acc.push(plan, &fm.phases, &fm.positions);
+        if let Some(rows) = fm.series.as_mut().and_then(|s| s.get_mut(law)) {
+            for (f, &phase) in group.iter().zip(&fm.phases) {
+                let c = f.formation_command().unwrap_or(Command {
+                    correction: 0.0,
+                    radius: plan.radius,
+                    speed: plan.speed,
+                });
+                rows.extend_from_slice(&[phase, c.correction, c.radius, c.speed]);
+            }
+            rows.extend(
+                plan.edges
+                    .iter()
+                    .map(|e| super::formation::edge_error(&fm.phases, e)),
+            );
+        }
     }
 }

@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 pub mod child;
+pub mod formation;
 
 use circumnav::presets;
 use circumnav::sim::Scenario;
