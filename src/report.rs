@@ -224,7 +224,9 @@ impl RunReport {
                         .iter()
                         .map(|l| {
                             cell(l, &|f| {
-                                f.vehicles.get(i).map_or_else(|| "—".to_owned(), |m| d.show(m))
+                                f.vehicles
+                                    .get(i)
+                                    .map_or_else(|| "—".to_owned(), |m| d.show(m))
                             })
                         })
                         .collect(),
@@ -305,9 +307,17 @@ pub fn write_formation_csv(
         .map(|e| (e.receiver, e.sender))
         .collect();
     writeln!(out, "{}", formation_csv_header(&edges))?;
-    let laws = s.laws.len().max(world.flights().len() / world.vehicles_per_law().max(1));
+    let laws = s
+        .laws
+        .len()
+        .max(world.flights().len() / world.vehicles_per_law().max(1));
     let series: Vec<_> = (0..laws).map(|l| world.formation_series(l)).collect();
-    let n = world.flights().iter().map(|f| f.series().len()).max().unwrap_or(0);
+    let n = world
+        .flights()
+        .iter()
+        .map(|f| f.series().len())
+        .max()
+        .unwrap_or(0);
     for k in 0..n {
         for (law, rows) in series.iter().enumerate() {
             let row = rows.get(k);

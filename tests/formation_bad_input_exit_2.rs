@@ -55,8 +55,18 @@ fn each_bad_key_exits_2_naming_it() {
     )
     .replace("standoff_radius = 4.285714285714286\n", "");
     let cases: Vec<(&str, String, &str, &str)> = vec![
-        ("zero_vehicles", formation("vehicles = 0\n"), "`formation.vehicles`", "= 0"),
-        ("too_many", formation("vehicles = 65\n"), "`formation.vehicles`", "65"),
+        (
+            "zero_vehicles",
+            formation("vehicles = 0\n"),
+            "`formation.vehicles`",
+            "= 0",
+        ),
+        (
+            "too_many",
+            formation("vehicles = 65\n"),
+            "`formation.vehicles`",
+            "65",
+        ),
         (
             "edge_to_missing",
             formation(
@@ -117,7 +127,12 @@ fn each_bad_key_exits_2_naming_it() {
             "`formation.starts[1]`",
             "[0, 1]",
         ),
-        ("radius_off_circle", ellipse, "`formation.method`", "\"radius\""),
+        (
+            "radius_off_circle",
+            ellipse,
+            "`formation.method`",
+            "\"radius\"",
+        ),
         ("formation_on_a_line", line, "`formation.vehicles`", "2"),
         (
             "unknown_key",
@@ -131,9 +146,15 @@ fn each_bad_key_exits_2_naming_it() {
         assert_eq!(code, Some(2), "{name}: {stderr}");
         assert!(stdout.is_empty(), "{name}: printed {stdout}");
         assert!(stderr.starts_with("error: "), "{name}: {stderr}");
-        assert!(stderr.contains(&format!("{name}.toml")), "{name}: no file in {stderr}");
+        assert!(
+            stderr.contains(&format!("{name}.toml")),
+            "{name}: no file in {stderr}"
+        );
         assert!(stderr.contains(field), "{name}: no {field} in {stderr}");
-        assert!(stderr.contains(value), "{name}: no value {value} in {stderr}");
+        assert!(
+            stderr.contains(value),
+            "{name}: no value {value} in {stderr}"
+        );
         assert!(!csv.exists(), "{name}: wrote the CSV");
     }
 }

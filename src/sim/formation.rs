@@ -294,7 +294,10 @@ impl crate::decl::Section for FormationSpec {
                     return Err(Invalid::new(
                         item.key(key),
                         v.to_string(),
-                        format!("there is no vehicle {v}: the formation has {n} (0 to {})", n - 1),
+                        format!(
+                            "there is no vehicle {v}: the formation has {n} (0 to {})",
+                            n - 1
+                        ),
                     ));
                 }
             }
@@ -473,8 +476,8 @@ pub fn links(spec: &FormationSpec) -> Vec<Link> {
     out
 }
 
-/// The graph's edges, each once (`i < j` for ring and all; as listed for
-/// explicit ones): `(i, j, σ_ij)`, the pairs the metrics and the CSV
+/// The graph's edges, each once (`i < j` in order for ring and all; as
+/// listed for explicit ones): `(i, j, σ_ij)`, the pairs the metrics and the CSV
 /// report `e_ij` for.
 pub fn edges(spec: &FormationSpec) -> Vec<Link> {
     match spec.graph {
@@ -503,6 +506,7 @@ pub fn edges(spec: &FormationSpec) -> Vec<Link> {
                     });
                 }
             }
+            seen.sort_by_key(|l| (l.receiver, l.sender));
             seen
         }
     }
@@ -565,9 +569,7 @@ impl Plan {
                 .radius_limits
                 .unwrap_or(DVec2::new((1.05 * r_min).max(0.5 * r), 1.5 * r)),
             speed: v,
-            speed_limits: spec
-                .speed_limits
-                .unwrap_or(DVec2::new(0.8 * v, 1.2 * v)),
+            speed_limits: spec.speed_limits.unwrap_or(DVec2::new(0.8 * v, 1.2 * v)),
             extrapolate: spec.extrapolate,
             nominal_rate: TAU * v / length,
             sign: along_sign(s.guidance.orbit),

@@ -130,9 +130,9 @@ impl Flight {
             Some(eta) => {
                 let ground = speed * DVec2::from_angle(self.vehicle.heading) + setup.wind;
                 let u = (ground - target_before.velocity).length();
-                let (sample, rate) = self
-                    .law
-                    .law_vector_with_eta(config, target_before, p0, eta, u);
+                let (sample, rate) =
+                    self.law
+                        .law_vector_with_eta(config, target_before, p0, eta, u);
                 self.eta = Some(eta + rate * dt);
                 sample
             }
@@ -775,7 +775,11 @@ impl World {
     /// [`World::formation_metrics`]).
     pub fn metrics(&self) -> Vec<LawMetrics> {
         let n = self.vehicles_per_law();
-        self.flights.iter().step_by(n).map(Flight::metrics).collect()
+        self.flights
+            .iter()
+            .step_by(n)
+            .map(Flight::metrics)
+            .collect()
     }
 }
 

@@ -33,12 +33,7 @@ duration_s = 1.0
 /// clockwise orbit.
 pub fn on_circle(r: f64, deg: f64) -> String {
     let a = deg.to_radians();
-    format!(
-        "[{:?}, {:?}, {:?}]",
-        r * a.cos(),
-        r * a.sin(),
-        deg - 90.0
-    )
+    format!("[{:?}, {:?}, {:?}]", r * a.cos(), r * a.sin(), deg - 90.0)
 }
 
 /// Parses `text`, panicking with the message.
