@@ -77,6 +77,19 @@ impl std::ops::Deref for LawReport {
     }
 }
 
+/// Each law's report of a world: its metrics and its formation's.
+pub fn law_reports(world: &World) -> Vec<LawReport> {
+    world
+        .metrics()
+        .into_iter()
+        .enumerate()
+        .map(|(i, metrics)| LawReport {
+            metrics,
+            formation: world.formation_metrics(i),
+        })
+        .collect()
+}
+
 impl RunReport {
     /// The report of a world that has flown.
     pub fn new(world: &World) -> Self {
@@ -84,15 +97,7 @@ impl RunReport {
         Self {
             scenario: s.name.clone(),
             warnings: feasibility_warnings(s),
-            laws: world
-                .metrics()
-                .into_iter()
-                .enumerate()
-                .map(|(i, metrics)| LawReport {
-                    metrics,
-                    formation: world.formation_metrics(i),
-                })
-                .collect(),
+            laws: law_reports(world),
             provenance: Provenance::of(s),
         }
     }

@@ -188,14 +188,12 @@ crate::decl::section! {
         /// Probability that one message to one neighbour is lost.
         loss "loss": f64 = Meta::new()
             .or(0.0)
-            .rule(Rule::Within(0.0, 1.0))
-            .slider("radio loss", 0.0, 1.0, false),
+            .rule(Rule::Within(0.0, 1.0)),
         /// How long after its send time a message arrives.
         delay_s "delay_s": f64 = Meta::new()
             .unit("s")
             .or(0.0)
-            .rule(Rule::NonNegative)
-            .slider("radio delay (s)", 0.0, 2.0, false),
+            .rule(Rule::NonNegative),
         /// News older than this (from its send time) is dropped (Paparazzi: 1.5 s).
         timeout_s "timeout_s": f64 = Meta::new().unit("s").or(1.5).rule(Rule::Positive),
         /// Seed of the losses (the same losses for every law).
@@ -236,8 +234,7 @@ crate::decl::section! {
         gain "gain": Option<f64> = Meta::new()
             .unit("length")
             .derived("r/8 (the DCF flight's k = 10 m/rad at R = 80 m, scaled)")
-            .rule(Rule::NonNegative)
-            .slider("formation gain k", 0.0, 5.0, false),
+            .rule(Rule::NonNegative),
         /// k_v of the speed method: the airspeed drops by this share of v per radian of lead.
         speed_gain "speed_gain": f64 = Meta::new().or(0.5).rule(Rule::NonNegative),
         /// `[lo, hi]` of the radius method's r_i.

@@ -21,6 +21,8 @@ use crate::decl::{Metric, Metrics as _};
 use crate::decl::{describe, fmt_num};
 use crate::field::LawKind;
 use crate::presets;
+use crate::report::LawReport;
+use crate::sim::formation::FormationMetrics;
 use crate::sim::{
     AfterLastLeg, LawMetrics, Leg, ObstacleClearance, Scenario, SplitMix64, TargetPath, World,
 };
@@ -193,7 +195,7 @@ pub struct Sweep {
 }
 
 /// `(name, TOML text)` of the sweep presets (`assets/sweeps/`).
-pub const SWEEP_PRESETS: [(&str, &str); 2] = [
+pub const SWEEP_PRESETS: [(&str, &str); 4] = [
     (
         "loiter-ratio",
         include_str!("../../assets/sweeps/loiter-ratio.toml"),
@@ -201,6 +203,14 @@ pub const SWEEP_PRESETS: [(&str, &str); 2] = [
     (
         "gains-grid",
         include_str!("../../assets/sweeps/gains-grid.toml"),
+    ),
+    (
+        "formation-loss",
+        include_str!("../../assets/sweeps/formation-loss.toml"),
+    ),
+    (
+        "formation-loss-speed",
+        include_str!("../../assets/sweeps/formation-loss-speed.toml"),
     ),
 ];
 
@@ -218,19 +228,34 @@ pub fn metrics() -> impl Iterator<Item = &'static Metric<LawMetrics>> {
     LawMetrics::METRICS.iter().filter(|m| m.in_sweeps)
 }
 
-/// The names of [`metrics`], comma-separated.
-pub fn metric_names() -> String {
-    metrics().map(|m| m.key).collect::<Vec<_>>().join(", ")
+/// The formation metrics (maths §12) a sweep can rank by, in CSV order
+/// (after [`metrics`], in sweeps whose base scenario has `[formation]`).
+pub fn formation_metrics() -> impl Iterator<Item = &'static Metric<FormationMetrics>> {
+    FormationMetrics::METRICS.iter().filter(|m| m.in_sweeps)
 }
 
-/// A metric's value (`None`: null, or not a metric).
-pub fn metric_value(m: &LawMetrics, name: &str) -> Option<f64> {
-    LawMetrics::metric(name).and_then(|d| (d.get)(m))
+/// The names of [`metrics`] and [`formation_metrics`], comma-separated.
+pub fn metric_names() -> String {
+    metrics()
+        .map(|m| m.key)
+        .chain(formation_metrics().map(|m| m.key))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// A metric's value (`None`: null, or not a metric; a formation metric of
+/// a law without a formation is null).
+pub fn metric_value(m: &LawReport, name: &str) -> Option<f64> {
+    match LawMetrics::metric(name) {
+        Some(d) => (d.get)(&m.metrics),
+        None => FormationMetrics::metric(name)
+            .and_then(|d| m.formation.as_ref().and_then(|f| (d.get)(f))),
+    }
 }
 
 /// Whether `name` is a metric a sweep can rank by.
 pub fn is_metric(name: &str) -> bool {
-    metrics().any(|m| m.key == name)
+    metrics().any(|m| m.key == name) || formation_metrics().any(|m| m.key == name)
 }
 
 /// Reads a sweep file or a sweep preset's name.
@@ -880,6 +905,12 @@ impl Sweep {
                 let _ = write!(h, ",obstacle{i}_{}", m.key);
             }
         }
+        if self.base.formation.is_some() {
+            for m in formation_metrics() {
+                let _ = write!(h, ",{}", m.key);
+            }
+            h.push_str(",order_ok");
+        }
         h.push_str(",warnings");
         h
     }
@@ -899,8 +930,8 @@ pub struct PointResult {
     pub index: usize,
     /// Axis values.
     pub values: Vec<f64>,
-    /// Metrics per law, in the scenario's order.
-    pub laws: Vec<LawMetrics>,
+    /// Metrics per law, in the scenario's order (with the formation's).
+    pub laws: Vec<LawReport>,
     /// Feasibility warning codes.
     pub warnings: Vec<String>,
 }
@@ -952,7 +983,7 @@ pub fn run_sweep(sweep: &Sweep, shard: Shard) -> Result<Vec<PointResult>, SweepE
             Ok(PointResult {
                 index: i,
                 values: sweep.point(i),
-                laws: w.metrics(),
+                laws: crate::report::law_reports(&w),
                 warnings: crate::sim::feasibility_warnings(&s)
                     .iter()
                     .map(|w| {
@@ -990,6 +1021,17 @@ pub fn to_csv(sweep: &Sweep, results: &[PointResult]) -> String {
                 for d in ObstacleClearance::METRICS {
                     let _ = write!(out, ",{}", cell((d.get)(o)));
                 }
+            }
+            if sweep.base.formation.is_some() {
+                let f = m.formation.as_ref();
+                for d in formation_metrics() {
+                    let _ = write!(out, ",{}", cell(f.and_then(|f| (d.get)(f))));
+                }
+                let _ = write!(
+                    out,
+                    ",{}",
+                    f.map_or(String::new(), |f| f.order_ok.to_string())
+                );
             }
             let _ = writeln!(out, ",{}", r.warnings.join(";"));
         }
