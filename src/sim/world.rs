@@ -337,7 +337,10 @@ struct Formations {
     /// Per law, per step: each vehicle's (phase, correction, radius,
     /// speed), then each edge's true e_ij (when recording).
     series: Option<Vec<Vec<f64>>>,
+    /// Each vehicle's phase, law-major, and the step whose true target
+    /// they were measured against (`None`: not measured yet).
     phases: Vec<f64>,
+    phases_at: Option<u64>,
     positions: Vec<DVec2>,
 }
 
@@ -479,7 +482,8 @@ impl World {
                 })
                 .collect(),
             series: None,
-            phases: vec![0.0; plan.vehicles],
+            phases: vec![0.0; n_laws * plan.vehicles],
+            phases_at: None,
             positions: vec![DVec2::ZERO; plan.vehicles],
             plan,
         });
@@ -628,11 +632,14 @@ impl World {
             None => self.target,
         };
         if let Some(fm) = &mut self.formations {
+            // Without an estimator the guidance's target is the true one
+            // the last step measured the phases against: the same numbers.
+            let measured = self.estimator.is_none() && fm.phases_at == Some(self.k);
             coordinate(
                 fm,
                 &mut self.flights,
                 &self.geometry,
-                &target_before,
+                (!measured).then_some(&target_before),
                 self.k as f64 * dt,
             );
         }
@@ -645,6 +652,7 @@ impl World {
         }
         if let Some(fm) = &mut self.formations {
             measure(fm, &self.flights, &self.geometry, &self.target);
+            fm.phases_at = Some(self.k);
         }
     }
 
@@ -784,22 +792,29 @@ impl World {
 }
 
 /// Before step k: each law's formation hears its radio at `t = t_{k−1}`,
-/// with each vehicle's phase as the guidance sees the target, and sets
-/// what each vehicle flies (maths §12).
+/// with each vehicle's phase as the guidance sees the target (`target`;
+/// `None`: the phases at hand are those), and sets what each vehicle flies
+/// (maths §12).
 fn coordinate(
     fm: &mut Formations,
     flights: &mut [Flight],
     geometry: &PathGeometry,
-    target: &TargetState,
+    target: Option<&TargetState>,
     t: f64,
 ) {
     let plan = &fm.plan;
     let n = plan.vehicles;
-    for (group, coordinator) in flights.chunks_exact_mut(n).zip(&mut fm.coordinators) {
-        for (phase, f) in fm.phases.iter_mut().zip(group.iter()) {
-            *phase = plan.phase(geometry, f.vehicle.position - target.position);
+    for ((group, coordinator), phases) in flights
+        .chunks_exact_mut(n)
+        .zip(&mut fm.coordinators)
+        .zip(fm.phases.chunks_exact_mut(n))
+    {
+        if let Some(target) = target {
+            for (phase, f) in phases.iter_mut().zip(group.iter()) {
+                *phase = plan.phase(geometry, f.vehicle.position - target.position);
+            }
         }
-        coordinator.update(plan, t, &fm.phases);
+        coordinator.update(plan, t, phases);
         for (f, c) in group.iter_mut().zip(coordinator.commands()) {
             if let Some(own) = &mut f.own {
                 own.command = *c;
@@ -818,18 +833,19 @@ fn coordinate(
 fn measure(fm: &mut Formations, flights: &[Flight], geometry: &PathGeometry, target: &TargetState) {
     let plan = &fm.plan;
     let n = plan.vehicles;
-    for (law, (group, acc)) in flights
+    for (law, ((group, acc), phases)) in flights
         .chunks_exact(n)
         .zip(&mut fm.accumulators)
+        .zip(fm.phases.chunks_exact_mut(n))
         .enumerate()
     {
-        for ((phase, pos), f) in fm.phases.iter_mut().zip(&mut fm.positions).zip(group) {
+        for ((phase, pos), f) in phases.iter_mut().zip(&mut fm.positions).zip(group) {
             *pos = f.vehicle.position;
             *phase = plan.phase(geometry, f.vehicle.position - target.position);
         }
-        acc.push(plan, &fm.phases, &fm.positions);
+        acc.push(plan, phases, &fm.positions);
         if let Some(rows) = fm.series.as_mut().and_then(|s| s.get_mut(law)) {
-            for (f, &phase) in group.iter().zip(&fm.phases) {
+            for (f, &phase) in group.iter().zip(phases.iter()) {
                 let c = f.formation_command().unwrap_or(Command {
                     correction: 0.0,
                     radius: plan.radius,
@@ -840,7 +856,7 @@ fn measure(fm: &mut Formations, flights: &[Flight], geometry: &PathGeometry, tar
             rows.extend(
                 plan.edges
                     .iter()
-                    .map(|e| super::formation::edge_error(&fm.phases, e)),
+                    .map(|e| super::formation::edge_error(phases, e)),
             );
         }
     }
