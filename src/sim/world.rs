@@ -670,6 +670,9 @@ impl World {
     /// bit-identical to `k` calls of [`World::step`], whatever `threads` is.
     /// Each vehicle has its own copy of the target estimator, which draws
     /// what the shared one draws in [`World::step`].
+    ///
+    /// A world with a formation (maths §12) flies on one thread whatever
+    /// `threads` is: its vehicles hear each other every step.
     pub fn run_parallel(
         &mut self,
         threads: usize,
