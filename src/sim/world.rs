@@ -425,8 +425,11 @@ impl World {
         };
         let target0 = TargetTrack::new(&scenario.target).state_at(0.0);
         let plan = Plan::of(scenario, &geometry);
+        // A formation's starts; one vehicle flies from the scenario's start
+        // unless `[formation] starts` gives its own.
         let starts = match (&plan, &scenario.formation) {
             (Some(_), Some(spec)) => spec.starts_in(scenario, target0.position),
+            (None, Some(spec)) if !spec.starts.is_empty() => spec.starts.clone(),
             _ => vec![super::formation::Pose {
                 position: v.start,
                 heading_rad: v.start_heading_rad,
