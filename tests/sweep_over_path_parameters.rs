@@ -36,7 +36,8 @@ fn shape_parameters_sweep_and_each_row_is_its_own_run() {
         assert_eq!(s.path.orientation_rad, r.values[1].to_radians());
         let mut w = World::new(&s);
         w.run_to_end();
-        assert_eq!(w.metrics(), r.laws, "point {}", r.index);
+        let flown: Vec<_> = r.laws.iter().map(|l| l.metrics.clone()).collect();
+        assert_eq!(w.metrics(), flown, "point {}", r.index);
     }
     // The turned ellipse is another path: its geometry says so.
     let g0 = sweep.scenario(0).expect("the test's own set-up").geometry();

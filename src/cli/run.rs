@@ -146,12 +146,23 @@ fn scenario(args: &RunArgs) -> Result<Scenario, Failure> {
 /// Ctrl-C stopped it.
 fn fly(world: &mut World, threads: Option<usize>, interrupt: &AtomicBool) -> bool {
     let total = world.total_steps();
-    let laws = world.flights().len();
+    let per_law = world.vehicles_per_law().max(1);
+    let laws = world.flights().len() / per_law;
     let cores = std::thread::available_parallelism().map_or(1, usize::from);
-    let threads = threads.unwrap_or(cores).min(laws.max(1));
+    // A formation's vehicles talk to each other every step: one thread.
+    let threads = if per_law > 1 {
+        1
+    } else {
+        threads.unwrap_or(cores).min(laws.max(1))
+    };
     let plural = |n: usize| if n == 1 { "" } else { "s" };
+    let formation = if per_law > 1 {
+        format!(", {per_law} vehicles each,")
+    } else {
+        String::new()
+    };
     eprintln!(
-        "flying {total} steps: {laws} law{} on {threads} thread{}",
+        "flying {total} steps: {laws} law{}{formation} on {threads} thread{}",
         plural(laws),
         plural(threads)
     );

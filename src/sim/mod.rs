@@ -8,6 +8,7 @@ pub mod basin;
 pub mod batch;
 pub mod estimate;
 pub mod feasibility;
+pub mod formation;
 pub mod metrics;
 pub mod params;
 pub mod path;
