@@ -23,7 +23,7 @@ fn points() -> (Vec<f32>, Vec<f32>) {
 fn bench(c: &mut Criterion) {
     let config = FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 20.0,
+            standoff_radius: Some(20.0),
             ..Default::default()
         },
         vehicle_speed: 1.0,
@@ -45,7 +45,7 @@ fn bench(c: &mut Criterion) {
             let spec = BatchSpec {
                 config: &config,
                 target,
-                law,
+                law: law.law(),
                 part,
             };
             g.bench_function(format!("{}/{}", law.name(), part.name()), |b| {
@@ -66,7 +66,7 @@ fn bench(c: &mut Criterion) {
     let spec = BatchSpec {
         config: &config,
         target,
-        law: LawKind::GvfSum,
+        law: LawKind::GvfSum.law(),
         part: Part::Law,
     };
     g.bench_function("gvf-sum/law", |b| {

@@ -11,10 +11,10 @@
 
 use circumnav::field::batch::BatchSpec;
 use circumnav::field::{FieldConfig, GuidanceParams, LawKind, Part, TargetState};
-use circumnav::render::offscreen::{Figure, Gpu, MSAA_SAMPLES, OffscreenRenderer};
-use circumnav::render::overlay::ColorLegend;
+use circumnav::render::offscreen::{Gpu, MSAA_SAMPLES, OffscreenRenderer};
 use circumnav::render::{
-    ArrowMode, ColorScale, Quiver, QuiverGrid, QuiverStyle, Scene, WorldFrame, WorldView,
+    ArrowMode, ColorLegend, ColorScale, Figure, Quiver, QuiverGrid, QuiverStyle, Scene, WorldFrame,
+    WorldView,
 };
 use criterion::{Criterion, criterion_group, criterion_main};
 
@@ -23,7 +23,7 @@ fn figure(n: u32) -> Figure {
     // of a circle of radius 20 on [−50, 50]², coloured by magnitude.
     let config = FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 20.0,
+            standoff_radius: Some(20.0),
             plane_offset: 0.0,
             ..GuidanceParams::default()
         },
@@ -34,7 +34,7 @@ fn figure(n: u32) -> Figure {
     let spec = BatchSpec {
         config: &config,
         target: TargetState::default(),
-        law: LawKind::GvfSum,
+        law: LawKind::GvfSum.law(),
         part: Part::Law,
     };
     let style = QuiverStyle {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The one test command (README): installs what a fresh Debian machine lacks,
 # then runs formatting, lints, every test (GPU tests on Mesa's software Vulkan,
-# window tests under Xvfb, recording checks with the official rerun reader)
+# window tests under Xvfb, recording checks with the official rerun reader),
+# checks the lean core (`--no-default-features`) and runs its tests there,
 # and builds the benches. CI runs exactly this (.ci/run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,7 +12,8 @@ cd "$(dirname "$0")/.."
 # traceback). Nothing here discards into /dev/null, and it is emptied before
 # each cargo step when it is not the device.
 discard="$(mktemp)"
-trap 'rm -f "$discard"' EXIT
+core_tree="$(mktemp)"
+trap 'rm -f "$discard" "$core_tree"' EXIT
 empty_dev_null() { [ -c /dev/null ] || : >/dev/null; }
 
 # System packages: lavapipe (software Vulkan) for wgpu, Xvfb for a real X
@@ -51,5 +53,19 @@ empty_dev_null
 cargo clippy --release --all-targets -- -D warnings
 empty_dev_null
 cargo test --release
+# The lean core (no `app`, no `record`): none of the window, GPU or rerun
+# crates in its dependency tree, lint-clean, and the core's tests (those
+# without `required-features`) passing in it. The dev-dependencies repeat
+# the optional ones, so this reuses the dependencies built above.
+empty_dev_null
+cargo tree -e normal --no-default-features --prefix none >"$core_tree"
+if grep -E '^(egui|eframe|wgpu|winit|rerun)' "$core_tree"; then
+  echo "error: the build without default features depends on the crates above" >&2
+  exit 1
+fi
+empty_dev_null
+cargo clippy --release --no-default-features --all-targets -- -D warnings
+empty_dev_null
+cargo test --release --no-default-features
 empty_dev_null
 cargo bench --no-run

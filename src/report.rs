@@ -7,7 +7,9 @@ use std::io::{self, Write};
 use serde::Serialize;
 use sha2::{Digest, Sha256};
 
-use crate::sim::{LawMetrics, Scenario, Warning, World, feasibility_warnings};
+use crate::decl::Metrics as _;
+use crate::sim::formation::FormationMetrics;
+use crate::sim::{LawMetrics, ObstacleClearance, Scenario, Warning, World, feasibility_warnings};
 
 /// Which build computed a result, from which scenario.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
@@ -51,9 +53,41 @@ pub struct RunReport {
     /// Feasibility warnings (maths §5.4).
     pub warnings: Vec<Warning>,
     /// Metrics per law, in the scenario's order.
-    pub laws: Vec<LawMetrics>,
+    pub laws: Vec<LawReport>,
     /// Build and scenario.
     pub provenance: Provenance,
+}
+
+/// One law's report: its §7 metrics (in a formation, vehicle 0's), and
+/// its formation's (maths §12) when it flies one.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LawReport {
+    /// The metrics of maths §7.
+    #[serde(flatten)]
+    pub metrics: LawMetrics,
+    /// The formation's metrics, with every vehicle's (absent: one vehicle).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub formation: Option<FormationMetrics>,
+}
+
+impl std::ops::Deref for LawReport {
+    type Target = LawMetrics;
+    fn deref(&self) -> &LawMetrics {
+        &self.metrics
+    }
+}
+
+/// Each law's report of a world: its metrics and its formation's.
+pub fn law_reports(world: &World) -> Vec<LawReport> {
+    world
+        .metrics()
+        .into_iter()
+        .enumerate()
+        .map(|(i, metrics)| LawReport {
+            metrics,
+            formation: world.formation_metrics(i),
+        })
+        .collect()
 }
 
 impl RunReport {
@@ -63,7 +97,7 @@ impl RunReport {
         Self {
             scenario: s.name.clone(),
             warnings: feasibility_warnings(s),
-            laws: world.metrics(),
+            laws: law_reports(world),
             provenance: Provenance::of(s),
         }
     }
@@ -73,93 +107,38 @@ impl RunReport {
         serde_json::to_string_pretty(self).unwrap_or_default()
     }
 
-    /// The metrics as a text table, one column per law, warnings below.
+    /// The metrics as a text table, one column per law, warnings below:
+    /// every declared metric with its label and precision, then each
+    /// obstacle's clearance; in a formation, vehicle 0's figures, then the
+    /// formation's, then each vehicle's tracking figures.
     pub fn to_table(&self) -> String {
-        let mut rows: Vec<(String, Vec<String>)> = Vec::new();
-        let opt = |v: Option<f64>, p: usize| v.map_or("—".to_owned(), |x| format!("{x:.p$}"));
-        let num = |v: f64, p: usize| format!("{v:.p$}");
-        macro_rules! row {
-            ($label:expr, $f:expr) => {
-                rows.push(($label.to_owned(), self.laws.iter().map($f).collect()));
-            };
-        }
-        row!("first entry (s)", |m: &LawMetrics| opt(
-            m.first_entry_time_s,
-            1
-        ));
-        row!("convergence (s)", |m: &LawMetrics| opt(
-            m.convergence_time_s,
-            1
-        ));
-        row!("rms error after conv.", |m: &LawMetrics| opt(
-            m.rms_error_after_convergence,
-            4
-        ));
-        row!("max error after conv.", |m: &LawMetrics| opt(
-            m.max_error_after_convergence,
-            4
-        ));
-        row!("steady window from (s)", |m: &LawMetrics| num(
-            m.steady_window_start_s,
-            1
-        ));
-        row!("steady rms error", |m: &LawMetrics| num(
-            m.steady_rms_error,
-            4
-        ));
-        row!("steady max error", |m: &LawMetrics| num(
-            m.steady_max_error,
-            4
-        ));
-        row!("turn-rate TV (rad/s²)", |m: &LawMetrics| num(
-            m.turn_rate_total_variation_per_s,
-            4
-        ));
-        row!("sign flips (1/s)", |m: &LawMetrics| num(
-            m.turn_rate_sign_flips_per_s,
-            3
-        ));
-        row!("saturated fraction", |m: &LawMetrics| num(
-            m.saturated_fraction,
-            3
-        ));
-        row!("steady TV (rad/s²)", |m: &LawMetrics| num(
-            m.steady_turn_rate_total_variation_per_s,
-            4
-        ));
-        row!("steady sign flips (1/s)", |m: &LawMetrics| num(
-            m.steady_turn_rate_sign_flips_per_s,
-            3
-        ));
-        row!("steady saturated frac.", |m: &LawMetrics| num(
-            m.steady_saturated_fraction,
-            3
-        ));
-        row!("peak |error|", |m: &LawMetrics| num(m.peak_abs_error, 4));
-        row!("path length", |m: &LawMetrics| num(m.path_length, 2));
-        if self
-            .laws
+        let mut rows: Vec<(String, Vec<String>)> = LawMetrics::METRICS
             .iter()
-            .any(|m| m.exact_fallback_fraction.is_some())
-        {
-            row!("exact fallback frac.", |m: &LawMetrics| opt(
-                m.exact_fallback_fraction,
-                3
-            ));
+            .map(|d| {
+                (
+                    d.label.to_owned(),
+                    self.laws.iter().map(|m| d.show(&m.metrics)).collect(),
+                )
+            })
+            .collect();
+        if self.laws.iter().any(|l| l.formation.is_some()) {
+            rows.extend(self.formation_rows());
         }
         let n_obstacles = self.laws.first().map_or(0, |m| m.obstacles.len());
         for i in 0..n_obstacles {
-            row!(format!("obstacle {i} min distance"), |m: &LawMetrics| num(
-                m.obstacles[i].min_distance,
-                3
-            ));
-            row!(format!("obstacle {i} min / R"), |m: &LawMetrics| num(
-                m.obstacles[i].min_distance_over_radius,
-                3
-            ));
-            row!(format!("obstacle {i} time inside (s)"), |m: &LawMetrics| {
-                num(m.obstacles[i].time_inside_s, 1)
-            });
+            for d in ObstacleClearance::METRICS {
+                rows.push((
+                    format!("obstacle {i} {}", d.label),
+                    self.laws
+                        .iter()
+                        .map(|m| {
+                            m.obstacles
+                                .get(i)
+                                .map_or_else(|| "—".to_owned(), |o| d.show(o))
+                        })
+                        .collect(),
+                ));
+            }
         }
 
         let label_w = rows
@@ -178,6 +157,13 @@ impl RunReport {
             .collect();
         let mut out = String::new();
         let _ = writeln!(out, "scenario {}", self.scenario);
+        if let Some(f) = self.laws.iter().find_map(|l| l.formation.as_ref()) {
+            let _ = writeln!(
+                out,
+                "formation of {} vehicles per law (figures above: vehicle 0's)",
+                f.vehicles_count
+            );
+        }
         let _ = write!(out, "{:label_w$}", "");
         for (m, w) in self.laws.iter().zip(&col_w) {
             let _ = write!(out, "  {:>w$}", m.law);
@@ -201,14 +187,73 @@ impl RunReport {
     }
 }
 
+impl RunReport {
+    /// The text table's formation rows: the formation's metrics, whether
+    /// the order held, then each vehicle's convergence and steady error.
+    fn formation_rows(&self) -> Vec<(String, Vec<String>)> {
+        let cell = |l: &LawReport, f: &dyn Fn(&FormationMetrics) -> String| {
+            l.formation.as_ref().map_or_else(|| "—".to_owned(), f)
+        };
+        let mut rows: Vec<(String, Vec<String>)> = FormationMetrics::METRICS
+            .iter()
+            .map(|d| {
+                (
+                    d.label.to_owned(),
+                    self.laws.iter().map(|l| cell(l, &|f| d.show(f))).collect(),
+                )
+            })
+            .collect();
+        rows.push((
+            "order ok".to_owned(),
+            self.laws
+                .iter()
+                .map(|l| cell(l, &|f| if f.order_ok { "yes" } else { "NO" }.to_owned()))
+                .collect(),
+        ));
+        let n = self
+            .laws
+            .iter()
+            .filter_map(|l| l.formation.as_ref())
+            .map(|f| f.vehicles.len())
+            .max()
+            .unwrap_or(0);
+        let picked: Vec<_> = LawMetrics::METRICS
+            .iter()
+            .filter(|d| matches!(d.key, "convergence_time_s" | "steady_rms_error"))
+            .collect();
+        for i in 0..n {
+            for d in &picked {
+                rows.push((
+                    format!("vehicle {i} {}", d.label),
+                    self.laws
+                        .iter()
+                        .map(|l| {
+                            cell(l, &|f| {
+                                f.vehicles
+                                    .get(i)
+                                    .map_or_else(|| "—".to_owned(), |m| d.show(m))
+                            })
+                        })
+                        .collect(),
+                ));
+            }
+        }
+        rows
+    }
+}
+
 /// The CSV header of the time series.
 pub const CSV_HEADER: &str = "t,law,x,y,heading,turn_rate,target_x,target_y,radial_error";
 
 /// Writes the recorded time series as CSV: the provenance comment (the
 /// run's, e.g. [`RunReport::provenance`]), the header, then one row per law
-/// per step (step-major), floats in shortest round-trip form.
+/// per step (step-major), floats in shortest round-trip form. A formation
+/// writes [`write_formation_csv`]'s rows instead.
 pub fn write_csv(world: &World, provenance: &Provenance, out: &mut impl Write) -> io::Result<()> {
     let s = world.scenario();
+    if world.formation_plan().is_some() {
+        return write_formation_csv(world, provenance, out);
+    }
     writeln!(out, "{}", provenance.comment_line(&s.name))?;
     writeln!(out, "{CSV_HEADER}")?;
     let flights = world.flights();
@@ -229,6 +274,91 @@ pub fn write_csv(world: &World, provenance: &Provenance, out: &mut impl Write) -
                     x.target.y,
                     x.radial_error
                 )?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The CSV header of a formation's time series, for `edges` (each edge's
+/// `(i, j)`): [`CSV_HEADER`] with the vehicle's index after the law, then
+/// its phase, correction (degrees), radius and speed flown, then each
+/// edge's true phase error `e_ij` (degrees).
+pub fn formation_csv_header(edges: &[(usize, usize)]) -> String {
+    let mut h = String::from(
+        "t,law,vehicle,x,y,heading,turn_rate,target_x,target_y,radial_error,\
+         phase_deg,correction_deg,radius,speed",
+    );
+    for (i, j) in edges {
+        let _ = write!(h, ",e_{i}_{j}_deg");
+    }
+    h
+}
+
+/// Writes a formation's recorded time series: the provenance comment, the
+/// header ([`formation_csv_header`]), then one row per step per law per
+/// vehicle (step-major, then law, then vehicle), each with the law's edge
+/// errors at that step.
+pub fn write_formation_csv(
+    world: &World,
+    provenance: &Provenance,
+    out: &mut impl Write,
+) -> io::Result<()> {
+    let s = world.scenario();
+    writeln!(out, "{}", provenance.comment_line(&s.name))?;
+    let edges: Vec<(usize, usize)> = world
+        .formation_edges()
+        .iter()
+        .map(|e| (e.receiver, e.sender))
+        .collect();
+    writeln!(out, "{}", formation_csv_header(&edges))?;
+    let laws = s
+        .laws
+        .len()
+        .max(world.flights().len() / world.vehicles_per_law().max(1));
+    let series: Vec<_> = (0..laws).map(|l| world.formation_series(l)).collect();
+    let n = world
+        .flights()
+        .iter()
+        .map(|f| f.series().len())
+        .max()
+        .unwrap_or(0);
+    for k in 0..n {
+        for (law, rows) in series.iter().enumerate() {
+            let row = rows.get(k);
+            for (v, f) in world.law_flights(law).iter().enumerate() {
+                let Some(x) = f.series().get(k) else { continue };
+                write!(
+                    out,
+                    "{:?},{},{v},{:?},{:?},{:?},{:?},{:?},{:?},{:?}",
+                    x.t,
+                    f.name(),
+                    x.position.x,
+                    x.position.y,
+                    x.heading,
+                    x.turn_rate,
+                    x.target.x,
+                    x.target.y,
+                    x.radial_error
+                )?;
+                match row.and_then(|r| r.vehicles.get(4 * v..4 * v + 4)) {
+                    Some([phase, correction, radius, speed]) => write!(
+                        out,
+                        ",{:?},{:?},{:?},{:?}",
+                        phase.to_degrees(),
+                        correction.to_degrees(),
+                        radius,
+                        speed
+                    )?,
+                    _ => write!(out, ",,,,")?,
+                }
+                for i in 0..edges.len() {
+                    match row.and_then(|r| r.edges.get(i)) {
+                        Some(e) => write!(out, ",{:?}", e.to_degrees())?,
+                        None => write!(out, ",")?,
+                    }
+                }
+                writeln!(out)?;
             }
         }
     }

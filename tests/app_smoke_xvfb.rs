@@ -1,7 +1,8 @@
 //! Smoke test of the real binary in a real X window: under Xvfb on Mesa's
 //! lavapipe (Vulkan), `circumnav --exit-after 3 --screenshot out.png
 //! --no-persist` must exit 0 and its own screenshot must show the quiver
-//! (viridis-coloured arrows) and the three vehicles (their law colours).
+//! (viridis-coloured arrows) and the three vehicles (their law colours),
+//! and stderr must say once that the window draws on a software rasterizer.
 //! `--exit-after 3` flies to t = 3 s of simulated time and stops there
 //! before the screenshot, so the picture is the same however fast the
 //! machine draws frames (`app_exit_after_stops_at_sim_time.rs` pins that).
@@ -11,6 +12,7 @@ use std::process::Command;
 
 use circumnav::field::LawKind;
 use circumnav::render::{colormap, palette};
+use circumnav::sim::FlightId;
 
 fn rgb(c: [f32; 4]) -> [f32; 3] {
     [c[0] * 255.0, c[1] * 255.0, c[2] * 255.0]
@@ -59,6 +61,13 @@ fn real_window_shows_quiver_and_vehicles() {
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr)
     );
+    // lavapipe is a software rasterizer: said once, with what to do.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        stderr.matches("running on a software rasterizer").count(),
+        1,
+        "stderr:\n{stderr}"
+    );
     let img = image::open(&png).expect("a PNG screenshot").to_rgba8();
     assert!(
         img.width() >= 1000 && img.height() >= 600,
@@ -67,9 +76,10 @@ fn real_window_shows_quiver_and_vehicles() {
         img.height()
     );
 
-    // Vehicles and trails: pixels of each law's colour.
-    for law in LawKind::ALL {
-        let c = rgb(palette::law_color(law));
+    // Vehicles and trails: pixels of each flight's colour (seed-pulse flies
+    // the three laws in this order).
+    for (i, law) in LawKind::SEED.into_iter().enumerate() {
+        let c = rgb(palette::flight_color(FlightId { law: i, vehicle: 0 }));
         let n = img.pixels().filter(|p| dist2(c, p) < 30.0 * 30.0).count();
         assert!(n >= 15, "{law}: only {n} pixels of its colour");
     }

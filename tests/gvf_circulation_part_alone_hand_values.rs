@@ -50,7 +50,7 @@ fn the_part_function_gives_the_hand_values() {
 fn configs(orbit: Orbit, h: f64) -> [(FieldConfig, TargetState); 2] {
     let a = FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 1.5,
+            standoff_radius: Some(1.5),
             g: 0.3,
             h,
             l: 2.0,
@@ -63,7 +63,7 @@ fn configs(orbit: Orbit, h: f64) -> [(FieldConfig, TargetState); 2] {
     };
     let b = FieldConfig {
         guidance: GuidanceParams {
-            standoff_radius: 40.0,
+            standoff_radius: Some(40.0),
             g: 7.0,
             h,
             l: 0.0,
@@ -113,7 +113,7 @@ fn both_gvf_laws_add_it_on_the_cpu_in_f64_and_f32() {
                 // The scalar code.
                 for (i, &p) in points.iter().enumerate() {
                     let got = cfg
-                        .part(law, Part::Circulation, &target, p)
+                        .part(law.law(), Part::Circulation, &target, p)
                         .unwrap_or_default();
                     assert_vec(got, want[i], 1e-15, &what(i));
                 }
@@ -121,7 +121,7 @@ fn both_gvf_laws_add_it_on_the_cpu_in_f64_and_f32() {
                 let spec = BatchSpec {
                     config: &cfg,
                     target,
-                    law,
+                    law: law.law(),
                     part: Part::Circulation,
                 };
                 for kernel in [Kernel::Auto, Kernel::Generic] {

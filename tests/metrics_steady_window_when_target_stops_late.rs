@@ -91,10 +91,10 @@ fn a_world_whose_target_stops_after_1e10_s_flies() {
         assert_eq!(m.samples, 10, "{}", m.law);
         // The last quarter of 10 steps starts at k = 10 − 2 + 1 = 9.
         assert!(
-            (m.steady_window_start_s - 9e-9).abs() < 1e-20,
+            (m.steady_window_start_s.unwrap_or(f64::NAN) - 9e-9).abs() < 1e-20,
             "{}: steady window from {} s",
             m.law,
-            m.steady_window_start_s
+            m.steady_window_start_s.unwrap_or(f64::NAN)
         );
     }
 }

@@ -65,7 +65,12 @@ weight = 0.0
         assert_eq!(x.position, DVec2::new(-10.0 + 0.125 * k, 3.0), "p_{k}");
     }
     let m = &world.metrics()[0];
-    common::assert_close(m.path_length, 25.0, 1e-12, "path length");
+    common::assert_close(
+        m.path_length.unwrap_or(f64::NAN),
+        25.0,
+        1e-12,
+        "path length",
+    );
     let want = [
         // (closest, closest / R, time inside)
         (3.0, 3.0 / 5.05, 65.0 * 0.125),
@@ -75,15 +80,20 @@ weight = 0.0
     assert_eq!(m.obstacles.len(), 3);
     for (o, (d, frac, inside)) in m.obstacles.iter().zip(want) {
         let i = o.index;
-        common::assert_close(o.min_distance, d, 1e-12, &format!("obstacle {i} closest"));
         common::assert_close(
-            o.min_distance_over_radius,
+            o.min_distance.unwrap_or(f64::NAN),
+            d,
+            1e-12,
+            &format!("obstacle {i} closest"),
+        );
+        common::assert_close(
+            o.min_distance_over_radius.unwrap_or(f64::NAN),
             frac,
             1e-12,
             &format!("obstacle {i} closest / R"),
         );
         common::assert_close(
-            o.time_inside_s,
+            o.time_inside_s.unwrap_or(f64::NAN),
             inside,
             1e-12,
             &format!("obstacle {i} time inside"),

@@ -88,7 +88,7 @@ fn finding_2_gvf_sum_tracks_best_in_steady_state() {
     // its mistyped Eq. 1; with the published form the second half "may not
     // hold — measure and say": printed, not asserted.
     let m = pulse();
-    let e = |k| law(m, k).steady_rms_error;
+    let e = |k| law(m, k).steady_rms_error.unwrap_or(f64::NAN);
     let (sum, norm, lyap) = (e(SUM), e(NORM), e(LYAP));
     println!(
         "finding 2, steady rms error: gvf-sum {sum:.4}, gvf-normalized {norm:.4}, lyapunov {lyap:.4}"
@@ -117,7 +117,7 @@ fn finding_3_gvf_sum_chatters_more_than_gvf_normalized() {
         circumnav::sim::HeadingMode::BangBang
     );
     let m = pulse();
-    let f = |k| law(m, k).turn_rate_sign_flips_per_s;
+    let f = |k| law(m, k).turn_rate_sign_flips_per_s.unwrap_or(f64::NAN);
     let (sum, norm) = (f(SUM), f(NORM));
     println!("finding 3, sign flips (1/s): gvf-sum {sum:.2}, gvf-normalized {norm:.2}");
     assert!(
@@ -131,23 +131,23 @@ fn finding_4_obstacles_divert_every_vehicle() {
     // maths §9.4: each obstacle's closest approach is at least twice what it
     // is with W = 0.
     let (with, without) = (obstacles(false), obstacles(true));
-    for k in LawKind::ALL {
+    for k in LawKind::SEED {
         let (a, b) = (&law(with, k).obstacles, &law(without, k).obstacles);
         assert_eq!(a.len(), 2);
         for (a, b) in a.iter().zip(b) {
             println!(
                 "finding 4, {k}, obstacle {}: closest {:.2} with W = 50, {:.2} with W = 0 ({:.2}×)",
                 a.index,
-                a.min_distance,
-                b.min_distance,
-                a.min_distance / b.min_distance
+                a.min_distance.unwrap_or(f64::NAN),
+                b.min_distance.unwrap_or(f64::NAN),
+                a.min_distance.unwrap_or(f64::NAN) / b.min_distance.unwrap_or(f64::NAN)
             );
             assert!(
-                a.min_distance >= 2.0 * b.min_distance,
+                a.min_distance.unwrap_or(f64::NAN) >= 2.0 * b.min_distance.unwrap_or(f64::NAN),
                 "{k} obstacle {}: closest {} with W = 50, {} with W = 0",
                 a.index,
-                a.min_distance,
-                b.min_distance
+                a.min_distance.unwrap_or(f64::NAN),
+                b.min_distance.unwrap_or(f64::NAN)
             );
         }
     }
@@ -173,7 +173,8 @@ fn seed_text_warns_that_the_orbit_is_not_flyable() {
     for m in world.metrics() {
         println!(
             "seed-text, flown anyway: {} steady rms error {:.1}",
-            m.law, m.steady_rms_error
+            m.law,
+            m.steady_rms_error.unwrap_or(f64::NAN)
         );
     }
     assert!(feasibility_warnings(&common::preset("seed-pulse")).is_empty());
@@ -195,22 +196,28 @@ fn the_measured_numbers() {
         secs(x.convergence_time_s)
     });
     row("steady rms error (t ≥ 200 s)", &|x| {
-        format!("{:.4}", x.steady_rms_error)
+        format!("{:.4}", x.steady_rms_error.unwrap_or(f64::NAN))
     });
     row("steady max error", &|x| {
-        format!("{:.3}", x.steady_max_error)
+        format!("{:.3}", x.steady_max_error.unwrap_or(f64::NAN))
     });
     row("turn-rate sign flips (1/s)", &|x| {
-        format!("{:.2}", x.turn_rate_sign_flips_per_s)
+        format!("{:.2}", x.turn_rate_sign_flips_per_s.unwrap_or(f64::NAN))
     });
     row("steady sign flips (1/s)", &|x| {
-        format!("{:.2}", x.steady_turn_rate_sign_flips_per_s)
+        format!(
+            "{:.2}",
+            x.steady_turn_rate_sign_flips_per_s.unwrap_or(f64::NAN)
+        )
     });
     row("turn-rate total variation (rad/s²)", &|x| {
-        format!("{:.2}", x.turn_rate_total_variation_per_s)
+        format!(
+            "{:.2}",
+            x.turn_rate_total_variation_per_s.unwrap_or(f64::NAN)
+        )
     });
     row("saturated fraction", &|x| {
-        format!("{:.2}", x.saturated_fraction)
+        format!("{:.2}", x.saturated_fraction.unwrap_or(f64::NAN))
     });
 
     let (with, without) = (obstacles(false), obstacles(true));
@@ -229,19 +236,20 @@ fn the_measured_numbers() {
             "| obstacle {name}: closest approach, W = 50 / W = 0 | {} |",
             cells(&|a, b| format!(
                 "{:.2} / {:.2}",
-                a.obstacles[i].min_distance, b.obstacles[i].min_distance
+                a.obstacles[i].min_distance.unwrap_or(f64::NAN),
+                b.obstacles[i].min_distance.unwrap_or(f64::NAN)
             ))
         );
         println!(
             "| obstacle {name}: time inside R with W = 50 (s) | {} |",
-            cells(&|a, _| format!("{:.1}", a.obstacles[i].time_inside_s))
+            cells(&|a, _| format!("{:.1}", a.obstacles[i].time_inside_s.unwrap_or(f64::NAN)))
         );
     }
     println!(
         "| steady rms error with W = 50 | {} |",
         [SUM, NORM, LYAP]
             .iter()
-            .map(|&k| format!("{:.2}", law(with, k).steady_rms_error))
+            .map(|&k| format!("{:.2}", law(with, k).steady_rms_error.unwrap_or(f64::NAN)))
             .collect::<Vec<_>>()
             .join(" | ")
     );

@@ -137,6 +137,11 @@ duration_s = 100.0
         let m = flight.metrics();
         assert!(first_entry.is_some(), "{}: never entered", flight.name());
         assert_eq!(m.first_entry_time_s, first_entry, "{}", flight.name());
-        common::assert_close(m.peak_abs_error, peak, 1e-12, "peak |e_k|");
+        common::assert_close(
+            m.peak_abs_error.unwrap_or(f64::NAN),
+            peak,
+            1e-12,
+            "peak |e_k|",
+        );
     }
 }

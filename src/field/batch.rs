@@ -22,8 +22,9 @@
 
 use rayon::prelude::*;
 
-use super::law::{FieldConfig, LawKind, Part, Prepared, TargetState};
+use super::law::{FieldConfig, GuidanceLaw, LawKind, Part, Prepared, TargetState};
 use super::obstacle::Obstacle;
+use super::path::{PathBatchError, PathBatchSpec, PathFloat, PathGeometry, PathLaw};
 use super::real::{Real, V2};
 
 /// Why a batch could not be evaluated.
@@ -45,11 +46,28 @@ pub enum BatchError {
     #[error("part `{part}` does not exist for law `{law}` (only the GVF laws have parts)")]
     PartNotForLaw {
         /// The law's name.
-        law: &'static str,
+        law: String,
         /// The part's name.
         part: &'static str,
     },
+    /// The path's batch evaluator refused (a law that does not fly the
+    /// shape, gvf-parametric without the path's geometry).
+    #[error("{0}")]
+    Path(String),
 }
+
+impl From<PathBatchError> for BatchError {
+    fn from(e: PathBatchError) -> Self {
+        match e {
+            PathBatchError::Circle(e) => e,
+            other => Self::Path(other.to_string()),
+        }
+    }
+}
+
+/// What a batch met: the points where a typed φ was not finite (the field
+/// is zero there; always 0 on a circle).
+pub use super::path::PathBatchStats as BatchStats;
 
 /// Which code evaluates a batch.
 ///
@@ -87,25 +105,27 @@ pub fn hand_kernel_available() -> bool {
 /// enough to balance two cores.
 const CHUNK: usize = 1 << 14;
 
-/// What to evaluate: a built-in law's part with the field's constants at one
-/// instant.
-#[derive(Clone, Copy, Debug)]
+/// What to evaluate: a law's part with the field's constants at one
+/// instant. Any [`GuidanceLaw`] works; the built-in ones
+/// ([`LawKind::law`]) take their vectorised paths, any other is evaluated
+/// point by point in f64 through [`FieldConfig::part`].
+#[derive(Clone, Copy)]
 pub struct BatchSpec<'a> {
     /// Parameters and obstacles.
     pub config: &'a FieldConfig,
     /// The target's state.
     pub target: TargetState,
     /// Which law.
-    pub law: LawKind,
+    pub law: &'a dyn GuidanceLaw,
     /// Which part.
     pub part: Part,
 }
 
 impl BatchSpec<'_> {
     fn check<T>(&self, xs: &[T], ys: &[T], ox: &[T], oy: &[T]) -> Result<(), BatchError> {
-        if !self.part.applies_to(self.law) {
+        if !self.law.has_part(self.part) {
             return Err(BatchError::PartNotForLaw {
-                law: self.law.name(),
+                law: self.law.name().to_owned(),
                 part: self.part.name(),
             });
         }
@@ -122,31 +142,38 @@ impl BatchSpec<'_> {
     }
 
     /// Evaluates on one thread ([`Kernel::Auto`]).
-    pub fn eval<T: Real>(
+    pub fn eval<T: PathFloat>(
         &self,
         xs: &[T],
         ys: &[T],
         out_x: &mut [T],
         out_y: &mut [T],
-    ) -> Result<(), BatchError> {
+    ) -> Result<BatchStats, BatchError> {
         self.eval_with(Kernel::Auto, xs, ys, out_x, out_y)
     }
 
     /// Evaluates on one thread with the chosen code path.
-    pub fn eval_with<T: Real>(
+    pub fn eval_with<T: PathFloat>(
         &self,
         kernel: Kernel,
         xs: &[T],
         ys: &[T],
         out_x: &mut [T],
         out_y: &mut [T],
-    ) -> Result<(), BatchError> {
+    ) -> Result<BatchStats, BatchError> {
         self.check(xs, ys, out_x, out_y)?;
+        let Some(kind) = self.law.builtin() else {
+            self.point_by_point(xs, ys, out_x, out_y);
+            return Ok(BatchStats::default());
+        };
+        if let Some(law) = self.path_law(kind) {
+            return self.on_path(law, false, xs, ys, out_x, out_y);
+        }
         let prep = Prepared::<T>::new(self.config, &self.target);
         dispatch(
             &prep,
             kernel,
-            self.law,
+            kind,
             self.part,
             &self.config.obstacles,
             xs,
@@ -154,43 +181,118 @@ impl BatchSpec<'_> {
             out_x,
             out_y,
         );
-        Ok(())
+        Ok(BatchStats::default())
     }
 
     /// Evaluates on rayon's thread pool ([`Kernel::Auto`]; identical results
     /// to [`Self::eval`]).
-    pub fn eval_par<T: Real>(
+    pub fn eval_par<T: PathFloat>(
         &self,
         xs: &[T],
         ys: &[T],
         out_x: &mut [T],
         out_y: &mut [T],
-    ) -> Result<(), BatchError> {
+    ) -> Result<BatchStats, BatchError> {
         self.eval_par_with(Kernel::Auto, xs, ys, out_x, out_y)
     }
 
     /// Evaluates on rayon's thread pool with the chosen code path (identical
     /// results to [`Self::eval_with`] with the same `kernel`).
-    pub fn eval_par_with<T: Real>(
+    pub fn eval_par_with<T: PathFloat>(
         &self,
         kernel: Kernel,
         xs: &[T],
         ys: &[T],
         out_x: &mut [T],
         out_y: &mut [T],
-    ) -> Result<(), BatchError> {
+    ) -> Result<BatchStats, BatchError> {
         self.check(xs, ys, out_x, out_y)?;
-        let prep = Prepared::<T>::new(self.config, &self.target);
-        let obstacles = &self.config.obstacles[..];
-        let (law, part) = (self.law, self.part);
-        xs.par_chunks(CHUNK)
+        let chunks = xs
+            .par_chunks(CHUNK)
             .zip(ys.par_chunks(CHUNK))
             .zip(out_x.par_chunks_mut(CHUNK))
-            .zip(out_y.par_chunks_mut(CHUNK))
-            .for_each(|(((x, y), ox), oy)| {
-                dispatch(&prep, kernel, law, part, obstacles, x, y, ox, oy)
-            });
-        Ok(())
+            .zip(out_y.par_chunks_mut(CHUNK));
+        let Some(kind) = self.law.builtin() else {
+            chunks.for_each(|(((x, y), ox), oy)| self.point_by_point(x, y, ox, oy));
+            return Ok(BatchStats::default());
+        };
+        if let Some(law) = self.path_law(kind) {
+            return self.on_path(law, true, xs, ys, out_x, out_y);
+        }
+        let prep = Prepared::<T>::new(self.config, &self.target);
+        let obstacles = &self.config.obstacles[..];
+        let part = self.part;
+        chunks.for_each(|(((x, y), ox), oy)| {
+            dispatch(&prep, kernel, kind, part, obstacles, x, y, ox, oy)
+        });
+        Ok(BatchStats::default())
+    }
+
+    /// A built-in law on a path other than a circle, or gvf-parametric on
+    /// any path: the law for the path's batch evaluator. `None`: the circle
+    /// code.
+    fn path_law(&self, kind: LawKind) -> Option<PathLaw> {
+        match kind {
+            LawKind::GvfParametric => Some(PathLaw::GvfParametric(
+                self.config.guidance.parametric_gains(),
+            )),
+            _ if self.config.circle_radius().is_some() => None,
+            LawKind::GvfSum => Some(PathLaw::GvfSum),
+            LawKind::GvfNormalized => Some(PathLaw::GvfNormalized),
+            // Lyapunov flies circles only; refused by the scenario.
+            LawKind::Lyapunov => None,
+        }
+    }
+
+    /// Evaluates `law` with the path's batch evaluator.
+    fn on_path<T: PathFloat>(
+        &self,
+        law: PathLaw,
+        parallel: bool,
+        xs: &[T],
+        ys: &[T],
+        out_x: &mut [T],
+        out_y: &mut [T],
+    ) -> Result<BatchStats, BatchError> {
+        let path = self.config.path();
+        // gvf-parametric pictures need each point's closest η: the
+        // config's geometry, else built here for this call.
+        let built;
+        let geometry = match (&self.config.geometry, law) {
+            (Some(g), _) => Some(&**g),
+            (None, PathLaw::GvfParametric(_)) => {
+                built = PathGeometry::new(&path).map_err(|e| BatchError::Path(e.to_string()))?;
+                Some(&built)
+            }
+            (None, _) => None,
+        };
+        let spec = PathBatchSpec {
+            config: self.config,
+            target: self.target,
+            path: &path,
+            geometry,
+            law,
+            part: self.part,
+        };
+        let stats = if parallel {
+            spec.eval_par(xs, ys, out_x, out_y)
+        } else {
+            spec.eval(xs, ys, out_x, out_y)
+        };
+        stats.map_err(BatchError::from)
+    }
+
+    /// Any law, one point at a time, in f64 (a law of one's own).
+    fn point_by_point<T: Real>(&self, xs: &[T], ys: &[T], ox: &mut [T], oy: &mut [T]) {
+        for (((x, y), ox), oy) in xs.iter().zip(ys).zip(ox).zip(oy) {
+            let p = glam::DVec2::new(x.to_f64(), y.to_f64());
+            let v = self
+                .config
+                .part(self.law, self.part, &self.target, p)
+                .unwrap_or_default();
+            *ox = T::from_f64(v.x);
+            *oy = T::from_f64(v.y);
+        }
     }
 }
 
@@ -208,7 +310,7 @@ pub fn copy_par<T: Copy + Send + Sync>(xs: &[T], ys: &[T], out_x: &mut [T], out_
         });
 }
 
-#[allow(clippy::too_many_arguments)]
+#[expect(clippy::too_many_arguments)]
 fn dispatch<T: Real>(
     prep: &Prepared<T>,
     kernel: Kernel,
@@ -429,7 +531,7 @@ mod simd {
 /// The CPU must support AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-#[allow(clippy::too_many_arguments)]
+#[expect(clippy::too_many_arguments)]
 unsafe fn dispatch_avx2<T: Real>(
     prep: &Prepared<T>,
     law: LawKind,
@@ -446,7 +548,7 @@ unsafe fn dispatch_avx2<T: Real>(
 /// Specialises the loop for each (law, part) so that the branch on them is
 /// outside it; with no obstacles the repulsion drops out too.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
+#[expect(clippy::too_many_arguments)]
 fn dispatch_inline<T: Real>(
     prep: &Prepared<T>,
     law: LawKind,
@@ -471,6 +573,11 @@ fn dispatch_inline<T: Real>(
                         oy[i] = v.y;
                     }
                 })*
+                // gvf-parametric carries η: the path batch evaluates it.
+                (LawKind::GvfParametric, _) => {
+                    ox.fill(T::ZERO);
+                    oy.fill(T::ZERO);
+                }
             }
         };
     }

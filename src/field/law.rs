@@ -7,20 +7,25 @@
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
+use crate::decl::{Invalid, Meta, Rule};
+
+use super::path::{ImplicitField, ParametricField, ParametricGains, Path, PathGeometry, ShapeKind};
+
 use super::gvf::{self, GvfMode};
 use super::lyapunov;
 use super::obstacle::{self, Obstacle};
 use super::real::{Real, V2};
 
-/// Orbit direction, one scenario-wide choice for every law (maths §1.3).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Orbit {
-    /// Clockwise (the seed's GVF figures).
-    #[default]
-    Cw,
-    /// Counter-clockwise.
-    Ccw,
+crate::decl::choice! {
+    /// Orbit direction, one scenario-wide choice for every law (maths §1).
+    #[derive(Default)]
+    pub enum Orbit {
+        /// Clockwise (the seed's GVF figures).
+        #[default]
+        Cw = "cw",
+        /// Counter-clockwise.
+        Ccw = "ccw",
+    }
 }
 
 impl Orbit {
@@ -31,137 +36,116 @@ impl Orbit {
             Self::Ccw => T::ONE,
         }
     }
+}
 
-    /// The name used in scenario files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Cw => "cw",
-            Self::Ccw => "ccw",
-        }
-    }
-
-    /// Parses a scenario-file name.
-    pub fn from_name(s: &str) -> Option<Self> {
-        [Self::Cw, Self::Ccw].into_iter().find(|o| o.name() == s)
+crate::decl::choice! {
+    /// How the Lyapunov field accounts for a moving target (maths §3.3).
+    #[derive(Default)]
+    pub enum LyapunovMode {
+        /// Command the direction of `V_L + c`, `c = ċ − w` (the seed's).
+        #[default]
+        Add = "add",
+        /// Make the velocity relative to the target point along `V_L` (wind
+        /// triangle), falling back to `add` where that has no solution.
+        Exact = "exact",
     }
 }
 
-/// How the Lyapunov field accounts for a moving target (maths §3.3–3.4).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum LyapunovMode {
-    /// Command the direction of `V_L + c`, `c = ċ − w` (the seed's).
-    #[default]
-    Add,
-    /// Make the velocity relative to the target point along `V_L` (wind
-    /// triangle), falling back to `add` where that has no solution.
-    Exact,
-}
-
-impl LyapunovMode {
-    /// The name used in scenario files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Add => "add",
-            Self::Exact => "exact",
-        }
+crate::decl::choice! {
+    /// The three built-in laws, in the order tables and plots show them.
+    #[derive(PartialOrd, Ord)]
+    pub enum LawKind {
+        /// The Gonçalves GVF, parts summed (Eq. 4).
+        GvfSum = "gvf-sum",
+        /// The Gonçalves GVF, parts normalized then weighted (Eq. 11).
+        GvfNormalized = "gvf-normalized",
+        /// The Lyapunov field (maths §3), on circles.
+        Lyapunov = "lyapunov",
+        /// The singularity-free parametric GVF (maths §10.6), on parametric
+        /// paths.
+        GvfParametric = "gvf-parametric",
     }
-
-    /// Parses a scenario-file name.
-    pub fn from_name(s: &str) -> Option<Self> {
-        [Self::Add, Self::Exact].into_iter().find(|m| m.name() == s)
-    }
-}
-
-/// The three built-in laws.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum LawKind {
-    /// The Gonçalves GVF, parts summed (Eq. 4).
-    GvfSum,
-    /// The Gonçalves GVF, parts normalized then weighted (Eq. 11).
-    GvfNormalized,
-    /// The Lyapunov field (maths §3).
-    Lyapunov,
 }
 
 impl LawKind {
-    /// All three, in the order tables and plots show them.
-    pub const ALL: [Self; 3] = [Self::GvfSum, Self::GvfNormalized, Self::Lyapunov];
+    /// The seed paper's three laws: what a circle flies when the scenario
+    /// names none.
+    pub const SEED: [Self; 3] = [Self::GvfSum, Self::GvfNormalized, Self::Lyapunov];
 
-    /// The law's name (`gvf-sum`, `gvf-normalized`, `lyapunov`).
-    pub fn name(self) -> &'static str {
+    /// Whether this is one of the two Gonçalves GVF laws (which have parts).
+    pub fn is_gvf(self) -> bool {
+        matches!(self, Self::GvfSum | Self::GvfNormalized)
+    }
+
+    /// The GVF combination mode of the two Gonçalves laws.
+    pub fn gvf_mode(self) -> Option<GvfMode> {
         match self {
-            Self::GvfSum => "gvf-sum",
-            Self::GvfNormalized => "gvf-normalized",
-            Self::Lyapunov => "lyapunov",
+            Self::GvfSum => Some(GvfMode::Sum),
+            Self::GvfNormalized => Some(GvfMode::Normalized),
+            _ => None,
         }
     }
 
-    /// Parses a law name.
-    pub fn from_name(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|k| k.name() == s)
-    }
-
-    /// Whether this is one of the two GVF laws (which have parts).
-    pub fn is_gvf(self) -> bool {
-        !matches!(self, Self::Lyapunov)
-    }
-}
-
-impl std::fmt::Display for LawKind {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
+    /// Whether the law flies paths of `kind` (maths §10): the GVF laws
+    /// every implicit shape, `gvf-parametric` every parametric one,
+    /// Lyapunov circles only.
+    pub fn flies(self, kind: ShapeKind) -> bool {
+        match self {
+            Self::GvfSum | Self::GvfNormalized => kind.has_implicit(),
+            Self::GvfParametric => kind.has_parametric(),
+            Self::Lyapunov => kind == ShapeKind::Circle,
+        }
     }
 }
 
-/// What a picture (or a probe) evaluates.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Part {
-    /// The whole Eq. 22 field: `û(law) + Σ W·P·û(repulsion)`.
-    Total,
-    /// The law's own vector.
-    Law,
-    /// GVF only: the convergence part as the law adds it.
-    Convergence,
-    /// GVF only: the circulation part as the law adds it.
-    Circulation,
-    /// GVF only: the time-varying part as the law adds it.
-    TimeVarying,
-    /// The obstacles' sum `Σ W·P·û(repulsion)` alone.
-    Repulsion,
+/// The scenario's `laws`: names of built-in laws.
+impl crate::decl::Value for Vec<LawKind> {
+    type File = Vec<LawKind>;
+    fn from_file(v: Vec<LawKind>, _: &Meta, _: &str) -> Result<Self, Invalid> {
+        Ok(v)
+    }
+    fn from_default(d: crate::decl::Default) -> Option<Self> {
+        matches!(d, crate::decl::Default::Derived(_)).then(Vec::new)
+    }
+    fn write(&self, _: &Meta) -> Option<Vec<LawKind>> {
+        Some(self.clone())
+    }
+    fn check(&self, _: &Meta, at: &str) -> Result<(), Invalid> {
+        for (i, law) in self.iter().enumerate() {
+            if self[..i].contains(law) {
+                return Err(Invalid::new(
+                    format!("{at}[{i}]"),
+                    format!("\"{law}\""),
+                    "is listed twice",
+                ));
+            }
+        }
+        Ok(())
+    }
+    fn kind() -> String {
+        format!("list of {}", <LawKind as crate::decl::Value>::kind())
+    }
+}
+
+crate::decl::choice! {
+    /// What a picture (or a probe) evaluates.
+    pub enum Part {
+        /// The whole Eq. 22 field: `û(law) + Σ W·P·û(repulsion)`.
+        Total = "total",
+        /// The law's own vector.
+        Law = "law",
+        /// GVF only: the convergence part as the law adds it.
+        Convergence = "convergence",
+        /// GVF only: the circulation part as the law adds it.
+        Circulation = "circulation",
+        /// GVF only: the time-varying part as the law adds it.
+        TimeVarying = "time-varying",
+        /// The obstacles' sum `Σ W·P·û(repulsion)` alone.
+        Repulsion = "repulsion",
+    }
 }
 
 impl Part {
-    /// Every part, in a fixed order.
-    pub const ALL: [Self; 6] = [
-        Self::Total,
-        Self::Law,
-        Self::Convergence,
-        Self::Circulation,
-        Self::TimeVarying,
-        Self::Repulsion,
-    ];
-
-    /// The part's name (`total`, `law`, `convergence`, `circulation`,
-    /// `time-varying`, `repulsion`).
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Total => "total",
-            Self::Law => "law",
-            Self::Convergence => "convergence",
-            Self::Circulation => "circulation",
-            Self::TimeVarying => "time-varying",
-            Self::Repulsion => "repulsion",
-        }
-    }
-
-    /// Parses a part name.
-    pub fn from_name(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|p| p.name() == s)
-    }
-
     /// Whether the part exists for `law` (the three GVF parts only for the
     /// GVF laws).
     pub fn applies_to(self, law: LawKind) -> bool {
@@ -173,49 +157,87 @@ impl Part {
     }
 }
 
-/// The guidance parameters shared by the laws.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct GuidanceParams {
-    /// Standoff (orbit) radius `r`.
-    pub standoff_radius: f64,
-    /// Convergence gain G.
-    pub g: f64,
-    /// Circulation gain H.
-    pub h: f64,
-    /// Time-varying gain L.
-    pub l: f64,
-    /// `Δz`, the vehicle's height above the guidance plane (maths §2.1, §2.6).
-    pub plane_offset: f64,
-    /// Orbit direction for every law.
-    pub orbit: Orbit,
-    /// Moving-target mode of the Lyapunov law.
-    pub lyapunov_mode: LyapunovMode,
+crate::decl::section! {
+    /// The guidance parameters shared by the laws (`[guidance]`).
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct GuidanceParams, file GuidanceFile {
+        /// Standoff (orbit) radius r of a circle path (other shapes ignore it).
+        standoff_radius "standoff_radius": Option<f64> = Meta::new()
+            .unit("length")
+            .derived("required for a circle")
+            .rule(Rule::Positive)
+            .slider("standoff radius r", 0.2, 50.0, true),
+        /// Convergence gain G.
+        g "g": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("G", 0.0, 10.0, false),
+        /// Circulation gain H.
+        h "h": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("H", 0.0, 10.0, false),
+        /// Time-varying gain L.
+        l "l": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("L", 0.0, 10.0, false),
+        /// Δz, the vehicle's height above the guidance plane (maths §2.1, §2.6).
+        plane_offset "plane_offset": f64 = Meta::new()
+            .unit("length")
+            .or(1.0)
+            .rule(Rule::NonNegative)
+            .slider("plane offset Δz", 0.0, 5.0, false),
+        /// Orbit direction, for every law.
+        orbit "orbit": Orbit = Meta::new().or_name("cw"),
+        /// The Lyapunov law's moving-target mode (maths §3.3).
+        lyapunov_mode "lyapunov_mode": LyapunovMode = Meta::new().or_name("add"),
+        /// gvf-parametric's gain k1 (maths §10.6).
+        k1 "k1": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("k1", 0.0, 10.0, false),
+        /// gvf-parametric's gain k2.
+        k2 "k2": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("k2", 0.0, 10.0, false),
+        /// gvf-parametric's parameter scale β: F(η) = f(βη).
+        beta "beta": f64 = Meta::new().or(1.0).rule(Rule::Positive),
+    }
 }
+
+impl GuidanceParams {
+    /// gvf-parametric's gains.
+    pub fn parametric_gains(&self) -> ParametricGains {
+        ParametricGains {
+            k1: self.k1,
+            k2: self.k2,
+            beta: self.beta,
+        }
+    }
+}
+
+impl crate::decl::Section for GuidanceParams {}
 
 impl Default for GuidanceParams {
     fn default() -> Self {
         Self {
-            standoff_radius: 1.0,
+            standoff_radius: None,
             g: 1.0,
             h: 1.0,
             l: 1.0,
             plane_offset: 1.0,
             orbit: Orbit::Cw,
             lyapunov_mode: LyapunovMode::Add,
+            k1: 1.0,
+            k2: 1.0,
+            beta: 1.0,
         }
     }
 }
 
 /// Everything the field needs besides the position and the target's state.
-#[derive(Clone, Debug, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default)]
 pub struct FieldConfig {
-    /// Law parameters.
+    /// Law parameters (and the circle's radius, `standoff_radius`).
     pub guidance: GuidanceParams,
+    /// The path the laws fly, in the target's frame, when it is not the
+    /// circle of radius `guidance.standoff_radius` (`None`: that circle).
+    pub path: Option<Path>,
+    /// The path's geometry (projections: gvf-parametric's η of a point, the
+    /// metrics' distance); `None` where no one needs it.
+    pub geometry: Option<std::sync::Arc<PathGeometry>>,
     /// The vehicle's airspeed `v` (the Lyapunov field's magnitude).
     pub vehicle_speed: f64,
     /// Constant wind `w`.
     pub wind: DVec2,
-    /// Obstacles.
+    /// The obstacles whose repulsion Eq. 22 adds (maths §4).
     pub obstacles: Vec<Obstacle>,
 }
 
@@ -253,9 +275,45 @@ pub trait GuidanceLaw: Send + Sync {
 
     /// Whether the law can fall back (Lyapunov `exact`), so the metrics
     /// report `exact_fallback_fraction`.
-    fn reports_exact_fallback(&self, config: &FieldConfig) -> bool {
-        let _ = config;
+    fn reports_exact_fallback(&self, _config: &FieldConfig) -> bool {
         false
+    }
+
+    /// The built-in law this is, if it is one (the batch evaluator then
+    /// takes that law's vectorised path; any other law is evaluated point
+    /// by point through [`GuidanceLaw::law_vector`]).
+    fn builtin(&self) -> Option<LawKind> {
+        None
+    }
+
+    /// For a law that carries a virtual coordinate along its path
+    /// (gvf-parametric's η, maths §10.6): its value for a vehicle starting
+    /// at `p`. `None`: the law carries none.
+    fn start_eta(&self, _config: &FieldConfig, _target: &TargetState, _p: DVec2) -> Option<f64> {
+        None
+    }
+
+    /// The law's vector at `p` with its virtual coordinate at `eta`, and
+    /// that coordinate's rate for a vehicle moving at `speed` relative to
+    /// the path. A law without one: [`GuidanceLaw::law_vector`] and 0.
+    fn law_vector_with_eta(
+        &self,
+        config: &FieldConfig,
+        target: &TargetState,
+        p: DVec2,
+        _eta: f64,
+        _speed: f64,
+    ) -> (LawSample, f64) {
+        (self.law_vector(config, target, p), 0.0)
+    }
+
+    /// Whether a picture can show `part` of this law: `total`, `law` and
+    /// `repulsion` for every law, the three GVF parts for the GVF laws.
+    fn has_part(&self, part: Part) -> bool {
+        match self.builtin() {
+            Some(kind) => part.applies_to(kind),
+            None => matches!(part, Part::Total | Part::Law | Part::Repulsion),
+        }
     }
 }
 
@@ -263,26 +321,131 @@ pub trait GuidanceLaw: Send + Sync {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct BuiltinLaw(pub LawKind);
 
+impl LawKind {
+    /// The built-in law as a [`GuidanceLaw`] (for the batch evaluator and
+    /// anything else that takes any law).
+    pub fn law(self) -> &'static dyn GuidanceLaw {
+        const LAWS: [BuiltinLaw; 4] = [
+            BuiltinLaw(LawKind::GvfSum),
+            BuiltinLaw(LawKind::GvfNormalized),
+            BuiltinLaw(LawKind::Lyapunov),
+            BuiltinLaw(LawKind::GvfParametric),
+        ];
+        match self {
+            Self::GvfSum => &LAWS[0],
+            Self::GvfNormalized => &LAWS[1],
+            Self::Lyapunov => &LAWS[2],
+            Self::GvfParametric => &LAWS[3],
+        }
+    }
+}
+
 impl GuidanceLaw for BuiltinLaw {
+    fn builtin(&self) -> Option<LawKind> {
+        Some(self.0)
+    }
+
     fn name(&self) -> &str {
         self.0.name()
     }
 
     fn law_vector(&self, config: &FieldConfig, target: &TargetState, p: DVec2) -> LawSample {
-        let prep = Prepared::<f64>::new(config, target);
-        let (v, fb) = prep.law(self.0, V2::from_glam(p));
-        LawSample {
-            vector: v.to_glam(),
-            exact_fallback: fb,
+        let circle = config.circle_radius().is_some();
+        match (self.0, self.0.gvf_mode()) {
+            // Pictures of gvf-parametric: each point with the η of its
+            // closest path point (maths §10.6).
+            (LawKind::GvfParametric, _) => {
+                let eta = self.start_eta(config, target, p).unwrap_or(0.0);
+                self.law_vector_with_eta(config, target, p, eta, 0.0).0
+            }
+            (_, Some(mode)) if !circle => LawSample {
+                vector: ImplicitField::<f64>::new(&config.path(), config, target)
+                    .map_or(DVec2::ZERO, |f| f.law(mode, p).vector),
+                exact_fallback: false,
+            },
+            // Lyapunov is defined on circles only (a scenario pairing it
+            // with another shape is refused).
+            (LawKind::Lyapunov, _) if !circle => LawSample::default(),
+            _ => {
+                let prep = Prepared::<f64>::new(config, target);
+                let (v, fb) = prep.law(self.0, V2::from_glam(p));
+                LawSample {
+                    vector: v.to_glam(),
+                    exact_fallback: fb,
+                }
+            }
         }
     }
 
     fn reports_exact_fallback(&self, config: &FieldConfig) -> bool {
         self.0 == LawKind::Lyapunov && config.guidance.lyapunov_mode == LyapunovMode::Exact
     }
+
+    fn start_eta(&self, config: &FieldConfig, target: &TargetState, p: DVec2) -> Option<f64> {
+        if self.0 != LawKind::GvfParametric {
+            return None;
+        }
+        let path = config.path();
+        // The config's geometry, else built for this call (a config made by
+        // hand has none).
+        let built;
+        let geometry = match &config.geometry {
+            Some(g) => &**g,
+            None => {
+                built = super::path::PathGeometry::new(&path).ok()?;
+                &built
+            }
+        };
+        let field =
+            ParametricField::new(&path, config, config.guidance.parametric_gains(), target)?;
+        Some(field.eta_of_w(geometry.closest_param(p - target.position)?))
+    }
+
+    fn law_vector_with_eta(
+        &self,
+        config: &FieldConfig,
+        target: &TargetState,
+        p: DVec2,
+        eta: f64,
+        speed: f64,
+    ) -> (LawSample, f64) {
+        if self.0 != LawKind::GvfParametric {
+            return (self.law_vector(config, target, p), 0.0);
+        }
+        let gains = config.guidance.parametric_gains();
+        match ParametricField::new(&config.path(), config, gains, target) {
+            Some(field) => (
+                LawSample {
+                    vector: field.law_vector(p, eta),
+                    exact_fallback: false,
+                },
+                field.eta_rate(p, eta, speed),
+            ),
+            None => (LawSample::default(), 0.0),
+        }
+    }
 }
 
 impl FieldConfig {
+    /// The radius when the path is a circle (the laws then run the circle
+    /// code of maths §2–§3).
+    pub fn circle_radius(&self) -> Option<f64> {
+        match &self.path {
+            None => self.guidance.standoff_radius,
+            Some(p) => p.circle_radius(),
+        }
+    }
+
+    /// The path the laws fly.
+    pub fn path(&self) -> std::borrow::Cow<'_, Path> {
+        match &self.path {
+            Some(p) => std::borrow::Cow::Borrowed(p),
+            None => std::borrow::Cow::Owned(
+                Path::circle(self.guidance.standoff_radius.unwrap_or(1.0)).unwrap_or_default(),
+            ),
+        }
+    }
+
     /// `Σ W·P(ρ_o)·û(repulsion)` at `p` (the part `repulsion`).
     pub fn repulsion(&self, p: DVec2) -> DVec2 {
         repulsion_sum(&self.obstacles, V2::from_glam(p)).to_glam()
@@ -296,7 +459,12 @@ impl FieldConfig {
         target: &TargetState,
         p: DVec2,
     ) -> (DVec2, LawSample) {
-        let mut s = law.law_vector(self, target, p);
+        self.total_of(law.law_vector(self, target, p), p)
+    }
+
+    /// Eq. 22 around a law's sample already taken at `p` (a law that
+    /// carries η takes it with [`GuidanceLaw::law_vector_with_eta`]).
+    pub fn total_of(&self, mut s: LawSample, p: DVec2) -> (DVec2, LawSample) {
         if !s.vector.is_finite() {
             s.vector = DVec2::ZERO;
         }
@@ -304,17 +472,36 @@ impl FieldConfig {
         (total, s)
     }
 
-    /// One part of a built-in law at `p` (see [`Part`]); `None` when the part
+    /// One part of any law at `p` (see [`Part`]); `None` when the part
     /// does not exist for the law.
-    pub fn part(&self, law: LawKind, part: Part, target: &TargetState, p: DVec2) -> Option<DVec2> {
-        if !part.applies_to(law) {
+    pub fn part(
+        &self,
+        law: &dyn GuidanceLaw,
+        part: Part,
+        target: &TargetState,
+        p: DVec2,
+    ) -> Option<DVec2> {
+        if !law.has_part(part) {
             return None;
         }
-        let prep = Prepared::<f64>::new(self, target);
-        Some(
-            prep.eval(law, part, &self.obstacles, V2::from_glam(p))
+        let circle_code = law
+            .builtin()
+            .filter(|&k| k != LawKind::GvfParametric && self.circle_radius().is_some());
+        let mode = law.builtin().and_then(LawKind::gvf_mode);
+        Some(match (circle_code, mode, part) {
+            (Some(kind), _, _) => Prepared::<f64>::new(self, target)
+                .eval(kind, part, &self.obstacles, V2::from_glam(p))
                 .to_glam(),
-        )
+            (None, Some(mode), Part::Convergence | Part::Circulation | Part::TimeVarying) => {
+                ImplicitField::<f64>::new(&self.path(), self, target)
+                    .map_or(DVec2::ZERO, |f| f.part(mode, part, p).vector)
+            }
+            _ => match part {
+                Part::Law => law.law_vector(self, target, p).vector.finite_or_zero(),
+                Part::Repulsion => self.repulsion(p),
+                _ => self.total(law, target, p).0,
+            },
+        })
     }
 }
 
@@ -355,12 +542,14 @@ impl<T: Real> Prepared<T> {
         let f = T::from_f64;
         let gp = &config.guidance;
         let c_rel = target.velocity - config.wind;
+        // The circle's radius (other paths do not come here).
+        let r = config.circle_radius().unwrap_or(0.0);
         Self {
             center: V2::new(f(target.position.x), f(target.position.y)),
             cdot: V2::new(f(target.velocity.x), f(target.velocity.y)),
             c_rel: V2::new(f(c_rel.x), f(c_rel.y)),
-            r: f(gp.standoff_radius),
-            r2: f(gp.standoff_radius * gp.standoff_radius),
+            r: f(r),
+            r2: f(r * r),
             dz: f(gp.plane_offset),
             ccw_sign: gp.orbit.ccw_sign(),
             g: f(gp.g),
@@ -400,6 +589,8 @@ impl<T: Real> Prepared<T> {
                 let (v, fb) = lyapunov::moving(vl, self.c_rel, self.speed, self.lyapunov_mode);
                 (v.finite_or_zero(), fb)
             }
+            // It carries η: the path code evaluates it, never this one.
+            LawKind::GvfParametric => (V2::ZERO, false),
         }
     }
 
@@ -408,10 +599,8 @@ impl<T: Real> Prepared<T> {
     #[inline(always)]
     pub fn eval(&self, law: LawKind, part: Part, obstacles: &[Obstacle], p: V2<T>) -> V2<T> {
         let gvf_part = |i: usize| {
-            let mode = match law {
-                LawKind::GvfSum => GvfMode::Sum,
-                LawKind::GvfNormalized => GvfMode::Normalized,
-                LawKind::Lyapunov => return V2::ZERO,
+            let Some(mode) = law.gvf_mode() else {
+                return V2::ZERO;
             };
             self.gvf_weighted(mode, p)[i].finite_or_zero()
         };

@@ -26,13 +26,17 @@
 //! - [`law`]: the [`GuidanceLaw`] trait, the three built-in laws, the total
 //!   field of Eq. 22 and the parts a picture can show.
 //! - [`batch`]: any law or part on many points at once.
+//! - [`path`]: paths of any shape — implicit, typed and parametric — their
+//!   fields and their geometry (maths §10).
 
 pub mod batch;
 pub mod gvf;
 pub mod law;
 pub mod lyapunov;
 pub mod obstacle;
+pub mod path;
 mod real;
+pub mod singular;
 
 pub use law::{
     BuiltinLaw, FieldConfig, GuidanceLaw, GuidanceParams, LawKind, LawSample, LyapunovMode, Orbit,
@@ -40,6 +44,7 @@ pub use law::{
 };
 pub use obstacle::{Activation, Obstacle};
 pub use real::Real;
+pub(crate) use real::V2;
 
 /// Wraps an angle to `[−π, π)`.
 pub fn wrap_angle(a: f64) -> f64 {

@@ -1,112 +1,85 @@
-//! `circumnav field`: the field picture of a scenario as a PNG. The
-//! argument struct and the whole command live here so the binary only
-//! dispatches and tests can reach everything.
-//!
-//! Defaults: grid 32 (arrows a side), size 800x800, log colour scale,
-//! T = 0, unit arrows off (scaled), the extent centred on the target at T
-//! and wide enough for the orbit and the obstacles (and the flown paths with
-//! `--trajectory`).
+//! `circumnav field`: the field picture of a scenario as a PNG, from plain
+//! options ([`FieldArgs`]); the command line that fills them (and its
+//! defaults) is `src/cli/field.rs`.
 
 use std::path::PathBuf;
 
 use glam::DVec2;
 
-use crate::field::batch::BatchSpec;
+use std::fmt::Write as _;
+
+use crate::field::batch::{BatchSpec, BatchStats};
 use crate::field::{Activation, LawKind, Part};
 use crate::output::AtomicFile;
 use crate::presets;
 use crate::sim::World;
 
-use super::offscreen::{Figure, Gpu, OffscreenRenderer, write_png};
-use super::overlay::ColorLegend;
+use super::offscreen::{Gpu, OffscreenRenderer, write_png};
 use super::quiver::{ArrowMode, MAX_GRID, Quiver, QuiverGrid, QuiverStyle};
-use super::scene::{Marker, Scene};
-use super::{ColorScale, RenderError, WorldFrame, WorldView, palette};
+use super::scene::{Marker, Role, Scene, Trails};
+use super::{ColorLegend, ColorScale, Figure, RenderError, WorldFrame, WorldView};
 
 /// The largest image side the command accepts before asking the adapter
 /// (which may allow less).
 pub const MAX_SIZE: u32 = 65536;
 
-/// `circumnav field` arguments.
-#[derive(Clone, Debug, clap::Args)]
+/// What `circumnav field` draws, and where (the command line's
+/// `src/cli/field.rs` fills it; every field is checked by [`run`]).
+#[derive(Clone, Debug)]
 pub struct FieldArgs {
-    /// A scenario file (TOML) or a preset name (see `circumnav presets`).
+    /// A scenario file (TOML) or a preset name.
     pub scenario: String,
-    /// Which law: gvf-sum, gvf-normalized or lyapunov.
-    #[arg(long, value_name = "LAW", required_unless_present = "activation")]
-    pub law: Option<String>,
-    /// Which part: total (Eq. 22, with obstacles), law, convergence,
-    /// circulation, time-varying (these three for the GVF laws only) or
-    /// repulsion.
-    #[arg(long, value_name = "PART", required_unless_present = "activation")]
-    pub part: Option<String>,
-    /// Draw every arrow the same length (colour still shows the magnitude);
-    /// default: length by magnitude, clamped.
-    #[arg(long)]
+    /// The law whose field is drawn.
+    pub law: LawKind,
+    /// The part of it (the three GVF parts exist only for the GVF laws).
+    pub part: Part,
+    /// Every arrow the same length (colour still shows the magnitude);
+    /// `false`: length by magnitude, clamped.
     pub unit_arrows: bool,
-    /// Arrows a side (1 to 2048).
-    #[arg(long, value_name = "N", default_value_t = 32)]
+    /// Arrows a side (1 to [`MAX_GRID`]).
     pub grid: u32,
-    /// Image size in pixels, WxH.
-    #[arg(long, value_name = "WxH", default_value = "800x800")]
-    pub size: String,
-    /// World extent x0,x1,y0,y1 (default: centred on the target at T, wide
-    /// enough for the orbit and the obstacles).
-    #[arg(long, value_name = "x0,x1,y0,y1", allow_hyphen_values = true)]
-    pub extent: Option<String>,
-    /// Colour scale of the magnitude: linear or log.
-    #[arg(long, value_name = "SCALE", default_value = "log")]
-    pub color_scale: String,
-    /// Fly the scenario to this time (seconds) first; the field is drawn
-    /// for the target's state then.
-    #[arg(long, value_name = "T", default_value_t = 0.0)]
+    /// Image width and height in pixels (1 to [`MAX_SIZE`], and what the
+    /// adapter allows).
+    pub size: [u32; 2],
+    /// World extent `[x0, x1, y0, y1]` (finite, `x0 < x1`, `y0 < y1`);
+    /// `None`: [`default_extent`].
+    pub extent: Option<[f64; 4]>,
+    /// How magnitudes map onto the colours.
+    pub color_scale: ColorScale,
+    /// The scenario is flown to this time (s, ≥ 0) first; the field is
+    /// drawn for the target's state then.
     pub time: f64,
-    /// Overlay every law's flown path (and the target's) up to T.
-    #[arg(long)]
+    /// Overlay every law's flown path (and the target's) up to `time`.
     pub trajectory: bool,
-    /// Draw the obstacle activation curves P(ρ_o/R) of both shapes (the
-    /// paper's Fig. 11) instead of a field.
-    #[arg(long)]
+    /// Draw the obstacle activation curves (the paper's Fig. 11) instead
+    /// of a field.
     pub activation: bool,
-    /// The picture's title (default: scenario, law, part, arrows, time).
-    #[arg(long, value_name = "TEXT")]
+    /// The picture's title (`None`: scenario, law, part, arrows, time).
     pub title: Option<String>,
-    /// The PNG to write.
-    #[arg(long, value_name = "FILE")]
-    pub png: PathBuf,
+    /// The PNG to write (`None`: no picture, only [`FieldArgs::csv`]).
+    pub png: Option<PathBuf>,
+    /// The CSV to write: `x,y,vx,vy` for every grid point of the law and
+    /// part, in f64 (`None`: none). At least one of `png` and `csv`.
+    pub csv: Option<PathBuf>,
 }
 
 /// Why `circumnav field` failed.
 #[derive(Debug, thiserror::Error)]
 pub enum FieldError {
-    /// Bad input (exit code 2).
+    /// Bad input (the command line exits 2).
     #[error("{0}")]
     Input(String),
     /// Rendering failed.
     #[error(transparent)]
     Render(#[from] RenderError),
-    /// Writing the PNG failed.
-    #[error("writing the PNG file {path}: {source}")]
+    /// Writing the PNG or the CSV failed.
+    #[error("writing {path}: {source}")]
     Io {
-        /// The PNG path.
+        /// The file's path.
         path: String,
         /// The cause.
         source: std::io::Error,
     },
-}
-
-impl FieldError {
-    /// 2 for bad input (including a size the adapter does not allow), 1
-    /// otherwise.
-    pub fn exit_code(&self) -> u8 {
-        match self {
-            Self::Input(_) => 2,
-            Self::Render(
-                RenderError::BadSize { .. } | RenderError::BadGrid(_) | RenderError::Batch(_),
-            ) => 2,
-            Self::Render(_) | Self::Io { .. } => 1,
-        }
-    }
 }
 
 fn input(msg: impl Into<String>) -> FieldError {
@@ -120,73 +93,11 @@ pub struct FieldSummary {
     pub arrows: usize,
     /// The world extent.
     pub view: WorldView,
-    /// The adapter used.
-    pub adapter: String,
-}
-
-/// Parses `WxH`.
-pub fn parse_size(s: &str) -> Result<[u32; 2], FieldError> {
-    let bad = || {
-        input(format!(
-            "--size {s:?}: expected WxH, each side 1 to {MAX_SIZE} pixels (e.g. 800x800)"
-        ))
-    };
-    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
-    let w: u32 = w.trim().parse().map_err(|_| bad())?;
-    let h: u32 = h.trim().parse().map_err(|_| bad())?;
-    if w == 0 || h == 0 || w > MAX_SIZE || h > MAX_SIZE {
-        return Err(bad());
-    }
-    Ok([w, h])
-}
-
-/// Parses `x0,x1,y0,y1` (finite, x0 < x1, y0 < y1).
-pub fn parse_extent(s: &str) -> Result<[f64; 4], FieldError> {
-    let bad = || {
-        input(format!(
-            "--extent {s:?}: expected x0,x1,y0,y1 with x0 < x1 and y0 < y1 (e.g. -20,20,-20,20)"
-        ))
-    };
-    let v: Vec<f64> = s
-        .split(',')
-        .map(|p| p.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| bad())?;
-    match v[..] {
-        [x0, x1, y0, y1] if v.iter().all(|x| x.is_finite()) && x0 < x1 && y0 < y1 => {
-            Ok([x0, x1, y0, y1])
-        }
-        _ => Err(bad()),
-    }
-}
-
-/// Parses a law name.
-pub fn parse_law(s: &str) -> Result<LawKind, FieldError> {
-    LawKind::from_name(s).ok_or_else(|| {
-        input(format!(
-            "unknown law {s:?}: expected one of {}",
-            LawKind::ALL.map(LawKind::name).join(", ")
-        ))
-    })
-}
-
-/// Parses a part name and checks that it exists for `law`.
-pub fn parse_part(s: &str, law: LawKind) -> Result<Part, FieldError> {
-    let part = Part::from_name(s).ok_or_else(|| {
-        input(format!(
-            "unknown part {s:?}: expected one of {}",
-            Part::ALL.map(Part::name).join(", ")
-        ))
-    })?;
-    if !part.applies_to(law) {
-        return Err(input(format!(
-            "part `{}` does not exist for law `{}`: only the GVF laws have the parts \
-             convergence, circulation and time-varying",
-            part.name(),
-            law.name()
-        )));
-    }
-    Ok(part)
+    /// The adapter used (`None`: no picture was drawn).
+    pub adapter: Option<String>,
+    /// Grid points where a typed φ was NaN or infinite, so that the field
+    /// is zero there (maths §10.4).
+    pub non_finite: usize,
 }
 
 /// The inputs of `circumnav field`, parsed and checked.
@@ -199,29 +110,49 @@ struct Checked {
     scenario: crate::sim::Scenario,
 }
 
-/// Parses and checks every input of `args` and loads the scenario.
+/// Checks every input of `args` and loads the scenario.
 fn check(args: &FieldArgs) -> Result<Checked, FieldError> {
+    if args.png.is_none() && args.csv.is_none() {
+        return Err(input(
+            "nothing to write: give --png FILE, --csv FILE or both",
+        ));
+    }
+    if args.activation && args.csv.is_some() {
+        return Err(input(
+            "--csv writes a field's vectors; --activation draws curves, not a field",
+        ));
+    }
     let (law, part) = if args.activation {
         (None, None)
+    } else if args.part.applies_to(args.law) {
+        (Some(args.law), Some(args.part))
     } else {
-        let law = parse_law(args.law.as_deref().unwrap_or_default())?;
-        let part = parse_part(args.part.as_deref().unwrap_or_default(), law)?;
-        (Some(law), Some(part))
+        return Err(input(format!(
+            "part `{}` does not exist for law `{}`: only the GVF laws have the parts \
+             convergence, circulation and time-varying",
+            args.part.name(),
+            args.law.name()
+        )));
     };
-    let color_scale = ColorScale::from_name(&args.color_scale).ok_or_else(|| {
-        input(format!(
-            "unknown colour scale {:?}: expected linear or log",
-            args.color_scale
-        ))
-    })?;
     if args.grid == 0 || args.grid > MAX_GRID {
         return Err(input(format!(
             "--grid {}: must be 1 to {MAX_GRID} arrows a side",
             args.grid
         )));
     }
-    let size = parse_size(&args.size)?;
-    let extent = args.extent.as_deref().map(parse_extent).transpose()?;
+    let [w, h] = args.size;
+    if w == 0 || h == 0 || w > MAX_SIZE || h > MAX_SIZE {
+        return Err(input(format!(
+            "--size {w}x{h}: each side must be 1 to {MAX_SIZE} pixels"
+        )));
+    }
+    if let Some(e @ [x0, x1, y0, y1]) = args.extent
+        && !(e.iter().all(|x| x.is_finite()) && x0 < x1 && y0 < y1)
+    {
+        return Err(input(format!(
+            "--extent {x0},{x1},{y0},{y1}: expected x0 < x1 and y0 < y1, all finite"
+        )));
+    }
     if !(args.time.is_finite() && args.time >= 0.0) {
         return Err(input(format!(
             "--time {}: must be a finite time ≥ 0 s",
@@ -229,59 +160,140 @@ fn check(args: &FieldArgs) -> Result<Checked, FieldError> {
         )));
     }
     let loaded = presets::load_scenario(&args.scenario).map_err(|e| input(format!("{e}")))?;
+    let shape = loaded.scenario.path.shape;
+    if let Some(law) = law.filter(|l| !l.flies(shape)) {
+        let flies: Vec<&str> = LawKind::ALL
+            .into_iter()
+            .filter(|l| l.flies(shape))
+            .map(LawKind::name)
+            .collect();
+        return Err(input(format!(
+            "{}: law `{}` does not fly a {} path (maths §10); --law {}",
+            args.scenario,
+            law.name(),
+            shape.name(),
+            flies.join(" or ")
+        )));
+    }
     Ok(Checked {
         law,
         part,
-        color_scale,
-        size,
-        extent,
+        color_scale: args.color_scale,
+        size: args.size,
+        extent: args.extent,
         scenario: loaded.scenario,
     })
 }
 
 /// Runs `circumnav field`: checks every input before any work, proves the
-/// PNG path writable, renders, writes the PNG. Nothing is written on error.
+/// output paths writable, evaluates the field in f64 (the CSV, and the
+/// count of points where a typed φ is not finite), renders and writes the
+/// PNG. Nothing is written on error.
 pub fn run(args: &FieldArgs) -> Result<FieldSummary, FieldError> {
     let checked = check(args)?;
     let [w, h] = checked.size;
-    let file = AtomicFile::create(&args.png).map_err(|e| {
-        input(format!(
-            "cannot write the PNG file {}: {e}",
-            args.png.display()
-        ))
-    })?;
+    let create = |path: &PathBuf, what: &str| {
+        AtomicFile::create(path).map_err(|e| {
+            input(format!(
+                "cannot write the {what} file {}: {e}",
+                path.display()
+            ))
+        })
+    };
+    let png_file = args.png.as_ref().map(|p| create(p, "PNG")).transpose()?;
+    let csv_file = args.csv.as_ref().map(|p| create(p, "CSV")).transpose()?;
 
-    let gpu = Gpu::fallback()?;
-    let adapter = gpu.describe();
-    let mut offscreen = OffscreenRenderer::new(gpu, w, h)?;
-
-    let (figure, arrows) = build_figure(args, &checked)?;
-    let image = offscreen.render(&figure)?;
-    let path = args.png.display().to_string();
-    write_png(&image, file).map_err(|source| FieldError::Io { path, source })?;
+    let (figure, arrows, at) = build(args, &checked)?;
+    let mut non_finite = 0;
+    if let Some((world, law, part)) = &at {
+        let grid = QuiverGrid::covering(&figure.frame.view, args.grid);
+        let (text, stats) = grid_csv(world, *law, *part, &grid)?;
+        non_finite = stats.non_finite;
+        if let (Some(file), Some(path)) = (csv_file, &args.csv) {
+            let io = |source| FieldError::Io {
+                path: path.display().to_string(),
+                source,
+            };
+            let mut file = file;
+            std::io::Write::write_all(&mut file, text.as_bytes()).map_err(io)?;
+            file.commit().map_err(io)?;
+        }
+    }
+    let mut adapter = None;
+    if let (Some(file), Some(path)) = (png_file, &args.png) {
+        let gpu = Gpu::fallback()?;
+        adapter = Some(gpu.describe());
+        let mut offscreen = OffscreenRenderer::new(gpu, w, h)?;
+        let image = offscreen.render(&figure)?;
+        let path = path.display().to_string();
+        write_png(&image, file).map_err(|source| FieldError::Io { path, source })?;
+    }
     Ok(FieldSummary {
         arrows,
         view: figure.frame.view,
         adapter,
+        non_finite,
     })
+}
+
+/// The field of `law` and `part` at every point of `grid` (row by row from
+/// the bottom), evaluated in f64 for the world's target now, as CSV:
+/// `x,y,vx,vy`, numbers in shortest round-trip form; for `gvf-parametric`
+/// each point takes the η of its closest path point (maths §10.6).
+pub fn grid_csv(
+    world: &World,
+    law: LawKind,
+    part: Part,
+    grid: &QuiverGrid,
+) -> Result<(String, BatchStats), FieldError> {
+    grid.check()?;
+    let n = grid.nx as usize * grid.ny as usize;
+    let (mut xs, mut ys) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    for j in 0..grid.ny {
+        for i in 0..grid.nx {
+            let p = grid.point(i, j);
+            xs.push(p.x);
+            ys.push(p.y);
+        }
+    }
+    let (mut vx, mut vy) = (vec![0.0; n], vec![0.0; n]);
+    let spec = BatchSpec {
+        config: world.field_config(),
+        target: world.target(),
+        law: law.law(),
+        part,
+    };
+    let stats = spec
+        .eval_par(&xs, &ys, &mut vx, &mut vy)
+        .map_err(|e| FieldError::Render(RenderError::Batch(e)))?;
+    let mut out = String::with_capacity(n * 64);
+    out.push_str("x,y,vx,vy\n");
+    for k in 0..n {
+        let _ = writeln!(out, "{},{},{},{}", xs[k], ys[k], vx[k], vy[k]);
+    }
+    Ok((out, stats))
 }
 
 /// The figure `circumnav field` draws for `args` and its arrow count,
 /// without rendering it or writing anything (the picture tests change its
 /// scene before rendering).
 pub fn figure(args: &FieldArgs) -> Result<(Figure, usize), FieldError> {
-    build_figure(args, &check(args)?)
+    build(args, &check(args)?).map(|(fig, n, _)| (fig, n))
 }
 
-/// Flies the scenario to `--time` and builds the figure.
-fn build_figure(args: &FieldArgs, checked: &Checked) -> Result<(Figure, usize), FieldError> {
+/// A field's world at `--time`, its law and its part.
+type FieldAt = (World, LawKind, Part);
+
+/// Flies the scenario to `--time` and builds the figure; returns the world
+/// it drew (none for the activation curves).
+fn build(
+    args: &FieldArgs,
+    checked: &Checked,
+) -> Result<(Figure, usize, Option<FieldAt>), FieldError> {
     let scenario = &checked.scenario;
     let [w, h] = checked.size;
     if args.activation {
-        return Ok((
-            activation_figure(scenario, [w, h], args.title.as_deref()),
-            0,
-        ));
+        return Ok((activation_figure(scenario, args.title.as_deref()), 0, None));
     }
     let (Some(law), Some(part)) = (checked.law, checked.part) else {
         return Err(input("--law and --part are required"));
@@ -304,26 +316,27 @@ fn build_figure(args: &FieldArgs, checked: &Checked) -> Result<(Figure, usize), 
         color_scale: checked.color_scale,
         ..QuiverStyle::default()
     };
-    let mut scene = Scene::from_world(&world, args.trajectory);
-    if !args.trajectory {
-        // Without the flown paths the vehicles are not part of the picture.
-        scene = Scene::default();
-        for o in &scenario.obstacles {
-            scene.obstacle(o);
-        }
-        scene.standoff(target.position, scenario.guidance.standoff_radius);
-        scene.target(target.position, &[]);
-    }
+    // Without the flown paths the vehicles are not part of the picture.
+    let mut scene = Scene::world(
+        &world,
+        if args.trajectory {
+            Trails::Series
+        } else {
+            Trails::None
+        },
+        args.trajectory,
+    );
     let [x0, x1, y0, y1] = match checked.extent {
         Some(e) => e,
         None => default_extent(&world, args.trajectory),
     };
-    let plot = Figure::plot_rect([w, h], true, true);
-    let view = WorldView::fit_extent(x0, x1, y0, y1, plot.size());
+    let plot = Figure::plot_size([w, h], true, true);
+    let view = WorldView::fit_extent(x0, x1, y0, y1, plot);
+    scene.grid(&view);
     let spec = BatchSpec {
         config: world.field_config(),
         target,
-        law,
+        law: law.law(),
         part,
     };
     let quiver = Quiver::compute(&spec, &QuiverGrid::covering(&view, args.grid), &style)?;
@@ -348,16 +361,7 @@ fn build_figure(args: &FieldArgs, checked: &Checked) -> Result<(Figure, usize), 
         title,
     );
     fig.legend = Some(legend);
-    if args.trajectory {
-        fig.lines = world
-            .flights()
-            .iter()
-            .enumerate()
-            .map(|(i, f)| (f.name().to_owned(), palette::law_color_by_name(f.name(), i)))
-            .chain([("target".to_owned(), palette::TARGET_TRAIL)])
-            .collect();
-    }
-    Ok((fig, n))
+    Ok((fig, n, Some((world, law, part))))
 }
 
 /// The extent centred on the target, wide enough for the orbit, the
@@ -365,7 +369,7 @@ fn build_figure(args: &FieldArgs, checked: &Checked) -> Result<(Figure, usize), 
 pub fn default_extent(world: &World, trajectory: bool) -> [f64; 4] {
     let c = world.target().position;
     let s = world.scenario();
-    let mut half = 2.0 * s.guidance.standoff_radius;
+    let mut half = 2.0 * s.path_scale();
     for o in &s.obstacles {
         half = half.max((o.center - c).abs().max_element() + o.radius);
     }
@@ -386,14 +390,10 @@ pub fn default_extent(world: &World, trajectory: bool) -> [f64; 4] {
 
 /// The paper's Fig. 11: `P(ρ_o/R)` for both activation shapes, the ½
 /// points marked.
-pub fn activation_figure(
-    scenario: &crate::sim::Scenario,
-    size: [u32; 2],
-    title: Option<&str>,
-) -> Figure {
+pub fn activation_figure(scenario: &crate::sim::Scenario, title: Option<&str>) -> Figure {
+    let view = WorldView::from_extent(-0.02, 1.52, -0.03, 1.05);
     let mut scene = Scene::default();
     let colors = [[0.13, 0.37, 0.70, 1.0], [0.89, 0.10, 0.11, 1.0]];
-    let mut lines = Vec::new();
     for (shape, color) in Activation::ALL.into_iter().zip(colors) {
         let pts: Vec<DVec2> = (0..=300)
             .map(|i| {
@@ -401,17 +401,18 @@ pub fn activation_figure(
                 DVec2::new(s, shape.eval(s, 1.0))
             })
             .collect();
-        scene.polyline(&pts, color, 2.5);
+        scene.polyline(Role::Plot, &pts, color, 2.5);
         let h = shape.half_radius_fraction();
         scene.segment(
+            Role::Plot,
             DVec2::new(h, 0.0),
             DVec2::new(h, 0.5),
             [color[0], color[1], color[2], 0.5],
             1.0,
         );
-        scene.marker(DVec2::new(h, 0.5), Marker::Dot, 4.0, color);
+        scene.marker(Role::Plot, DVec2::new(h, 0.5), Marker::Dot, 4.0, color);
         let used = scenario.obstacles.iter().any(|o| o.activation == shape);
-        lines.push((
+        scene.legend.push((
             format!(
                 "{}{}: P(R·{h:.3}) = 1/2",
                 shape.name(),
@@ -421,14 +422,13 @@ pub fn activation_figure(
         ));
     }
     scene.segment(
+        Role::Plot,
         DVec2::new(1.0, 0.0),
         DVec2::new(1.0, 1.0),
         [0.0, 0.0, 0.0, 0.6],
         1.0,
     );
-    let plot = Figure::plot_rect(size, true, false);
-    let _ = plot;
-    let view = WorldView::from_extent(-0.02, 1.52, -0.03, 1.05);
+    scene.grid(&view);
     let mut fig = Figure::new(
         WorldFrame {
             view,
@@ -437,7 +437,6 @@ pub fn activation_figure(
         },
         title.unwrap_or("Obstacle activation P against ρ_o/R (Fig. 11)"),
     );
-    fig.lines = lines;
     fig.axis_labels = ["ρ_o / R".to_owned(), "P".to_owned()];
     fig
 }

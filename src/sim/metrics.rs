@@ -5,7 +5,6 @@
 //! stamped `t_k = k·dt`; the initial state is not a sample.
 
 use glam::DVec2;
-use serde::Serialize;
 
 /// One step's sample, as the world hands it over.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -22,6 +21,19 @@ pub struct StepSample {
     pub step_length: f64,
     /// Lyapunov `exact` fell back to `add` this step.
     pub exact_fallback: bool,
+    /// Where the sample projects on the path (closed paths; `None`
+    /// elsewhere), for the coverage metric.
+    pub on_path: Option<OnPath>,
+}
+
+/// A sample's place on a closed path, for the coverage metric.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OnPath {
+    /// Arclength of the sample's projection on the path.
+    pub arclength: f64,
+    /// The vehicle's position relative to the target (the path's frame
+    /// origin), `p_k − c_k`.
+    pub relative: DVec2,
 }
 
 /// What the accumulator needs to know about the run.
@@ -41,6 +53,8 @@ pub struct MetricsSetup {
     pub obstacles: Vec<(DVec2, f64)>,
     /// Whether `exact_fallback_fraction` is reported (Lyapunov `exact`).
     pub reports_fallback: bool,
+    /// The path's length (closed paths; `None`: no coverage, a line).
+    pub path_length: Option<f64>,
 }
 
 impl MetricsSetup {
@@ -122,60 +136,70 @@ impl Chatter {
     }
 }
 
-/// Closest approach to one obstacle.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct ObstacleClearance {
-    /// The obstacle's index in the scenario.
-    pub index: usize,
-    /// `min ρ_o` over the samples.
-    pub min_distance: f64,
-    /// `min ρ_o / R`.
-    pub min_distance_over_radius: f64,
-    /// Time with `ρ_o < R`.
-    pub time_inside_s: f64,
+crate::decl::metrics! {
+    /// Closest approach to one obstacle (maths §7.6).
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct ObstacleClearance {
+        /// The obstacle's index in the scenario.
+        index: usize,
+        ---
+        /// The least distance ρ_o from a sample to the obstacle's centre.
+        min_distance: "min distance", "length", 3, "", sweeps: true,
+        /// The least distance as a fraction of the keep-out radius R.
+        min_distance_over_radius: "min distance / R", "1", 3, "", sweeps: true,
+        /// The time spent with ρ_o < R.
+        time_inside_s: "time inside (s)", "s", 1, "", sweeps: true,
+        ---
+    }
 }
 
-/// The metrics of maths §7 for one law (the JSON shape of `circumnav run`).
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct LawMetrics {
-    /// The law's name.
-    pub law: String,
-    /// Number of samples `N`.
-    pub samples: u64,
-    /// Least `t_k` with `|e_k| ≤ ε`.
-    pub first_entry_time_s: Option<f64>,
-    /// Settled: `t_j` for the least `j` with `|e_i| ≤ ε` on `[j, j+m]`.
-    pub convergence_time_s: Option<f64>,
-    /// RMS of `e_k` for `k ≥ j`.
-    pub rms_error_after_convergence: Option<f64>,
-    /// Max `|e_k|` for `k ≥ j`.
-    pub max_error_after_convergence: Option<f64>,
-    /// Start of the steady window.
-    pub steady_window_start_s: f64,
-    /// RMS of `e_k` over the steady window.
-    pub steady_rms_error: f64,
-    /// Max `|e_k|` over the steady window.
-    pub steady_max_error: f64,
-    /// `Σ |θ̇_k − θ̇_{k−1}| / T`.
-    pub turn_rate_total_variation_per_s: f64,
-    /// Sign changes of `θ̇` per second.
-    pub turn_rate_sign_flips_per_s: f64,
-    /// Share of steps at the turn-rate limit.
-    pub saturated_fraction: f64,
-    /// Sign flips per second over the steady window.
-    pub steady_turn_rate_sign_flips_per_s: f64,
-    /// Total variation per second over the steady window.
-    pub steady_turn_rate_total_variation_per_s: f64,
-    /// Saturated share over the steady window.
-    pub steady_saturated_fraction: f64,
-    /// Max `|e_k|` for `t_k ≥ peak_after_s`.
-    pub peak_abs_error: f64,
-    /// Ground distance flown.
-    pub path_length: f64,
-    /// Lyapunov `exact` only: share of steps that fell back to `add`.
-    pub exact_fallback_fraction: Option<f64>,
-    /// Clearance of each obstacle.
-    pub obstacles: Vec<ObstacleClearance>,
+crate::decl::metrics! {
+    /// The metrics of maths §7 for one flight (the JSON shape of `circumnav run`).
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct LawMetrics {
+        /// The law's name.
+        law: String,
+        /// Number of samples N.
+        samples: u64,
+        ---
+        /// The least t_k with |e_k| ≤ ε.
+        first_entry_time_s: "first entry (s)", "s", 1, "the vehicle never entered the band", sweeps: true,
+        /// Settled convergence: t_j for the least j with |e_i| ≤ ε for one orbit from j.
+        convergence_time_s: "convergence (s)", "s", 1, "it never stayed in the band for one orbit", sweeps: true,
+        /// RMS of e_k from the convergence on.
+        rms_error_after_convergence: "rms error after conv.", "length", 4, "it never converged", sweeps: true,
+        /// The largest |e_k| from the convergence on.
+        max_error_after_convergence: "max error after conv.", "length", 4, "it never converged", sweeps: true,
+        /// The first time of the steady window (the target's stop, else the last quarter).
+        steady_window_start_s: "steady window from (s)", "s", 1, "", sweeps: false,
+        /// RMS of e_k over the steady window.
+        steady_rms_error: "steady rms error", "length", 4, "the steady window has not started", sweeps: true,
+        /// The largest |e_k| over the steady window.
+        steady_max_error: "steady max error", "length", 4, "the steady window has not started", sweeps: true,
+        /// Total variation of the turn rate per second: Σ|θ̇_k − θ̇_{k−1}| / T.
+        turn_rate_total_variation_per_s: "turn-rate TV (rad/s²)", "rad/s²", 4, "", sweeps: true,
+        /// Sign changes of the turn rate per second.
+        turn_rate_sign_flips_per_s: "sign flips (1/s)", "1/s", 3, "", sweeps: true,
+        /// The share of steps at the turn-rate limit.
+        saturated_fraction: "saturated fraction", "1", 3, "", sweeps: true,
+        /// Sign flips per second over the steady window.
+        steady_turn_rate_sign_flips_per_s: "steady sign flips (1/s)", "1/s", 3, "the steady window has not started", sweeps: true,
+        /// Total variation per second over the steady window.
+        steady_turn_rate_total_variation_per_s: "steady TV (rad/s²)", "rad/s²", 4, "the steady window has not started", sweeps: true,
+        /// The saturated share over the steady window.
+        steady_saturated_fraction: "steady saturated frac.", "1", 3, "the steady window has not started", sweeps: true,
+        /// The largest |e_k| over t_k ≥ `peak_after_s`.
+        peak_abs_error: "peak |error|", "length", 4, "", sweeps: true,
+        /// Ground distance flown.
+        path_length: "path length", "length", 2, "", sweeps: true,
+        /// Lyapunov `exact` mode: the share of steps that fell back to `add`.
+        exact_fallback_fraction: "exact fallback frac.", "1", 3, "the law is not Lyapunov in `exact` mode", sweeps: true,
+        /// The share of the path (360 bins of equal arclength) passed within ε during the steady window (maths §10.8).
+        coverage: "coverage", "1", 3, "the path is a line, or the steady window has not started", sweeps: true; best: highest,
+        ---
+        /// Clearance of each obstacle.
+        obstacles: Vec<ObstacleClearance>,
+    }
 }
 
 /// The online accumulator for one vehicle.
@@ -196,6 +220,60 @@ pub struct MetricsAccumulator {
     inside_steps: Vec<u64>,
     path_length: f64,
     fallbacks: u64,
+    coverage: Coverage,
+}
+
+/// The path cut into [`COVERAGE_BINS`] bins of equal arclength, and which
+/// of them the vehicle passed within ε in the steady window (maths §10.8).
+#[derive(Clone, Debug)]
+struct Coverage {
+    covered: Vec<bool>,
+    /// The previous sample, if it was in the steady window and within ε.
+    last: Option<OnPath>,
+}
+
+/// How many bins the coverage metric cuts a path into.
+pub const COVERAGE_BINS: usize = 360;
+
+impl Coverage {
+    fn new() -> Self {
+        Self {
+            covered: vec![false; COVERAGE_BINS],
+            last: None,
+        }
+    }
+
+    /// A sample (`None`: not within ε, or outside the window) on a path of
+    /// length `length` with band `epsilon`. Two consecutive samples cover
+    /// the shorter arc between their projections, unless that arc is longer
+    /// than the vehicle could have moved along the path (its motion relative
+    /// to the path plus 2ε): then the projection jumped from one branch to
+    /// another (at a figure-8's crossing), and the pair covers nothing.
+    fn push(&mut self, s: Option<OnPath>, length: f64, epsilon: f64) {
+        if let (Some(a), Some(b)) = (self.last, s) {
+            let mut delta = (b.arclength - a.arclength).rem_euclid(length);
+            if delta > 0.5 * length {
+                delta -= length;
+            }
+            let reach = (b.relative - a.relative).length() + 2.0 * epsilon;
+            if delta.abs() <= reach {
+                let (lo, hi) = if delta >= 0.0 {
+                    (a.arclength, a.arclength + delta)
+                } else {
+                    (a.arclength + delta, a.arclength)
+                };
+                let bin = |x: f64| (x / length * COVERAGE_BINS as f64).floor() as i64;
+                for i in bin(lo)..=bin(hi) {
+                    self.covered[i.rem_euclid(COVERAGE_BINS as i64) as usize] = true;
+                }
+            }
+        }
+        self.last = s.filter(|x| x.arclength.is_finite());
+    }
+
+    fn share(&self) -> f64 {
+        self.covered.iter().filter(|&&c| c).count() as f64 / COVERAGE_BINS as f64
+    }
 }
 
 impl MetricsAccumulator {
@@ -216,6 +294,7 @@ impl MetricsAccumulator {
             inside_steps: vec![0; n],
             path_length: 0.0,
             fallbacks: 0,
+            coverage: Coverage::new(),
         }
     }
 
@@ -251,6 +330,10 @@ impl MetricsAccumulator {
         if k >= self.setup.steady_start_k {
             self.steady.push(s.turn_rate, s.saturated);
             self.steady_errors.push(s.error);
+            if let Some(length) = self.setup.path_length {
+                self.coverage
+                    .push(s.on_path.filter(|_| in_band), length, self.setup.epsilon);
+            }
         }
         if t >= self.setup.peak_after_s {
             self.peak_abs_error = self.peak_abs_error.max(s.error.abs());
@@ -277,6 +360,8 @@ impl MetricsAccumulator {
         let t_of = |k: u64| k as f64 * dt;
         let conv = self.converged.as_ref();
         let n = self.k.max(1) as f64;
+        let steady = self.steady.count > 0;
+        let per_s = |c: &Chatter, x: f64| Some(c.per_s(x, dt));
         LawMetrics {
             law: law.to_owned(),
             samples: self.k,
@@ -284,27 +369,29 @@ impl MetricsAccumulator {
             convergence_time_s: conv.map(|&(j, _)| t_of(j)),
             rms_error_after_convergence: conv.and_then(|(_, s)| s.rms()),
             max_error_after_convergence: conv.and_then(|(_, s)| s.max()),
-            steady_window_start_s: t_of(self.setup.steady_start_k),
-            steady_rms_error: self.steady_errors.rms().unwrap_or(0.0),
-            steady_max_error: self.steady_errors.max().unwrap_or(0.0),
-            turn_rate_total_variation_per_s: self.all.per_s(self.all.total_variation, dt),
-            turn_rate_sign_flips_per_s: self.all.per_s(self.all.sign_flips as f64, dt),
-            saturated_fraction: self.all.saturated as f64 / n,
-            steady_turn_rate_sign_flips_per_s: self.steady.per_s(self.steady.sign_flips as f64, dt),
-            steady_turn_rate_total_variation_per_s: self
-                .steady
-                .per_s(self.steady.total_variation, dt),
-            steady_saturated_fraction: if self.steady.count == 0 {
-                0.0
-            } else {
-                self.steady.saturated as f64 / self.steady.count as f64
-            },
-            peak_abs_error: self.peak_abs_error,
-            path_length: self.path_length,
+            steady_window_start_s: Some(t_of(self.setup.steady_start_k)),
+            steady_rms_error: self.steady_errors.rms(),
+            steady_max_error: self.steady_errors.max(),
+            turn_rate_total_variation_per_s: per_s(&self.all, self.all.total_variation),
+            turn_rate_sign_flips_per_s: per_s(&self.all, self.all.sign_flips as f64),
+            saturated_fraction: Some(self.all.saturated as f64 / n),
+            steady_turn_rate_sign_flips_per_s: steady
+                .then(|| self.steady.per_s(self.steady.sign_flips as f64, dt)),
+            steady_turn_rate_total_variation_per_s: steady
+                .then(|| self.steady.per_s(self.steady.total_variation, dt)),
+            steady_saturated_fraction: steady
+                .then(|| self.steady.saturated as f64 / self.steady.count as f64),
+            peak_abs_error: Some(self.peak_abs_error),
+            path_length: Some(self.path_length),
             exact_fallback_fraction: self
                 .setup
                 .reports_fallback
                 .then(|| self.fallbacks as f64 / n),
+            coverage: self
+                .setup
+                .path_length
+                .filter(|_| steady)
+                .map(|_| self.coverage.share()),
             obstacles: self
                 .setup
                 .obstacles
@@ -312,9 +399,9 @@ impl MetricsAccumulator {
                 .enumerate()
                 .map(|(i, &(_, r))| ObstacleClearance {
                     index: i,
-                    min_distance: self.min_distance[i],
-                    min_distance_over_radius: self.min_distance[i] / r,
-                    time_inside_s: self.inside_steps[i] as f64 * dt,
+                    min_distance: Some(self.min_distance[i]),
+                    min_distance_over_radius: Some(self.min_distance[i] / r),
+                    time_inside_s: Some(self.inside_steps[i] as f64 * dt),
                 })
                 .collect(),
         }
@@ -334,6 +421,7 @@ mod tests {
             peak_after_s: 1.0,
             obstacles: vec![],
             reports_fallback: false,
+            path_length: None,
         }
     }
 
@@ -346,6 +434,7 @@ mod tests {
                 position: DVec2::ZERO,
                 step_length: 1.0,
                 exact_fallback: false,
+                on_path: None,
             });
         }
     }
@@ -364,16 +453,28 @@ mod tests {
         let rms = ((0.05f64 * 0.05 + 0.01 + 0.04) / 5.0).sqrt();
         assert!((m.rms_error_after_convergence.unwrap_or(0.0) - rms).abs() < 1e-15);
         // Sign flips: (1,-1), (-1,1), (0.5,-0.5): 3 over T = 4.5 s.
-        assert!((m.turn_rate_sign_flips_per_s - 3.0 / 4.5).abs() < 1e-15);
+        let close = |v: Option<f64>, want: f64| v.is_some_and(|v| (v - want).abs() < 1e-15);
+        assert!(close(m.turn_rate_sign_flips_per_s, 3.0 / 4.5));
         // Total variation: 2 + 2 + 0 + 0.5 + 0 + 1 + 0.5 + 0 = 6.
-        assert!((m.turn_rate_total_variation_per_s - 6.0 / 4.5).abs() < 1e-15);
-        assert!((m.saturated_fraction - 4.0 / 9.0).abs() < 1e-15);
+        assert!(close(m.turn_rate_total_variation_per_s, 6.0 / 4.5));
+        assert!(close(m.saturated_fraction, 4.0 / 9.0));
         // Steady window k ≥ 5: rates 0.5, 0.5, -0.5, 0, 0 → one flip in 2.5 s.
-        assert!((m.steady_turn_rate_sign_flips_per_s - 1.0 / 2.5).abs() < 1e-15);
-        assert_eq!(m.steady_max_error, 0.2);
+        assert!(close(m.steady_turn_rate_sign_flips_per_s, 1.0 / 2.5));
+        assert_eq!(m.steady_max_error, Some(0.2));
         // Peak counts t_k ≥ 1.0, i.e. k ≥ 2.
-        assert_eq!(m.peak_abs_error, 0.5);
-        assert_eq!(m.path_length, 9.0);
+        assert_eq!(m.peak_abs_error, Some(0.5));
+        assert_eq!(m.path_length, Some(9.0));
+    }
+
+    #[test]
+    fn steady_figures_are_null_before_the_window_starts() {
+        let mut acc = MetricsAccumulator::new(setup(2));
+        feed(&mut acc, &[0.0; 4], &[0.0; 4]);
+        let m = acc.report("x");
+        assert_eq!(m.steady_rms_error, None);
+        assert_eq!(m.steady_turn_rate_sign_flips_per_s, None);
+        feed(&mut acc, &[0.3], &[0.0]);
+        assert_eq!(acc.report("x").steady_max_error, Some(0.3));
     }
 
     #[test]
@@ -392,5 +493,31 @@ mod tests {
         assert_eq!(MetricsSetup::steady_start(3000, 0.1, None), 2251);
         assert_eq!(MetricsSetup::steady_start(3000, 0.1, Some(400.0)), 2251);
         assert_eq!(MetricsSetup::steady_start(8, 1.0, None), 7);
+    }
+
+    /// Coverage by hand: a path of length 36 (bins of 0.1), samples 0.1
+    /// apart along it from arclength 1.05 to 2.05 cover bins 10..=20 (11);
+    /// a jump from 2.05 to 20.05 between samples 0.1 apart in space (a
+    /// figure-8's crossing, where the projection changes branch) covers
+    /// nothing more; the step after it (to 20.15) covers bins 200 and 201.
+    #[test]
+    fn coverage_follows_the_vehicle_not_a_jumping_projection() {
+        let mut c = Coverage::new();
+        let at = |s: f64, x: f64| {
+            Some(OnPath {
+                arclength: s,
+                relative: DVec2::new(x, 0.0),
+            })
+        };
+        for i in 0..=10 {
+            let s = 1.05 + 0.1 * i as f64;
+            c.push(at(s, s), 36.0, 0.01);
+        }
+        let covered = |c: &Coverage| c.covered.iter().filter(|&&b| b).count();
+        assert_eq!(covered(&c), 11);
+        c.push(at(20.05, 2.15), 36.0, 0.01);
+        assert_eq!(covered(&c), 11, "a jump across branches covers nothing");
+        c.push(at(20.15, 2.25), 36.0, 0.01);
+        assert_eq!(covered(&c), 13);
     }
 }

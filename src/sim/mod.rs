@@ -4,18 +4,23 @@
 //! law side by side and accumulates each one's [`LawMetrics`];
 //! [`feasibility_warnings`] says when the scenario cannot be flown.
 
+pub mod basin;
+pub mod batch;
 pub mod estimate;
 pub mod feasibility;
+pub mod formation;
 pub mod metrics;
+pub mod params;
+pub mod path;
 pub mod scenario;
 pub mod target;
 pub mod vehicle;
 pub mod world;
 
 pub use estimate::{EstimateConfig, SplitMix64};
-pub use feasibility::{Warning, WarningKind, feasibility_warnings};
+pub use feasibility::{Warning, WarningKind, feasibility_warnings, feasibility_warnings_on};
 pub use metrics::{LawMetrics, ObstacleClearance};
 pub use scenario::{Scenario, ScenarioError, VehicleConfig, Wind};
 pub use target::{AfterLastLeg, Leg, TargetPath, TargetTrack};
 pub use vehicle::{HeadingMode, Vehicle};
-pub use world::{Flight, PARALLEL_CHUNK, RunEnd, Sample, World};
+pub use world::{Flight, FlightId, PARALLEL_CHUNK, RunEnd, Sample, World};

@@ -9,7 +9,7 @@
 //! the CSV has one row per point and law, in that order, whatever the
 //! thread count or shard.
 
-mod params;
+#[cfg(feature = "app")]
 pub mod plot;
 
 use std::fmt::Write as _;
@@ -18,12 +18,47 @@ use std::path::{Path, PathBuf};
 use rayon::prelude::*;
 use sha2::{Digest, Sha256};
 
+use crate::decl::{Metric, Metrics as _};
+use crate::decl::{describe, fmt_num};
 use crate::field::LawKind;
 use crate::presets;
-use crate::sim::scenario::{describe, fmt_num};
-use crate::sim::{AfterLastLeg, LawMetrics, Leg, Scenario, SplitMix64, TargetPath, World};
+use crate::report::LawReport;
+use crate::sim::formation::FormationMetrics;
+use crate::sim::{
+    AfterLastLeg, LawMetrics, Leg, ObstacleClearance, Scenario, SplitMix64, TargetPath, World,
+};
 
-pub use params::{Param, describe_params};
+pub use crate::sim::params::{Param, describe_params};
+
+/// What an axis sweeps: a scenario parameter, or the Monte Carlo seed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Swept {
+    /// The Monte Carlo seed: a random target path (`[random_target]`) and
+    /// the estimate's noise.
+    Seed,
+    /// A scenario parameter.
+    Param(Param),
+}
+
+impl Swept {
+    /// The axis's `param` as the file names it.
+    pub fn parse(path: &str) -> Result<Self, String> {
+        if path == "seed" {
+            Ok(Self::Seed)
+        } else {
+            Param::parse(path).map(Self::Param)
+        }
+    }
+}
+
+impl std::fmt::Display for Swept {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Seed => f.write_str("seed"),
+            Self::Param(p) => p.fmt(f),
+        }
+    }
+}
 
 /// A sweep that cannot be run, named by file, axis and value.
 #[derive(Debug, thiserror::Error)]
@@ -33,7 +68,7 @@ pub enum SweepError {
     Io {
         /// The file.
         file: String,
-        /// Why.
+        /// What the file system or the parser said.
         message: String,
     },
     /// The sweep file is malformed.
@@ -85,7 +120,7 @@ fn invalid(file: &str, field: impl Into<String>, message: impl Into<String>) -> 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Axis {
     /// What is swept.
-    pub param: Param,
+    pub param: Swept,
     /// The values, in order.
     pub values: Vec<f64>,
 }
@@ -97,9 +132,9 @@ pub struct Link {
     pub param: Param,
     /// The parameter read.
     pub from: Param,
-    /// Factor.
+    /// `scale` in `param = offset + scale · from`.
     pub scale: f64,
-    /// Offset.
+    /// `offset` in `param = offset + scale · from`.
     pub offset: f64,
 }
 
@@ -152,7 +187,7 @@ pub struct Sweep {
     pub links: Vec<Link>,
     /// For a `seed` axis.
     pub random_target: Option<RandomTarget>,
-    /// The metric the summary ranks by (lower is better).
+    /// The metric the summary ranks by (lower is better, or higher where its declaration says `best: highest`, as for `coverage`).
     pub metric: String,
     /// SHA-256 of the sweep file's text (provenance).
     pub source_sha256: String,
@@ -161,7 +196,7 @@ pub struct Sweep {
 }
 
 /// `(name, TOML text)` of the sweep presets (`assets/sweeps/`).
-pub const SWEEP_PRESETS: [(&str, &str); 2] = [
+pub const SWEEP_PRESETS: [(&str, &str); 4] = [
     (
         "loiter-ratio",
         include_str!("../../assets/sweeps/loiter-ratio.toml"),
@@ -169,6 +204,14 @@ pub const SWEEP_PRESETS: [(&str, &str); 2] = [
     (
         "gains-grid",
         include_str!("../../assets/sweeps/gains-grid.toml"),
+    ),
+    (
+        "formation-loss",
+        include_str!("../../assets/sweeps/formation-loss.toml"),
+    ),
+    (
+        "formation-loss-speed",
+        include_str!("../../assets/sweeps/formation-loss-speed.toml"),
     ),
 ];
 
@@ -180,45 +223,40 @@ pub const MAX_POINTS: f64 = 1e6;
 /// integer).
 const MAX_SEED: u64 = i64::MAX as u64;
 
-/// The metrics a sweep can rank by, in CSV order.
-pub const METRICS: [&str; 15] = [
-    "first_entry_time_s",
-    "convergence_time_s",
-    "rms_error_after_convergence",
-    "max_error_after_convergence",
-    "steady_rms_error",
-    "steady_max_error",
-    "turn_rate_total_variation_per_s",
-    "turn_rate_sign_flips_per_s",
-    "saturated_fraction",
-    "steady_turn_rate_sign_flips_per_s",
-    "steady_turn_rate_total_variation_per_s",
-    "steady_saturated_fraction",
-    "peak_abs_error",
-    "path_length",
-    "exact_fallback_fraction",
-];
+/// The metrics a sweep can rank by, in CSV order: every declared metric
+/// that sweeps list.
+pub fn metrics() -> impl Iterator<Item = &'static Metric<LawMetrics>> {
+    LawMetrics::METRICS.iter().filter(|m| m.in_sweeps)
+}
 
-/// A metric's value (`None`: null).
-pub fn metric_value(m: &LawMetrics, name: &str) -> Option<f64> {
-    match name {
-        "first_entry_time_s" => m.first_entry_time_s,
-        "convergence_time_s" => m.convergence_time_s,
-        "rms_error_after_convergence" => m.rms_error_after_convergence,
-        "max_error_after_convergence" => m.max_error_after_convergence,
-        "steady_rms_error" => Some(m.steady_rms_error),
-        "steady_max_error" => Some(m.steady_max_error),
-        "turn_rate_total_variation_per_s" => Some(m.turn_rate_total_variation_per_s),
-        "turn_rate_sign_flips_per_s" => Some(m.turn_rate_sign_flips_per_s),
-        "saturated_fraction" => Some(m.saturated_fraction),
-        "steady_turn_rate_sign_flips_per_s" => Some(m.steady_turn_rate_sign_flips_per_s),
-        "steady_turn_rate_total_variation_per_s" => Some(m.steady_turn_rate_total_variation_per_s),
-        "steady_saturated_fraction" => Some(m.steady_saturated_fraction),
-        "peak_abs_error" => Some(m.peak_abs_error),
-        "path_length" => Some(m.path_length),
-        "exact_fallback_fraction" => m.exact_fallback_fraction,
-        _ => None,
+/// The formation metrics (maths §12) a sweep can rank by, in CSV order
+/// (after [`metrics`], in sweeps whose base scenario has `[formation]`).
+pub fn formation_metrics() -> impl Iterator<Item = &'static Metric<FormationMetrics>> {
+    FormationMetrics::METRICS.iter().filter(|m| m.in_sweeps)
+}
+
+/// The names of [`metrics`] and [`formation_metrics`], comma-separated.
+pub fn metric_names() -> String {
+    metrics()
+        .map(|m| m.key)
+        .chain(formation_metrics().map(|m| m.key))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// A metric's value (`None`: null, or not a metric; a formation metric of
+/// a law without a formation is null).
+pub fn metric_value(m: &LawReport, name: &str) -> Option<f64> {
+    match LawMetrics::metric(name) {
+        Some(d) => (d.get)(&m.metrics),
+        None => FormationMetrics::metric(name)
+            .and_then(|d| m.formation.as_ref().and_then(|f| (d.get)(f))),
     }
+}
+
+/// Whether `name` is a metric a sweep can rank by.
+pub fn is_metric(name: &str) -> bool {
+    metrics().any(|m| m.key == name) || formation_metrics().any(|m| m.key == name)
 }
 
 /// Reads a sweep file or a sweep preset's name.
@@ -280,7 +318,7 @@ fn axis_values(
     file: &str,
     at: &str,
     v: &toml::Value,
-    param: &Param,
+    param: &Swept,
 ) -> Result<Vec<f64>, SweepError> {
     let field = format!("{at}.values");
     let values = match v {
@@ -336,7 +374,7 @@ fn axis_values(
                 }
             };
             match get("stop")? {
-                None if *param == Param::Seed => (0..count).map(|i| start + i as f64).collect(),
+                None if *param == Swept::Seed => (0..count).map(|i| start + i as f64).collect(),
                 None => return Err(invalid(file, format!("{field}.stop"), "required")),
                 Some(stop) => {
                     if scale == "log" && !(start > 0.0 && stop > 0.0) {
@@ -395,7 +433,7 @@ fn axis_values(
             format!("{}: must be finite", fmt_num(*v)),
         ));
     }
-    if *param == Param::Seed
+    if *param == Swept::Seed
         && let Some(v) = values
             .iter()
             .find(|v| !(v.fract() == 0.0 && **v >= 0.0 && **v < 9.0e15))
@@ -520,13 +558,13 @@ impl Sweep {
             })?;
         }
         let metric = string("metric")?.unwrap_or_else(|| "steady_rms_error".to_owned());
-        if !METRICS.contains(&metric.as_str()) {
+        if !is_metric(&metric) {
             return Err(invalid(
                 file,
                 "metric",
                 format!(
                     "`{metric}` is not a metric (expected one of: {})",
-                    METRICS.join(", ")
+                    metric_names()
                 ),
             ));
         }
@@ -563,10 +601,11 @@ impl Sweep {
                     "required: the parameter's path",
                 )
             })?;
-            let param = Param::parse(pname).map_err(|m| invalid(file, format!("{at}.param"), m))?;
-            param
-                .check(&base)
-                .map_err(|m| invalid(file, format!("{at}.param"), m))?;
+            let param = Swept::parse(pname).map_err(|m| invalid(file, format!("{at}.param"), m))?;
+            if let Swept::Param(p) = &param {
+                p.check(&base)
+                    .map_err(|m| invalid(file, format!("{at}.param"), m))?;
+            }
             let values = axis_values(
                 file,
                 &at,
@@ -720,7 +759,7 @@ impl Sweep {
                 ));
             }
         };
-        if axes.iter().any(|a| a.param == Param::Seed)
+        if axes.iter().any(|a| a.param == Swept::Seed)
             && random_target.is_none()
             && base.estimate.is_none()
         {
@@ -777,14 +816,21 @@ impl Sweep {
         // Seeds first (they replace the target), the standoff ratio last of
         // the axes (it reads the vehicle's speed and turn rate), then links.
         let mut order: Vec<usize> = (0..self.axes.len()).collect();
-        order.sort_by_key(|&k| match self.axes[k].param {
-            Param::Seed => 0,
-            Param::StandoffRatio => 2,
-            _ => 1,
+        order.sort_by_key(|&k| match &self.axes[k].param {
+            Swept::Seed => 0,
+            Swept::Param(p) if p.is_derived() => 2,
+            Swept::Param(_) => 1,
         });
         for k in order {
             let (param, v) = (&self.axes[k].param, values[k]);
-            if *param == Param::Seed {
+            let point_error = |message: String| SweepError::Invalid {
+                file: self.source.clone(),
+                field: format!("axes[{k}].param"),
+                message,
+            };
+            if let Swept::Param(p) = param {
+                p.set(&mut s, v).map_err(point_error)?;
+            } else {
                 let seed = v as u64;
                 if let Some(rt) = &self.random_target {
                     s.target = rt.path(seed, s.target.start);
@@ -797,8 +843,6 @@ impl Sweep {
                         .wrapping_add(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15))
                         & MAX_SEED;
                 }
-            } else {
-                param.set(&mut s, v);
             }
             s.validate(&self.source)
                 .map_err(|source| SweepError::Point {
@@ -810,8 +854,13 @@ impl Sweep {
                 })?;
         }
         for (k, l) in self.links.iter().enumerate() {
-            let v = l.offset + l.scale * l.from.get(&s);
-            l.param.set(&mut s, v);
+            let link_error = |message: String| SweepError::Invalid {
+                file: self.source.clone(),
+                field: format!("links[{k}]"),
+                message,
+            };
+            let v = l.offset + l.scale * l.from.get(&s).map_err(link_error)?;
+            l.param.set(&mut s, v).map_err(link_error)?;
             s.validate(&self.source)
                 .map_err(|source| SweepError::Point {
                     file: self.source.clone(),
@@ -849,14 +898,19 @@ impl Sweep {
             let _ = write!(h, ",{}", a.param);
         }
         h.push_str(",law");
-        for m in METRICS {
-            let _ = write!(h, ",{m}");
+        for m in metrics() {
+            let _ = write!(h, ",{}", m.key);
         }
         for i in 0..self.base.obstacles.len() {
-            let _ = write!(
-                h,
-                ",obstacle{i}_min_distance,obstacle{i}_min_distance_over_radius,obstacle{i}_time_inside_s"
-            );
+            for m in ObstacleClearance::METRICS {
+                let _ = write!(h, ",obstacle{i}_{}", m.key);
+            }
+        }
+        if self.base.formation.is_some() {
+            for m in formation_metrics() {
+                let _ = write!(h, ",{}", m.key);
+            }
+            h.push_str(",order_ok");
         }
         h.push_str(",warnings");
         h
@@ -877,8 +931,8 @@ pub struct PointResult {
     pub index: usize,
     /// Axis values.
     pub values: Vec<f64>,
-    /// Metrics per law, in the scenario's order.
-    pub laws: Vec<LawMetrics>,
+    /// Metrics per law, in the scenario's order (with the formation's).
+    pub laws: Vec<LawReport>,
     /// Feasibility warning codes.
     pub warnings: Vec<String>,
 }
@@ -930,7 +984,7 @@ pub fn run_sweep(sweep: &Sweep, shard: Shard) -> Result<Vec<PointResult>, SweepE
             Ok(PointResult {
                 index: i,
                 values: sweep.point(i),
-                laws: w.metrics(),
+                laws: crate::report::law_reports(&w),
                 warnings: crate::sim::feasibility_warnings(&s)
                     .iter()
                     .map(|w| {
@@ -961,14 +1015,23 @@ pub fn to_csv(sweep: &Sweep, results: &[PointResult]) -> String {
                 let _ = write!(out, ",{v:?}");
             }
             let _ = write!(out, ",{}", m.law);
-            for name in METRICS {
-                let _ = write!(out, ",{}", cell(metric_value(m, name)));
+            for d in metrics() {
+                let _ = write!(out, ",{}", cell((d.get)(m)));
             }
             for o in &m.obstacles {
+                for d in ObstacleClearance::METRICS {
+                    let _ = write!(out, ",{}", cell((d.get)(o)));
+                }
+            }
+            if sweep.base.formation.is_some() {
+                let f = m.formation.as_ref();
+                for d in formation_metrics() {
+                    let _ = write!(out, ",{}", cell(f.and_then(|f| (d.get)(f))));
+                }
                 let _ = write!(
                     out,
-                    ",{:?},{:?},{:?}",
-                    o.min_distance, o.min_distance_over_radius, o.time_inside_s
+                    ",{}",
+                    f.map_or(String::new(), |f| f.order_ok.to_string())
                 );
             }
             let _ = writeln!(out, ",{}", r.warnings.join(";"));
@@ -1061,19 +1124,21 @@ pub fn percentile(sorted: &[f64], q: f64) -> f64 {
     sorted[lo] + (sorted[hi] - sorted[lo]) * (pos - lo as f64)
 }
 
-/// The terminal summary: the best point per law for `metric` (lower is
-/// better, null worst); with a `seed` axis, p5/p50/p95 of every metric over
+/// The terminal summary: the best point per law for `metric` (the smallest,
+/// or the largest where the metric's declaration says so; null worst); with a `seed` axis, p5/p50/p95 of every metric over
 /// the seeds per law (and per value of the other axis).
 pub fn summary(sweep: &Sweep, results: &[PointResult], metric: &str) -> String {
     let mut out = String::new();
+    let higher = metrics().any(|m| m.key == metric && m.higher_is_better);
     let _ = writeln!(
         out,
-        "sweep {}: {} points × {} laws, metric {metric} (lower is better)",
+        "sweep {}: {} points × {} laws, metric {metric} ({} is better)",
         sweep.name,
         results.len(),
-        sweep.base.laws.len()
+        sweep.base.laws.len(),
+        if higher { "higher" } else { "lower" }
     );
-    let seed_axis = sweep.axes.iter().position(|a| a.param == Param::Seed);
+    let seed_axis = sweep.axes.iter().position(|a| a.param == Swept::Seed);
     let fmt_point = |r: &PointResult| {
         sweep
             .axes
@@ -1088,6 +1153,7 @@ pub fn summary(sweep: &Sweep, results: &[PointResult], metric: &str) -> String {
             .iter()
             .filter_map(|r| r.laws.get(li).map(|m| (r, metric_value(m, metric))))
             .min_by(|a, b| match (a.1, b.1) {
+                (Some(x), Some(y)) if higher => y.total_cmp(&x),
                 (Some(x), Some(y)) => x.total_cmp(&y),
                 (Some(_), None) => std::cmp::Ordering::Less,
                 (None, Some(_)) => std::cmp::Ordering::Greater,
@@ -1130,7 +1196,7 @@ pub fn summary(sweep: &Sweep, results: &[PointResult], metric: &str) -> String {
             }
             for (li, law) in sweep.base.laws.iter().enumerate() {
                 let _ = writeln!(out, "  {}", law.name());
-                for name in METRICS {
+                for name in metrics().map(|d| d.key) {
                     let mut vals = Vec::new();
                     let mut nulls = 0;
                     for r in results.iter().filter(|r| match (g, other) {

@@ -15,16 +15,19 @@ use std::time::Instant;
 
 use egui::{Color32, RichText};
 
-use crate::field::{Obstacle, Part};
+use crate::field::Obstacle;
 use crate::presets;
 use crate::sim::{Leg, Scenario, World};
 
 use super::bench::{Bench, BenchAction, BenchConfig};
-use super::commands::{Command, OBSTACLE_RADIUS_MAX, OBSTACLE_RADIUS_MIN};
+use super::commands::Command;
 use super::controls::{self, ControlsInput};
 use super::plots;
-use super::state::{Flying, RunMode, SIM_SPEED_RANGE, Settings};
-use super::world_view::{self, SceneInput, ViewTransform, WorldViewState};
+use super::state::{
+    CustomLaws, Flying, RunMode, SIM_SPEED_RANGE, Settings, quiver_law, quiver_part,
+};
+use super::world_view::{self, SceneInput, WorldViewState};
+use crate::render::WorldView;
 
 /// The key of the settings in eframe's store.
 pub const SETTINGS_KEY: &str = "circumnav-settings";
@@ -85,6 +88,7 @@ pub struct App {
     scenario: Scenario,
     base_legs: Vec<Leg>,
     source: String,
+    custom_laws: CustomLaws,
     flying: Flying,
     mode: RunMode,
     accumulator_s: f64,
@@ -92,6 +96,10 @@ pub struct App {
     past_end: bool,
     selected: Option<usize>,
     path_text: String,
+    /// The expression box's text (what was typed, parsed or not).
+    phi_text: String,
+    /// Why the typed φ does not parse (the last good path flies on).
+    phi_error: Option<String>,
     message: Option<(bool, String)>,
     view_state: WorldViewState,
     gpu: bool,
@@ -102,6 +110,9 @@ pub struct App {
     screenshot_requested: Option<Instant>,
     closing: bool,
     bench: Option<Bench>,
+    /// What the user should know about the adapter (a software
+    /// rasterizer), until dismissed.
+    notice: Option<String>,
 }
 
 impl App {
@@ -138,8 +149,15 @@ impl App {
             Some(rs) => crate::render::app::install(rs),
             None => false,
         };
+        let notice = cc.wgpu_render_state.as_ref().and_then(|rs| {
+            let info = rs.adapter.get_info();
+            software_rasterizer_notice(&info.name, info.device_type)
+        });
+        if let Some(n) = &notice {
+            eprintln!("note: {n}");
+        }
         cc.egui_ctx.set_theme(egui::Theme::Light);
-        let flying = Flying::new(&scenario, 0);
+        let flying = Flying::new(&scenario, &CustomLaws::default(), 0);
         let mut view_state = WorldViewState::default();
         // A scenario from the command line or a fresh start: fit it.
         view_state.fit_requested = options.scenario.is_some() || settings.last_source.is_none();
@@ -148,6 +166,7 @@ impl App {
         } else {
             source.clone()
         };
+        let scenario_phi = scenario.path.phi.clone();
         let mut settings = settings;
         if let Some(x) = options.sim_speed {
             settings.view.sim_speed = x;
@@ -164,6 +183,7 @@ impl App {
             base_legs: scenario.target.legs.clone(),
             scenario,
             source,
+            custom_laws: CustomLaws::default(),
             flying,
             mode: RunMode::Running,
             accumulator_s: 0.0,
@@ -171,6 +191,8 @@ impl App {
             past_end: false,
             selected: None,
             path_text,
+            phi_text: scenario_phi,
+            phi_error: None,
             message,
             view_state,
             gpu,
@@ -180,14 +202,23 @@ impl App {
             screenshot_requested: None,
             closing: false,
             bench: options.bench.map(Bench::new),
+            notice,
             settings,
         }
+    }
+
+    /// Flies `laws` (a researcher's own) beside the scenario's from now
+    /// on, in every rebuilt world too; the quiver's law picker offers them.
+    /// The flight restarts.
+    pub fn with_laws(mut self, laws: CustomLaws) -> Self {
+        self.custom_laws = laws;
+        self.apply(Command::Reset);
+        self
     }
 
     fn fallback_scenario() -> (Scenario, String) {
         // The built-in presets are parsed by the core's tests; one that did
         // not parse would be a build defect, not a user error.
-        #[allow(clippy::expect_used)]
         let s = presets::preset("seed-pulse")
             .and_then(Result::ok)
             .expect("the built-in preset seed-pulse parses");
@@ -278,14 +309,21 @@ impl App {
         &mut self.view_state.leave_out
     }
 
-    /// The world view's transform in the last frame.
-    pub fn view_transform(&self) -> Option<ViewTransform> {
+    /// The world view's rectangle on screen and the world it showed in the
+    /// last frame.
+    pub fn world_view(&self) -> Option<(egui::Rect, WorldView)> {
         self.view_state.transform
     }
 
     /// The quiver of the last frame.
     pub fn quiver(&self) -> &world_view::QuiverData {
         &self.view_state.quiver
+    }
+
+    /// The notice shown above the world view (a software rasterizer), if
+    /// not dismissed.
+    pub fn notice(&self) -> Option<&str> {
+        self.notice.as_deref()
     }
 
     /// Whether the last frame's quiver went through the GPU renderer.
@@ -297,12 +335,62 @@ impl App {
     pub fn apply(&mut self, cmd: Command) {
         match cmd {
             Command::SetParam(p, v) => {
-                let base = self.base_legs.clone();
-                self.edit(|s| p.set(s, v, &base));
+                let Some(slider) = p.info().meta.slider else {
+                    return;
+                };
+                if !v.is_finite() {
+                    return;
+                }
+                let v = v.clamp(slider.lo, slider.hi);
+                // The target speed scales the legs as loaded, so passing
+                // through 0 loses nothing of their shape.
+                let base = (p.to_string() == "target.speed").then(|| self.base_legs.clone());
+                self.edit(|s| {
+                    if let Some(legs) = base.filter(|b| b.len() == s.target.legs.len()) {
+                        s.target.legs = legs;
+                    }
+                    if let Err(e) = p.set(s, v) {
+                        debug_assert!(false, "slider {p}: {e}");
+                    }
+                });
             }
-            Command::SetOrbit(o) => self.edit(|s| s.guidance.orbit = o),
-            Command::SetHeadingMode(m) => self.edit(|s| s.vehicle.heading_mode = m),
-            Command::SetLyapunovMode(m) => self.edit(|s| s.guidance.lyapunov_mode = m),
+            Command::SetChoice(path, name) => self.edit(|s| {
+                if let Err(e) = crate::sim::params::set_choice(s, &path, &name) {
+                    debug_assert!(false, "choice {path}: {e}");
+                }
+            }),
+            Command::SetShape(kind) => {
+                let scale = self.scenario.path_scale();
+                self.edit(|s| {
+                    s.path = s.path.reshaped(kind, scale);
+                    s.guidance.standoff_radius = (kind == crate::field::path::ShapeKind::Circle)
+                        .then(|| s.guidance.standoff_radius.unwrap_or(scale));
+                    let kept: Vec<_> = s.laws.iter().copied().filter(|l| l.flies(kind)).collect();
+                    s.laws = if kept.is_empty() {
+                        crate::field::LawKind::ALL
+                            .into_iter()
+                            .filter(|l| l.flies(kind))
+                            .collect()
+                    } else {
+                        kept
+                    };
+                });
+                self.phi_text = self.scenario.path.phi.clone();
+                self.phi_error = None;
+            }
+            Command::SetPhi(text) => {
+                self.phi_text = text.clone();
+                let mut candidate = self.scenario.clone();
+                candidate.path.phi = text;
+                match candidate.validate("the expression box") {
+                    Ok(()) => {
+                        self.phi_error = None;
+                        let phi = candidate.path.phi;
+                        self.edit(|s| s.path.phi = phi);
+                    }
+                    Err(e) => self.phi_error = Some(e.to_string()),
+                }
+            }
             Command::SetLawFlown(law, on) => self.edit(|s| {
                 let mut laws: Vec<_> = crate::field::LawKind::ALL
                     .into_iter()
@@ -324,8 +412,8 @@ impl App {
             }
             Command::AddObstacle { at } => {
                 if at.is_finite() {
-                    let r = (self.scenario.guidance.standoff_radius * 0.6)
-                        .clamp(OBSTACLE_RADIUS_MIN * 10.0, OBSTACLE_RADIUS_MAX / 2.0);
+                    let (lo, hi) = obstacle_radius_range();
+                    let r = (self.scenario.path_scale() * 0.6).clamp(lo * 10.0, hi / 2.0);
                     let like = self.scenario.obstacles.last().copied();
                     self.edit(|s| {
                         s.obstacles.push(Obstacle {
@@ -341,7 +429,8 @@ impl App {
             }
             Command::ResizeObstacle { index, radius } => {
                 if radius.is_finite() {
-                    let r = radius.clamp(OBSTACLE_RADIUS_MIN, OBSTACLE_RADIUS_MAX);
+                    let (lo, hi) = obstacle_radius_range();
+                    let r = radius.clamp(lo, hi);
                     self.edit(|s| {
                         if let Some(o) = s.obstacles.get_mut(index) {
                             o.radius = r;
@@ -350,20 +439,6 @@ impl App {
                     });
                 }
             }
-            Command::SetObstacleWeight { index, weight } => {
-                if weight.is_finite() {
-                    self.edit(|s| {
-                        if let Some(o) = s.obstacles.get_mut(index) {
-                            o.weight = weight.clamp(0.0, 200.0);
-                        }
-                    });
-                }
-            }
-            Command::SetObstacleActivation { index, activation } => self.edit(|s| {
-                if let Some(o) = s.obstacles.get_mut(index) {
-                    o.activation = activation;
-                }
-            }),
             Command::DeleteObstacle { index } => {
                 if index < self.scenario.obstacles.len() {
                     self.edit(|s| {
@@ -395,7 +470,7 @@ impl App {
             }
             Command::SaveFile(path) => self.save_scenario(&path),
             Command::Reset => {
-                self.flying = Flying::new(&self.scenario, 0);
+                self.flying = Flying::new(&self.scenario, &self.custom_laws, 0);
                 self.end_mark = None;
                 self.past_end = false;
                 self.accumulator_s = 0.0;
@@ -431,13 +506,10 @@ impl App {
                         x.clamp(*SIM_SPEED_RANGE.start(), *SIM_SPEED_RANGE.end());
                 }
             }
-            Command::SetQuiver(law, part) => {
-                self.settings.view.quiver_law = law;
-                self.settings.view.quiver_part = if part.applies_to(law) {
-                    part
-                } else {
-                    Part::Total
-                };
+            Command::SetQuiver(name, part) => {
+                let law = quiver_law(&self.flying.world, &name);
+                self.settings.view.quiver_part = quiver_part(law, part);
+                self.settings.view.quiver_law = law.name().to_owned();
             }
             Command::ResetView => self.view_state.fit_requested = true,
         }
@@ -459,7 +531,7 @@ impl App {
                     self.message = None;
                 }
                 self.scenario = s;
-                self.flying = Flying::new(&self.scenario, k);
+                self.flying = Flying::new(&self.scenario, &self.custom_laws, k);
                 if self.flying.world.step_index() < k {
                     // Too long to re-fly: the flight restarted.
                     self.end_mark = None;
@@ -473,13 +545,15 @@ impl App {
     fn load(&mut self, s: Scenario, source: String) {
         self.message = Some((false, format!("loaded {}", s.name)));
         self.base_legs = s.target.legs.clone();
+        self.phi_text = s.path.phi.clone();
+        self.phi_error = None;
         self.scenario = s;
         self.source = source;
         if !self.source.starts_with("preset:") {
             self.path_text = self.source.clone();
         }
         self.selected = None;
-        self.flying = Flying::new(&self.scenario, 0);
+        self.flying = Flying::new(&self.scenario, &self.custom_laws, 0);
         self.end_mark = None;
         self.past_end = false;
         self.accumulator_s = 0.0;
@@ -652,7 +726,16 @@ impl App {
     }
 }
 
-/// Writes an egui screenshot as PNG.
+/// The obstacle radius slider's range (the rim drag keeps to it too).
+pub fn obstacle_radius_range() -> (f64, f64) {
+    crate::sim::params::Param::parse("obstacles[0].radius")
+        .ok()
+        .and_then(|p| p.info().meta.slider)
+        .map_or((0.1, 100.0), |s| (s.lo, s.hi))
+}
+
+/// Writes an egui screenshot as PNG, atomically (a temporary file moved
+/// into place: never a half-written picture at `path`).
 pub fn save_png(path: &std::path::Path, image: &egui::ColorImage) -> Result<(), String> {
     let [w, h] = image.size;
     let mut bytes = Vec::with_capacity(w * h * 4);
@@ -661,7 +744,30 @@ pub fn save_png(path: &std::path::Path, image: &egui::ColorImage) -> Result<(), 
     }
     let buf = image::RgbaImage::from_raw(w as u32, h as u32, bytes)
         .ok_or_else(|| "screenshot buffer has the wrong size".to_owned())?;
-    buf.save(path).map_err(|e| e.to_string())
+    crate::render::offscreen::save_png(&buf, path).map_err(|e| e.to_string())
+}
+
+/// What to tell the user when the adapter draws on the CPU (Mesa's
+/// llvmpipe or lavapipe, SwiftShader): there the window's pixel fill,
+/// not the app, takes the frame (115–145 ms a frame measured at 1280×800
+/// on two cores, the app's own work about 2 ms of it), and the remedy is
+/// the GPU's own driver. `None` for a real GPU.
+pub fn software_rasterizer_notice(
+    adapter: &str,
+    device_type: eframe::wgpu::DeviceType,
+) -> Option<String> {
+    let name = adapter.to_lowercase();
+    let software = device_type == eframe::wgpu::DeviceType::Cpu
+        || ["llvmpipe", "lavapipe", "softpipe", "swiftshader"]
+            .iter()
+            .any(|s| name.contains(s));
+    software.then(|| {
+        format!(
+            "running on a software rasterizer ({adapter}): expect ~130 ms frames at \
+             1280×800; install your GPU's Vulkan driver (`vulkaninfo --summary` lists the \
+             devices Vulkan sees)"
+        )
+    })
 }
 
 impl eframe::App for App {
@@ -679,6 +785,7 @@ impl eframe::App for App {
         let follow_before = self.settings.view.follow_target;
         let controls_input = ControlsInput {
             scenario: &self.scenario,
+            world: &self.flying.world,
             source: &self.source,
             mode: self.mode,
             time_s: self.flying.world.time(),
@@ -690,6 +797,7 @@ impl eframe::App for App {
             end_mark: self.end_mark,
             message: self.message.as_ref(),
             gpu_quiver: self.view_state.gpu_quiver || !self.gpu,
+            phi_error: self.phi_error.as_deref(),
         };
         egui::Panel::left("controls")
             .resizable(true)
@@ -701,6 +809,7 @@ impl eframe::App for App {
                     &controls_input,
                     &mut self.settings.view,
                     &mut self.path_text,
+                    &mut self.phi_text,
                     &mut cmds,
                 );
             });
@@ -715,6 +824,16 @@ impl eframe::App for App {
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
+                if let Some(text) = &self.notice {
+                    let mut dismissed = false;
+                    ui.horizontal_wrapped(|ui| {
+                        ui.label(RichText::new(text).color(Color32::from_rgb(150, 80, 0)));
+                        dismissed = ui.small_button("Dismiss").clicked();
+                    });
+                    if dismissed {
+                        self.notice = None;
+                    }
+                }
                 if plots::warnings(ui, &self.flying) {
                     ui.add_space(2.0);
                 }

@@ -6,18 +6,25 @@
 use eframe::egui;
 use egui::{Color32, RichText};
 
-use crate::field::{Activation, LawKind, LyapunovMode, Orbit, Part};
+use crate::field::path::ShapeKind;
+use crate::field::{LawKind, Part};
 use crate::presets::SCENARIO_PRESETS;
-use crate::sim::{HeadingMode, Scenario};
+use crate::render::{painter::to_color32, palette};
+use crate::sim::{Scenario, World, params};
 
-use super::commands::{Command, ObstacleParam, Param};
-use super::state::{ColorScale, GRID_DENSITY_RANGE, RunMode, SIM_SPEED_RANGE, ViewSettings};
-use super::world_view::{PaletteObstacle, law_color};
+use super::commands::{Command, Param};
+use super::state::{
+    ColorScale, GRID_DENSITY_RANGE, RunMode, SIM_SPEED_RANGE, ViewSettings, quiver_law,
+    quiver_law_names, quiver_part,
+};
+use super::world_view::PaletteObstacle;
 
 /// What the panel reads (besides the view settings it edits in place).
 pub struct ControlsInput<'a> {
     /// The edited scenario.
     pub scenario: &'a Scenario,
+    /// The world flying it (its laws, a researcher's own too).
+    pub world: &'a World,
     /// Where it came from.
     pub source: &'a str,
     /// Running or paused.
@@ -34,15 +41,19 @@ pub struct ControlsInput<'a> {
     pub message: Option<&'a (bool, String)>,
     /// Whether the quiver goes through the GPU renderer.
     pub gpu_quiver: bool,
+    /// Why the typed φ in the expression box does not parse.
+    pub phi_error: Option<&'a str>,
 }
 
-/// Shows the panel. `path` is the path field's text; view settings that
-/// touch no scenario are edited in place.
+/// Shows the panel. `path` is the path field's text and `phi` the
+/// expression box's; view settings that touch no scenario are edited in
+/// place.
 pub fn show(
     ui: &mut egui::Ui,
     input: &ControlsInput<'_>,
     view: &mut ViewSettings,
     path: &mut String,
+    phi: &mut String,
     cmds: &mut Vec<Command>,
 ) {
     let s = input.scenario;
@@ -172,74 +183,40 @@ pub fn show(
                     cmds.push(Command::Select(if sel { None } else { Some(i) }));
                 }
             }
-            if let Some(i) = input.selected
-                && let Some(o) = s.obstacles.get(i)
-            {
+            if let Some(i) = input.selected.filter(|&i| i < s.obstacles.len()) {
                 ui.separator();
                 ui.label(RichText::new(format!("obstacle {i}")).strong());
-                let mut radius = o.radius;
-                if ui
-                    .add(
-                        egui::Slider::new(&mut radius, ObstacleParam::Radius.range())
-                            .logarithmic(true)
-                            .text(ObstacleParam::Radius.label()),
-                    )
-                    .changed()
-                {
-                    cmds.push(Command::ResizeObstacle { index: i, radius });
-                }
-                let mut weight = o.weight;
-                if ui
-                    .add(
-                        egui::Slider::new(&mut weight, ObstacleParam::Weight.range())
-                            .text(ObstacleParam::Weight.label()),
-                    )
-                    .changed()
-                {
-                    cmds.push(Command::SetObstacleWeight { index: i, weight });
-                }
-                let mut act = o.activation;
-                ui.horizontal(|ui| {
-                    ui.label("activation");
-                    for a in Activation::ALL {
-                        ui.radio_value(&mut act, a, a.name());
+                for key in ["radius", "weight"] {
+                    if let Ok(p) = Param::parse(&format!("obstacles[{i}].{key}")) {
+                        param_slider(ui, s, p, cmds);
                     }
-                });
-                if act != o.activation {
-                    cmds.push(Command::SetObstacleActivation {
-                        index: i,
-                        activation: act,
-                    });
                 }
+                choice_radios(ui, s, &format!("obstacles[{i}].activation"), cmds);
                 if ui.button("Delete obstacle").clicked() {
                     cmds.push(Command::DeleteObstacle { index: i });
                 }
             }
         });
         section(ui, "Quiver", |ui| {
-            let mut law = view.quiver_law;
-            let mut part = view.quiver_part;
+            let mut name = quiver_law(input.world, &view.quiver_law).name().to_owned();
             egui::ComboBox::from_label("law shown")
-                .selected_text(law.name())
+                .selected_text(name.as_str())
                 .show_ui(ui, |ui| {
-                    for l in LawKind::ALL {
-                        ui.selectable_value(&mut law, l, l.name());
+                    for n in quiver_law_names(input.world) {
+                        ui.selectable_value(&mut name, n.clone(), n);
                     }
                 });
+            let law = quiver_law(input.world, &name);
+            let mut part = quiver_part(law, view.quiver_part);
             egui::ComboBox::from_label("part shown")
                 .selected_text(part.name())
                 .show_ui(ui, |ui| {
-                    for p in Part::ALL {
-                        if p.applies_to(law) {
-                            ui.selectable_value(&mut part, p, p.name());
-                        }
+                    for p in Part::ALL.into_iter().filter(|p| law.has_part(*p)) {
+                        ui.selectable_value(&mut part, p, p.name());
                     }
                 });
-            if !part.applies_to(law) {
-                part = Part::Total;
-            }
-            if (law, part) != (view.quiver_law, view.quiver_part) {
-                cmds.push(Command::SetQuiver(law, part));
+            if (name.as_str(), part) != (view.quiver_law.as_str(), view.quiver_part) {
+                cmds.push(Command::SetQuiver(name, part));
             }
             ui.horizontal(|ui| {
                 ui.radio_value(&mut view.unit_arrows, true, "unit arrows");
@@ -268,68 +245,82 @@ pub fn show(
             }
         });
 
+        // The declared sliders and choices: the guidance's, then the rest.
+        let sliders = params::sliders();
+        let choices = params::choice_paths();
+        let guidance = |p: &str| p.starts_with("guidance.");
+        let on_path = |p: &str| p.starts_with("path.");
+        section(ui, "Path", |ui| {
+            let now = s.path.shape;
+            let mut picked = now;
+            egui::ComboBox::from_label("shape")
+                .selected_text(now.name())
+                .show_ui(ui, |ui| {
+                    for kind in ShapeKind::ALL {
+                        ui.selectable_value(&mut picked, kind, kind.name());
+                    }
+                });
+            if picked != now {
+                cmds.push(Command::SetShape(picked));
+            }
+            for p in sliders.iter().filter(|p| on_path(&p.to_string())) {
+                param_slider(ui, s, p.clone(), cmds);
+            }
+            if now == ShapeKind::Expression {
+                ui.label("φ(x, y) =");
+                let r = ui.add(
+                    egui::TextEdit::singleline(phi)
+                        .code_editor()
+                        .desired_width(f32::INFINITY),
+                );
+                if r.changed() {
+                    cmds.push(Command::SetPhi(phi.clone()));
+                }
+                if let Some(e) = input.phi_error {
+                    ui.label(
+                        RichText::new(e)
+                            .color(Color32::from_rgb(190, 30, 30))
+                            .small(),
+                    );
+                    ui.label(RichText::new("the last good path flies on").small().weak());
+                }
+            }
+        });
         section(ui, "Guidance", |ui| {
-            for p in [
-                Param::G,
-                Param::H,
-                Param::L,
-                Param::StandoffRadius,
-                Param::PlaneOffset,
-            ] {
-                param_slider(ui, s, p, cmds);
+            for p in sliders.iter().filter(|p| guidance(&p.to_string())) {
+                param_slider(ui, s, p.clone(), cmds);
             }
-            let mut orbit = s.guidance.orbit;
-            ui.horizontal(|ui| {
-                ui.label("orbit");
-                ui.radio_value(&mut orbit, Orbit::Cw, "cw");
-                ui.radio_value(&mut orbit, Orbit::Ccw, "ccw");
-            });
-            if orbit != s.guidance.orbit {
-                cmds.push(Command::SetOrbit(orbit));
-            }
-            let mut lm = s.guidance.lyapunov_mode;
-            ui.horizontal(|ui| {
-                ui.label("Lyapunov moving target");
-                ui.radio_value(&mut lm, LyapunovMode::Add, "add");
-                ui.radio_value(&mut lm, LyapunovMode::Exact, "exact");
-            });
-            if lm != s.guidance.lyapunov_mode {
-                cmds.push(Command::SetLyapunovMode(lm));
+            for path in choices.iter().filter(|p| guidance(p)) {
+                choice_radios(ui, s, path, cmds);
             }
         });
 
         section(ui, "Vehicle, target, wind", |ui| {
-            for p in [
-                Param::VehicleSpeed,
-                Param::TurnRateDegS,
-                Param::TargetSpeed,
-                Param::WindSpeed,
-                Param::WindDirectionDeg,
-            ] {
-                param_slider(ui, s, p, cmds);
+            for p in sliders
+                .iter()
+                .filter(|p| !guidance(&p.to_string()) && !on_path(&p.to_string()))
+            {
+                param_slider(ui, s, p.clone(), cmds);
             }
-            let mut hm = s.vehicle.heading_mode;
-            ui.horizontal(|ui| {
-                ui.label("heading");
-                ui.radio_value(&mut hm, HeadingMode::BangBang, "bang-bang");
-                ui.radio_value(&mut hm, HeadingMode::RateLimited, "rate-limited");
-            });
-            if hm != s.vehicle.heading_mode {
-                cmds.push(Command::SetHeadingMode(hm));
+            for path in choices
+                .iter()
+                .filter(|p| !guidance(p) && !on_path(p) && !p.contains("[i]"))
+            {
+                choice_radios(ui, s, path, cmds);
             }
             ui.label("laws flown");
             ui.horizontal_wrapped(|ui| {
-                for law in LawKind::ALL {
-                    let flown = s.laws.contains(&law);
+                for law in LawKind::ALL.into_iter().filter(|l| l.flies(s.path.shape)) {
+                    let index = s.laws.iter().position(|l| *l == law);
+                    let flown = index.is_some();
                     let mut on = flown;
                     let only = flown && s.laws.len() == 1;
-                    let r = ui.add_enabled(
-                        !only,
-                        egui::Checkbox::new(
-                            &mut on,
-                            RichText::new(law.name()).color(law_color(law)),
-                        ),
-                    );
+                    // A flown law in its colour (by its place among the laws).
+                    let mut text = RichText::new(law.name());
+                    if let Some(i) = index {
+                        text = text.color(to_color32(palette::law_color(i)));
+                    }
+                    let r = ui.add_enabled(!only, egui::Checkbox::new(&mut on, text));
                     if r.changed() && on != flown {
                         cmds.push(Command::SetLawFlown(law, on));
                     }
@@ -345,15 +336,38 @@ fn section(ui: &mut egui::Ui, title: &str, body: impl FnOnce(&mut egui::Ui)) {
         .show(ui, body);
 }
 
+/// A parameter's declared slider (label, range, scale).
 fn param_slider(ui: &mut egui::Ui, s: &Scenario, p: Param, cmds: &mut Vec<Command>) {
-    let mut v = p.get(s);
-    let r = ui.add(
-        egui::Slider::new(&mut v, p.range())
-            .logarithmic(p.logarithmic())
-            .clamping(egui::SliderClamping::Always)
-            .text(p.label()),
-    );
+    let (Some(slider), Ok(mut v)) = (p.info().meta.slider, p.get(s)) else {
+        return;
+    };
+    let r = ui
+        .add(
+            egui::Slider::new(&mut v, slider.lo..=slider.hi)
+                .logarithmic(slider.log)
+                .clamping(egui::SliderClamping::Always)
+                .text(slider.label),
+        )
+        .on_hover_text(p.info().meta.doc);
     if r.changed() {
         cmds.push(Command::SetParam(p, v));
+    }
+}
+
+/// A declared choice as radio buttons, labelled by its key.
+fn choice_radios(ui: &mut egui::Ui, s: &Scenario, path: &str, cmds: &mut Vec<Command>) {
+    let Ok((now, names)) = params::choice(s, path) else {
+        return;
+    };
+    let key = path.rsplit('.').next().unwrap_or(path).replace('_', " ");
+    let mut picked = now;
+    ui.horizontal(|ui| {
+        ui.label(key);
+        for n in names {
+            ui.radio_value(&mut picked, n, n);
+        }
+    });
+    if picked != now {
+        cmds.push(Command::SetChoice(path.to_owned(), picked.to_owned()));
     }
 }

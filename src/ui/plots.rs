@@ -6,10 +6,26 @@ use eframe::egui;
 use egui::{Color32, RichText};
 use egui_plot::{Axis, Legend, Line, LineStyle, Plot, Span, VLine};
 
-use crate::sim::{LawMetrics, Scenario};
+use crate::decl::Metrics as _;
+use crate::render::painter::to_color32;
+use crate::render::palette;
+use crate::render::scene::flight_label;
+use crate::sim::{LawMetrics, ObstacleClearance, Scenario};
 
 use super::state::Flying;
-use super::world_view::law_color;
+
+/// Each flight's name and colour (the scene's), in the world's order.
+fn flights(flying: &Flying) -> Vec<(String, Color32)> {
+    flying
+        .world
+        .flights()
+        .iter()
+        .map(|f| {
+            let c = to_color32(palette::flight_color(f.id));
+            (flight_label(f.name(), f.id), c)
+        })
+        .collect()
+}
 
 /// The warnings, in a red frame that cannot be missed. Returns whether any
 /// were shown.
@@ -47,7 +63,7 @@ pub fn show(ui: &mut egui::Ui, scenario: &Scenario, flying: &Flying, end_mark: O
         ui.separator();
         egui::ScrollArea::vertical()
             .id_salt("metrics-scroll")
-            .show(ui, |ui| metrics_table(ui, scenario, &metrics));
+            .show(ui, |ui| metrics_table(ui, flying, &metrics));
     });
 }
 
@@ -61,19 +77,18 @@ fn error_plot(
     let eps = scenario.epsilon();
     let duration = scenario.duration_s;
     let height = ui.available_height().max(80.0);
-    let lines: Vec<(String, Color32, Vec<[f64; 2]>)> = scenario
-        .laws
+    let flights = flights(flying);
+    let lines: Vec<(String, Color32, Vec<[f64; 2]>)> = flights
         .iter()
         .zip(&flying.history)
-        .map(|(law, h)| (law.name().to_owned(), law_color(*law), h.points().to_vec()))
+        .map(|((name, c), h)| (name.clone(), *c, h.points().to_vec()))
         .collect();
-    let conv: Vec<(String, Color32, f64)> = scenario
-        .laws
+    let conv: Vec<(String, Color32, f64)> = flights
         .iter()
         .zip(metrics)
-        .filter_map(|(law, m)| {
+        .filter_map(|((name, c), m)| {
             m.convergence_time_s
-                .map(|t| (format!("{} converged", law.name()), law_color(*law), t))
+                .map(|t| (format!("{name} converged"), *c, t))
         })
         .collect();
     Plot::new("radial-error")
@@ -113,83 +128,39 @@ fn error_plot(
         });
 }
 
-fn metrics_table(ui: &mut egui::Ui, scenario: &Scenario, metrics: &[LawMetrics]) {
-    let opt = |v: Option<f64>, p: usize| v.map_or("—".to_owned(), |x| format!("{x:.p$}"));
-    let num = |v: f64, p: usize| format!("{v:.p$}");
-    type Row<'a> = (&'a str, Box<dyn Fn(&LawMetrics) -> String + 'a>);
-    let rows: Vec<Row<'_>> = vec![
-        (
-            "first entry (s)",
-            Box::new(move |m| opt(m.first_entry_time_s, 1)),
-        ),
-        (
-            "convergence (s)",
-            Box::new(move |m| opt(m.convergence_time_s, 1)),
-        ),
-        (
-            "rms err after conv.",
-            Box::new(move |m| opt(m.rms_error_after_convergence, 4)),
-        ),
-        (
-            "max err after conv.",
-            Box::new(move |m| opt(m.max_error_after_convergence, 4)),
-        ),
-        (
-            "steady rms error",
-            Box::new(move |m| num(m.steady_rms_error, 4)),
-        ),
-        (
-            "steady max error",
-            Box::new(move |m| num(m.steady_max_error, 4)),
-        ),
-        (
-            "turn-rate TV (rad/s²)",
-            Box::new(move |m| num(m.turn_rate_total_variation_per_s, 3)),
-        ),
-        (
-            "sign flips (1/s)",
-            Box::new(move |m| num(m.turn_rate_sign_flips_per_s, 3)),
-        ),
-        (
-            "saturated fraction",
-            Box::new(move |m| num(m.saturated_fraction, 3)),
-        ),
-        ("peak |error|", Box::new(move |m| num(m.peak_abs_error, 3))),
-        ("path length", Box::new(move |m| num(m.path_length, 1))),
-        (
-            "exact fallback frac.",
-            Box::new(move |m| opt(m.exact_fallback_fraction, 3)),
-        ),
-    ];
+/// Every declared metric, its label and precision, "—" where it does not
+/// exist yet; then each obstacle's clearance.
+fn metrics_table(ui: &mut egui::Ui, flying: &Flying, metrics: &[LawMetrics]) {
     egui::Grid::new("metrics")
         .striped(true)
         .num_columns(metrics.len() + 1)
         .show(ui, |ui| {
             ui.label(RichText::new("metric").strong());
-            for (law, m) in scenario.laws.iter().zip(metrics) {
-                ui.label(RichText::new(&m.law).strong().color(law_color(*law)));
+            for (name, c) in flights(flying) {
+                ui.label(RichText::new(name).strong().color(c));
             }
             ui.end_row();
-            for (label, f) in &rows {
-                ui.label(*label);
+            for d in LawMetrics::METRICS {
+                ui.label(d.label).on_hover_text(d.doc);
                 for m in metrics {
-                    ui.monospace(f(m));
+                    ui.monospace(d.show(m));
                 }
                 ui.end_row();
             }
             let n_obs = metrics.first().map_or(0, |m| m.obstacles.len());
             for i in 0..n_obs {
-                ui.label(format!("obst. {i} min dist / R"));
-                for m in metrics {
-                    match m.obstacles.get(i) {
-                        Some(o) => ui.monospace(format!(
-                            "{:.2} / {:.2}",
-                            o.min_distance, o.min_distance_over_radius
-                        )),
-                        None => ui.monospace("—"),
-                    };
+                for d in ObstacleClearance::METRICS {
+                    ui.label(format!("obst. {i} {}", d.label))
+                        .on_hover_text(d.doc);
+                    for m in metrics {
+                        ui.monospace(
+                            m.obstacles
+                                .get(i)
+                                .map_or_else(|| "—".to_owned(), |o| d.show(o)),
+                        );
+                    }
+                    ui.end_row();
                 }
-                ui.end_row();
             }
         });
 }

@@ -57,7 +57,8 @@ pub fn pause(h: &mut Harness<'static, App>) {
 
 /// A world point on screen, in the last frame's view.
 pub fn screen(h: &Harness<'static, App>, p: glam::DVec2) -> egui::Pos2 {
-    h.state().view_transform().expect("a view").to_screen(p)
+    let (rect, view) = h.state().world_view().expect("a view");
+    view.to_screen(rect, p)
 }
 
 /// Drags with the primary button from `a` to `b` (screen points).
@@ -131,12 +132,18 @@ pub fn all_finite(app: &App) -> bool {
 }
 
 /// The whole window of the snapshot test: `seed-obstacles` paused at step
-/// 600 (t = 60 s), with `leave_out` not drawn, rendered on lavapipe.
+/// 600 (t = 60 s), with `leave_out` not drawn, rendered on lavapipe (its
+/// software-rasterizer notice dismissed).
 pub fn snapshot_image(
     name: &str,
     leave_out: circumnav::ui::world_view::LeaveOut,
 ) -> image::RgbaImage {
     let mut h = app(name, "seed-obstacles");
+    // The software-rasterizer notice depends on the machine, not the app.
+    if h.state().notice().is_some() {
+        h.get_by_label("Dismiss").click();
+        h.run_steps(2);
+    }
     pause(&mut h);
     h.state_mut().apply(circumnav::ui::Command::Reset);
     for _ in 0..600 {

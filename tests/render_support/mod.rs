@@ -2,8 +2,8 @@
 //! without one), plain figures, pixel probes.
 #![allow(dead_code)]
 
-use circumnav::render::offscreen::{Figure, Gpu, OffscreenRenderer};
-use circumnav::render::{WorldFrame, WorldView, palette};
+use circumnav::render::offscreen::{Gpu, OffscreenRenderer};
+use circumnav::render::{Figure, WorldFrame, WorldView, palette};
 use glam::DVec2;
 
 /// An offscreen renderer on the fallback (software) adapter.
@@ -14,12 +14,11 @@ pub fn offscreen(w: u32, h: u32) -> OffscreenRenderer {
     OffscreenRenderer::new(gpu, w, h).expect("offscreen renderer")
 }
 
-/// A figure whose world view fills the whole image: no axes, no grid,
-/// white background.
+/// A figure whose world view fills the whole image: no axes, no text,
+/// white background (a grid only if the frame's scene has one).
 pub fn plain(frame: WorldFrame) -> Figure {
     let mut f = Figure::new(frame, "");
     f.decorated = false;
-    f.grid = false;
     f.background = palette::BACKGROUND;
     f
 }
@@ -74,17 +73,18 @@ pub const GOLDEN_TIME_S: f64 = 60.0;
 pub fn golden_args(png: std::path::PathBuf) -> circumnav::render::cli::FieldArgs {
     circumnav::render::cli::FieldArgs {
         scenario: "seed-obstacles".to_owned(),
-        law: Some("gvf-normalized".to_owned()),
-        part: Some("total".to_owned()),
+        law: circumnav::field::LawKind::GvfNormalized,
+        part: circumnav::field::Part::Total,
         unit_arrows: true,
         grid: 24,
-        size: "480x480".to_owned(),
+        size: [480, 480],
         extent: None,
-        color_scale: "log".to_owned(),
+        color_scale: circumnav::render::ColorScale::Log,
         time: GOLDEN_TIME_S,
         trajectory: true,
         activation: false,
         title: None,
-        png,
+        png: Some(png),
+        csv: None,
     }
 }
