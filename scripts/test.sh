@@ -9,8 +9,10 @@ cd "$(dirname "$0")/.."
 # Some sandboxes have a plain file at /dev/null: what one command throws away
 # there, the next one reads back, and cargo's rustc probe (`rustc -`, stdin
 # from /dev/null) then compiles it (CI once failed in 16 s compiling a Python
-# traceback). Nothing here discards into /dev/null, and it is emptied before
-# each cargo step when it is not the device.
+# traceback, and cached the failure: see CARGO_TARGET_DIR below). Nothing
+# here discards into /dev/null, and it is emptied before each cargo step
+# when it is not the device (other programs, pyenv's shims among them, write
+# there).
 discard="$(mktemp)"
 core_tree="$(mktemp)"
 trap 'rm -f "$discard" "$core_tree"' EXIT
@@ -44,6 +46,10 @@ export CIRCUMNAV_VENV="$venv"
 # One profile (release) for tests, the smoke binary and the benches; a target
 # directory outside the clone, reused between runs when it exists.
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$HOME/.cache/circumnav-target}"
+# cargo caches its rustc probes there, a failed one too (then every later
+# build in that directory fails the same way without asking rustc again):
+# drop the cache so a probe once poisoned through /dev/null is asked anew.
+rm -f "$CARGO_TARGET_DIR/.rustc_info.json"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 chmod 700 "$XDG_RUNTIME_DIR"
 
