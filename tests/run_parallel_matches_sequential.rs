@@ -128,7 +128,14 @@ fn the_estimate_changes_the_flight() {
 
 #[test]
 fn an_interrupt_stops_every_vehicle_at_the_same_step() {
-    for s in scenarios() {
+    for mut s in scenarios() {
+        // Long enough that no vehicle can fly to the end before the flag
+        // set after the first chunk is seen: 2000 s (3–6 ms a vehicle) let
+        // a helper thread finish while the reporting thread waited for a
+        // core under CI's load, and the run then ended `Finished`. Now a
+        // vehicle's whole flight takes hundreds of milliseconds; the
+        // interrupt lands after a few thousand steps.
+        s.duration_s = 200_000.0;
         for threads in [1, 2, 3] {
             let mut w = World::new(&s);
             w.record_series();
