@@ -303,3 +303,25 @@ fn the_parametric_field_settles_on_self_intersecting_paths() {
         );
     }
 }
+
+/// The example scenarios behind docs/figures.md (one per shape no preset
+/// uses) load, build their path and fly without a feasibility warning, so
+/// the commands there keep working.
+#[test]
+fn the_docs_example_scenarios_load_and_fly() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/scenarios");
+    let mut shapes = Vec::new();
+    for name in ["cassini", "line", "lissajous", "expression"] {
+        let path = dir.join(format!("{name}.toml"));
+        let s = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
+        assert!(feasibility_warnings(&s).is_empty(), "{name}");
+        shapes.push(s.path.shape.name());
+        let mut w = World::new(&s);
+        w.run_to_end();
+        assert!(
+            w.metrics().iter().all(|m| m.first_entry_time_s.is_some()),
+            "{name}"
+        );
+    }
+    assert_eq!(shapes, ["cassini", "line", "lissajous", "expression"]);
+}
