@@ -24,7 +24,7 @@ use rayon::prelude::*;
 
 use super::law::{FieldConfig, GuidanceLaw, LawKind, Part, Prepared, TargetState};
 use super::obstacle::Obstacle;
-use super::path::{PathBatchError, PathBatchSpec, PathFloat, PathGeometry, PathLaw};
+use super::path::{PathBatchError, PathBatchSpec, PathFloat, PathLaw};
 use super::real::{Real, V2};
 
 /// Why a batch could not be evaluated.
@@ -255,22 +255,20 @@ impl BatchSpec<'_> {
         out_y: &mut [T],
     ) -> Result<BatchStats, BatchError> {
         let path = self.config.path();
-        // gvf-parametric pictures need each point's closest η: the
-        // config's geometry, else built here for this call.
-        let built;
-        let geometry = match (&self.config.geometry, law) {
-            (Some(g), _) => Some(&**g),
-            (None, PathLaw::GvfParametric(_)) => {
-                built = PathGeometry::new(&path).map_err(|e| BatchError::Path(e.to_string()))?;
-                Some(&built)
-            }
-            (None, _) => None,
+        // gvf-parametric pictures need each point's closest η.
+        let geometry = match law {
+            PathLaw::GvfParametric(_) => Some(
+                self.config
+                    .geometry_or_build()
+                    .map_err(|e| BatchError::Path(e.to_string()))?,
+            ),
+            _ => None,
         };
         let spec = PathBatchSpec {
             config: self.config,
             target: self.target,
             path: &path,
-            geometry,
+            geometry: geometry.as_deref().or(self.config.geometry.as_deref()),
             law,
             part: self.part,
         };

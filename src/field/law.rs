@@ -386,16 +386,7 @@ impl GuidanceLaw for BuiltinLaw {
             return None;
         }
         let path = config.path();
-        // The config's geometry, else built for this call (a config made by
-        // hand has none).
-        let built;
-        let geometry = match &config.geometry {
-            Some(g) => &**g,
-            None => {
-                built = super::path::PathGeometry::new(&path).ok()?;
-                &built
-            }
-        };
+        let geometry = config.geometry_or_build().ok()?;
         let field =
             ParametricField::new(&path, config, config.guidance.parametric_gains(), target)?;
         Some(field.eta_of_w(geometry.closest_param(p - target.position)?))
@@ -433,6 +424,18 @@ impl FieldConfig {
         match &self.path {
             None => self.guidance.standoff_radius,
             Some(p) => p.circle_radius(),
+        }
+    }
+
+    /// The path's geometry: the config's own, else built now from
+    /// [`FieldConfig::path`] (a config made by hand carries none; building
+    /// costs up to a few milliseconds, so long-lived configs should carry it).
+    pub fn geometry_or_build(
+        &self,
+    ) -> Result<std::borrow::Cow<'_, PathGeometry>, super::path::GeometryError> {
+        match &self.geometry {
+            Some(g) => Ok(std::borrow::Cow::Borrowed(&**g)),
+            None => PathGeometry::new(&self.path()).map(std::borrow::Cow::Owned),
         }
     }
 
