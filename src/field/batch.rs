@@ -8,14 +8,14 @@
 //!
 //! Precision: the f32 path evaluates the same formulas in f32. Its arrows
 //! point within 1e-3 rad of the f64 field's wherever the horizontal vector is
-//! not near zero (tested in `tests/batch_matches_scalar.rs`).
+//! not near zero (tested in `tests/core/batch_matches_scalar.rs`).
 //!
 //! Two f32 code paths exist for gvf-sum's `law` and obstacle-free `total`: a
 //! hand-written AVX2+FMA kernel, taken where the CPU has both (see
 //! [`hand_kernel_available`]), and the generic per-point code every other
 //! case runs. [`Kernel::Generic`] forces the generic one, so that both can be
 //! checked on a machine that has the kernel
-//! (`tests/batch_f32_both_gvf_sum_kernels_match_f64.rs`).
+//! (`tests/core/batch_f32_both_gvf_sum_kernels_match_f64.rs`).
 //!
 //! Each point is independent, so the parallel variants give bit-identical
 //! results for any thread count.
