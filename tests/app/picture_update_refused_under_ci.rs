@@ -61,7 +61,8 @@ fn update_refused_under_ci_done_without() {
         c.args([
             "--ignored",
             "--exact",
-            "child_checks_a_black_image",
+            // The test's name in this binary: module path and function.
+            "picture_update_refused_under_ci::child_checks_a_black_image",
             "--nocapture",
         ])
         .env(REFERENCE_VAR, &reference)
