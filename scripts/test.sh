@@ -15,8 +15,23 @@ cd "$(dirname "$0")/.."
 # there).
 discard="$(mktemp)"
 core_tree="$(mktemp)"
-trap 'rm -f "$discard" "$core_tree"' EXIT
 empty_dev_null() { [ -c /dev/null ] || : >/dev/null; }
+
+# Each phase's wall time, printed as it ends and again in a summary at the end
+# (the CI budget is read from these lines).
+timings=()
+phase_name=""
+phase_start=$SECONDS
+phase() {
+  if [ -n "$phase_name" ]; then
+    timings+=("$(printf '%-28s %5d s' "$phase_name" $((SECONDS - phase_start)))")
+    echo "phase: ${timings[-1]}"
+  fi
+  phase_name="$1"
+  phase_start=$SECONDS
+}
+trap 'phase ""; printf "%s\n" "--- phases" "${timings[@]}" "$(printf "%-28s %5d s" total $SECONDS)"; rm -f "$discard" "$core_tree"' EXIT
+phase "system packages"
 
 # System packages: lavapipe (software Vulkan) for wgpu, Xvfb for a real X
 # window, the X client libraries winit loads at run time.
@@ -34,6 +49,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
+phase "python venv"
 # Python tools in a venv: the official rerun reader (same version as the
 # crate) and the researchers' baselines (numpy, matplotlib).
 venv="${CIRCUMNAV_VENV:-$PWD/.venv}"
@@ -53,16 +69,23 @@ rm -f "$CARGO_TARGET_DIR/.rustc_info.json"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 chmod 700 "$XDG_RUNTIME_DIR"
 
+phase "fmt"
 empty_dev_null
 cargo fmt --all -- --check
+phase "clippy (default features)"
 empty_dev_null
 cargo clippy --release --all-targets -- -D warnings
+phase "build tests"
+empty_dev_null
+cargo test --release --no-run
+phase "run tests"
 empty_dev_null
 cargo test --release
 # The lean core (no `app`, no `record`): none of the window, GPU or rerun
 # crates in its dependency tree, lint-clean, and the core's tests (those
 # without `required-features`) passing in it. The dev-dependencies repeat
 # the optional ones, so this reuses the dependencies built above.
+phase "lean core: tree, clippy"
 empty_dev_null
 cargo tree -e normal --no-default-features --prefix none >"$core_tree"
 if grep -E '^(egui|eframe|wgpu|winit|rerun)' "$core_tree"; then
@@ -71,7 +94,15 @@ if grep -E '^(egui|eframe|wgpu|winit|rerun)' "$core_tree"; then
 fi
 empty_dev_null
 cargo clippy --release --no-default-features --all-targets -- -D warnings
+# Each feature alone builds and lints clean (lint only: their tests are the
+# default build's).
+for feature in record app; do
+  empty_dev_null
+  cargo clippy --release --no-default-features --features "$feature" -- -D warnings
+done
+phase "lean core: tests"
 empty_dev_null
 cargo test --release --no-default-features
+phase "benches (build)"
 empty_dev_null
 cargo bench --no-run
