@@ -2,7 +2,7 @@
 //! law, beside a plain copy of the same bytes (the bandwidth bound). The
 //! ratios, with the numpy baseline, come from `cargo run --release --example speed`.
 
-use circumnav::field::batch::{BatchSpec, copy_par};
+use circumnav::field::bulk::{BulkSpec, copy_par};
 use circumnav::field::{FieldConfig, GuidanceParams, LawKind, Part, TargetState};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec2;
@@ -42,7 +42,7 @@ fn bench(c: &mut Criterion) {
     });
     for law in LawKind::ALL {
         for part in [Part::Law, Part::Total] {
-            let spec = BatchSpec {
+            let spec = BulkSpec {
                 config: &config,
                 target,
                 law: law.law(),
@@ -63,7 +63,7 @@ fn bench(c: &mut Criterion) {
     g.bench_function("copy_bound", |b| {
         b.iter(|| copy_par(&xd, &yd, &mut dx, &mut dy))
     });
-    let spec = BatchSpec {
+    let spec = BulkSpec {
         config: &config,
         target,
         law: LawKind::GvfSum.law(),

@@ -5,7 +5,7 @@
 //! `cargo run --release --example path_speed`.
 
 use circumnav::field::path::{
-    Expression, ParametricGains, Path, PathBatchSpec, PathGeometry, PathLaw, Shape,
+    Expression, ParametricGains, Path, PathBulkSpec, PathGeometry, PathLaw, Shape,
 };
 use circumnav::field::{FieldConfig, GuidanceParams, Part, TargetState};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
@@ -52,7 +52,7 @@ fn bench(c: &mut Criterion) {
         (PathLaw::GvfNormalized, Part::Law),
     ] {
         for (name, path) in [("ellipse", &builtin), ("typed-ellipse", &typed)] {
-            let spec = PathBatchSpec {
+            let spec = PathBulkSpec {
                 config: &config,
                 target,
                 path,
@@ -73,7 +73,7 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("path_1M_f64");
     g.throughput(Throughput::Elements(N as u64));
     for (name, path) in [("ellipse", &builtin), ("typed-ellipse", &typed)] {
-        let spec = PathBatchSpec {
+        let spec = PathBulkSpec {
             config: &config,
             target,
             path,
@@ -95,7 +95,7 @@ fn bench(c: &mut Criterion) {
         .map(|i| ((i % 64) as f32 - 31.5, (i / 64) as f32 - 31.5))
         .unzip();
     let (mut qx, mut qy) = (vec![0.0f32; 4096], vec![0.0f32; 4096]);
-    let spec = PathBatchSpec {
+    let spec = PathBulkSpec {
         config: &config,
         target: TargetState::default(),
         path: &gerono,

@@ -9,13 +9,13 @@
 //! `CIRCUMNAV_BENCH_GPU=any` uses the best adapter instead (a real GPU where
 //! there is one).
 
-use circumnav::field::batch::BatchSpec;
+use circumnav::field::bulk::BulkSpec;
 use circumnav::field::{FieldConfig, GuidanceParams, LawKind, Part, TargetState};
-use circumnav::render::offscreen::{Gpu, MSAA_SAMPLES, OffscreenRenderer};
-use circumnav::render::{
+use circumnav::picture::{
     ArrowMode, ColorLegend, ColorScale, Figure, Quiver, QuiverGrid, QuiverStyle, Scene, WorldFrame,
     WorldView,
 };
+use circumnav::render::offscreen::{Gpu, MSAA_SAMPLES, OffscreenRenderer};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn figure(n: u32) -> Figure {
@@ -31,7 +31,7 @@ fn figure(n: u32) -> Figure {
         ..FieldConfig::default()
     };
     let view = WorldView::from_extent(-50.0, 50.0, -50.0, 50.0);
-    let spec = BatchSpec {
+    let spec = BulkSpec {
         config: &config,
         target: TargetState::default(),
         law: LawKind::GvfSum.law(),

@@ -17,7 +17,7 @@ use std::time::Instant;
 
 use exmex::Express;
 
-use circumnav::field::path::{Expression, Path, PathBatchSpec, PathFloat, PathLaw, Shape};
+use circumnav::field::path::{Expression, Path, PathBulkSpec, PathFloat, PathLaw, Shape};
 use circumnav::field::{FieldConfig, GuidanceParams, Part, TargetState};
 use glam::DVec2;
 
@@ -60,7 +60,7 @@ fn case<T: PathFloat>(xs: &[f64], ys: &[f64]) -> Case<T> {
     }
 }
 
-fn run<T: PathFloat>(spec: &PathBatchSpec, c: &mut Case<T>, par: bool) {
+fn run<T: PathFloat>(spec: &PathBulkSpec, c: &mut Case<T>, par: bool) {
     let r = if par {
         spec.eval_par(&c.xs, &c.ys, &mut c.ox, &mut c.oy)
     } else {
@@ -125,7 +125,7 @@ fn main() {
         (PathLaw::GvfNormalized, Part::Law),
         (PathLaw::GvfNormalized, Part::Total),
     ] {
-        let spec = |path| PathBatchSpec {
+        let spec = |path| PathBulkSpec {
             config: &config,
             target,
             path,

@@ -22,7 +22,7 @@ use std::path::PathBuf;
 use std::process::Command;
 use std::time::Instant;
 
-use circumnav::field::batch::{BatchSpec, copy_par};
+use circumnav::field::bulk::{BulkSpec, copy_par};
 use circumnav::field::{FieldConfig, GuidanceParams, LawKind, Part, TargetState};
 use circumnav::sim::World;
 use glam::DVec2;
@@ -139,7 +139,7 @@ fn main() -> anyhow::Result<()> {
     for _ in 0..rounds {
         copy.push(n as f64 / time_calls(|| copy_par(&xs, &ys, &mut ox, &mut oy)));
         for (i, law) in LawKind::ALL.into_iter().enumerate() {
-            let spec = BatchSpec {
+            let spec = BulkSpec {
                 config: &config,
                 target,
                 law: law.law(),

@@ -71,6 +71,13 @@ if grep -E '^(egui|eframe|wgpu|winit|rerun)' "$core_tree"; then
 fi
 empty_dev_null
 cargo clippy --release --no-default-features --all-targets -- -D warnings
+# Each feature alone builds and lints clean: `record` needs none of the
+# app's crates (its pictures are `picture`'s plain data), `app` none of
+# rerun's (lint only: their tests run in the full build above).
+empty_dev_null
+cargo clippy --release --no-default-features --features record --all-targets -- -D warnings
+empty_dev_null
+cargo clippy --release --no-default-features --features app --all-targets -- -D warnings
 empty_dev_null
 cargo test --release --no-default-features
 empty_dev_null

@@ -9,9 +9,9 @@
 //! Dependencies point one way, each layer knowing only those below it:
 //!
 //! ```text
-//!  field  ←  sim  ←  sweep, report                ←  cli  ←  main.rs
-//!                 ←  render (GPU, feature `app`)  ←  ui (feature `app`)
-//!                 ←  record (rerun, feature `record`)
+//!  field  ←  sim  ←  sweep, report                  ←  cli  ←  main.rs
+//!                 ←  picture (plain picture data)   ←  render (GPU, feature `app`)  ←  ui (`app`)
+//!                                                   ←  record (rerun, feature `record`)
 //! ```
 //!
 //! - Declared once: a scenario parameter in [`sim::params`] (key path,
@@ -22,24 +22,32 @@
 //! - Data flows one way: a [`sim::Scenario`] (TOML, [`presets`]) builds a
 //!   [`sim::World`]; [`sim::World::step`] flies every law's vehicle with
 //!   the fields of [`field`] and feeds the metrics; from the world come the
-//!   reports ([`report`]: table, JSON, CSV), the app's window ([`ui`],
-//!   drawn by [`render`]), the PNG figures ([`render::cli`]) and the
-//!   recordings ([`record`]). A sweep ([`sweep`]) flies many scenarios.
-//! - The command line ([`cli`]) parses the arguments into plain options
-//!   for those libraries and maps their errors to exit codes; `main.rs`
-//!   only does what is process-wide (the Ctrl-C handler).
+//!   reports ([`report`]: table, JSON, CSV), the picture's description
+//!   ([`picture`]: scene, quiver, palette — a colour per law — and the
+//!   basin map, on the CPU), drawn by the app's window ([`ui`], through
+//!   [`render`]), the PNG figures (`circumnav field`, through [`render`])
+//!   and the recordings ([`record`]). A sweep ([`sweep`]) flies many
+//!   scenarios.
+//! - The command line ([`cli`]: every command, its flags and its plain
+//!   argument structs) parses the arguments into plain options for those
+//!   libraries and maps their errors to exit codes (no library error names
+//!   a flag); `main.rs` only does what is process-wide (the Ctrl-C
+//!   handler).
 //!
 //! # Features
 //! `app` (eframe, egui, wgpu: the app, the GPU renderer, `circumnav field`,
 //! `sweep --png`) and `record` (rerun: `--rrd`, `--connect`, `--spawn`) are
-//! on by default. `cargo build --no-default-features` builds the field, the
-//! simulation, the sweeps and the headless commands (`run`, `sweep`,
-//! `merge`, `presets`) without any of them.
+//! on by default; each builds alone (`--no-default-features --features
+//! record`, or `app`). `cargo build --no-default-features` builds the
+//! field, the simulation, the pictures' data, the sweeps and the headless
+//! commands (`run`, `sweep`, `merge`, `presets`, `basin`, `singular`)
+//! without any of them.
 
 pub mod cli;
 pub mod decl;
 pub mod field;
 pub mod output;
+pub mod picture;
 pub mod presets;
 pub mod progress;
 #[cfg(feature = "record")]

@@ -51,9 +51,17 @@ impl AppFlags {
                 bench_frames: self.bench_frames,
                 bench_rss: self.bench_rss,
             };
-            run_app(args).map_err(|e| match e {
-                AppError::Window(_) => Failure::from(e),
-                AppError::Scenario(_) | AppError::Args(_) => Failure::input(e),
+            run_app(args).map_err(|e| {
+                let flag = match &e {
+                    AppError::Window(_) => return Failure::from(e),
+                    AppError::Scenario(_) => return Failure::input(e),
+                    AppError::ExitAfter(s) => format!("--exit-after {s}"),
+                    AppError::ScreenshotWithoutExit => {
+                        "--screenshot needs --exit-after S".to_owned()
+                    }
+                    AppError::Speed(x) => format!("--speed {x}"),
+                };
+                Failure::input(anyhow::Error::new(e).context(flag))
             })
         }
         #[cfg(not(feature = "app"))]

@@ -14,8 +14,8 @@
 //! rather than as an unknown argument.
 
 mod app;
-mod basin;
-mod field;
+pub mod basin;
+pub mod field;
 mod run;
 mod sweep;
 
@@ -38,13 +38,13 @@ use crate::decl::Choice;
 pub struct Cli {
     /// No subcommand: open the interactive app.
     #[command(subcommand)]
-    command: Option<Command>,
+    command: Option<Verb>,
     #[command(flatten)]
     app: app::AppFlags,
 }
 
 #[derive(Subcommand)]
-enum Command {
+enum Verb {
     /// Fly a scenario (a file or a preset) and print each law's metrics.
     Run(run::RunArgs),
     /// List the scenario presets.
@@ -59,10 +59,10 @@ enum Command {
     /// Basins of convergence (maths §11): a grid of starts × headings, each
     /// flown; the verdicts as CSV, the share converging and its time as a
     /// PNG.
-    Basin(basin::BasinArgs),
+    Basin(basin::BasinFlags),
     /// The singular points of a law's field (maths §11): position, Poincaré
     /// index, kind.
-    Singular(basin::SingularArgs),
+    Singular(basin::SingularFlags),
 }
 
 impl Cli {
@@ -72,7 +72,7 @@ impl Cli {
     /// set the flag given to [`Cli::run`]; every other command is left to
     /// the default, which ends the process.
     pub fn is_interruptible(&self) -> bool {
-        matches!(self.command, Some(Command::Run(_) | Command::Basin(_)))
+        matches!(self.command, Some(Verb::Run(_) | Verb::Basin(_)))
     }
 
     /// Whether the command runs without a window (every subcommand; only
@@ -86,13 +86,13 @@ impl Cli {
     pub fn run(self, interrupt: Arc<AtomicBool>) -> Result<(), Failure> {
         match self.command {
             None => self.app.run(),
-            Some(Command::Run(args)) => run::run(args, interrupt),
-            Some(Command::Field(flags)) => flags.run(),
-            Some(Command::Sweep(args)) => sweep::sweep(args),
-            Some(Command::Merge(args)) => sweep::merge(args),
-            Some(Command::Basin(args)) => basin::basin(args, interrupt),
-            Some(Command::Singular(args)) => basin::singular(args),
-            Some(Command::Presets) => {
+            Some(Verb::Run(args)) => run::run(args, interrupt),
+            Some(Verb::Field(flags)) => flags.run(),
+            Some(Verb::Sweep(args)) => sweep::sweep(args),
+            Some(Verb::Merge(args)) => sweep::merge(args),
+            Some(Verb::Basin(args)) => basin::basin(args, interrupt),
+            Some(Verb::Singular(args)) => basin::singular(args),
+            Some(Verb::Presets) => {
                 for (name, description) in crate::presets::describe_presets() {
                     println!("{name:16} {description}");
                 }
@@ -174,12 +174,9 @@ fn without(feature: &str, what: &str) -> Failure {
     ))
 }
 
-/// The law a field picture shows unless told otherwise: `circumnav field`'s
-/// `--law`, and a recording's `--field-law` (whose library default,
-/// `record::FieldOptions::default`, a test holds to it).
-const PICTURE_LAW: &str = "gvf-normalized";
-/// The part a field picture shows unless told otherwise (as
-/// [`PICTURE_LAW`]): the total field of Eq. 22.
+/// The part a field picture shows unless told otherwise (`circumnav
+/// field`'s `--part`, a recording's `--field-part`): the total field of
+/// Eq. 22. The law is the scenario's first unless told otherwise.
 const PICTURE_PART: &str = "total";
 
 /// A clap value parser for a named choice ([`Choice`]): `what` names it in

@@ -58,10 +58,10 @@ struct RecordFlags {
     /// Start a rerun viewer (the `rerun` executable on the PATH) and stream to it.
     #[arg(long)]
     spawn: bool,
-    /// The law whose field the recording's quiver shows.
-    #[arg(long, value_name = "LAW", default_value = super::PICTURE_LAW,
-          value_parser = choice::<LawKind>("law"))]
-    field_law: LawKind,
+    /// The law whose field the recording's quiver shows (default: the
+    /// scenario's first law).
+    #[arg(long, value_name = "LAW", value_parser = choice::<LawKind>("law"))]
+    field_law: Option<LawKind>,
     /// The part of the field the quiver shows (total, law, convergence,
     /// circulation, time-varying, repulsion).
     #[arg(long, value_name = "PART", default_value = super::PICTURE_PART,
@@ -184,18 +184,13 @@ fn fly_recorded(
     let Some(options) = args.record.options() else {
         return Ok(None);
     };
-    let recorder = crate::record::Recorder::open(options, scenario, interrupt).map_err(|e| {
-        if e.is_input() {
-            Failure::input(e)
-        } else {
-            Failure::from(e)
-        }
-    })?;
+    let recorder =
+        crate::record::Recorder::open(options, scenario, interrupt).map_err(record_failure)?;
     for note in recorder.notes() {
         eprintln!("note: {note}");
     }
     let mut world = world();
-    let summary = recorder.fly(&mut world)?;
+    let summary = recorder.fly(&mut world).map_err(record_failure)?;
     eprintln!("{}", summary.message());
     if summary.interrupted() {
         return Err(Failure::interrupted(anyhow::anyhow!(
@@ -203,6 +198,32 @@ fn fly_recorded(
         )));
     }
     Ok(Some(world))
+}
+
+/// A recording's error, with the flag it is about in front (the library
+/// names none); bad input exits 2.
+#[cfg(feature = "record")]
+fn record_failure(e: crate::record::RecordError) -> Failure {
+    use crate::record::RecordError as E;
+    let flag = match &e {
+        E::FieldLaw { law, .. } => Some(format!("--field-law {law}")),
+        E::FieldPart { part, .. } => Some(format!("--field-part {}", part.name())),
+        E::FieldGrid(n) => Some(format!("--field-grid {n}")),
+        E::FieldEvery(s) => Some(format!("--field-every {s}")),
+        E::NoViewer => Some("--spawn".to_owned()),
+        E::NoViewerAt { url, .. } => Some(format!("--connect {url}")),
+        _ => None,
+    };
+    let input = e.is_input();
+    let error = match flag {
+        Some(flag) => anyhow::Error::new(e).context(flag),
+        None => anyhow::Error::new(e),
+    };
+    if input {
+        Failure::input(error)
+    } else {
+        Failure::from(error)
+    }
 }
 
 /// Runs `circumnav run`: checks every input and opens every output before
@@ -360,7 +381,7 @@ mod tests {
         assert_eq!(
             o.field,
             FieldOptions {
-                law: LawKind::GvfSum,
+                law: Some(LawKind::GvfSum),
                 part: Part::TimeVarying,
                 grid: 8,
                 every_s: 2.5,

@@ -117,11 +117,11 @@ pub(super) fn sweep(args: SweepArgs) -> Result<(), Failure> {
     #[cfg(feature = "app")]
     if let Some(f) = png {
         let image = sweep::plot::render(&s, &results, &metric)?;
-        crate::render::offscreen::write_png(&image, f).context("writing the PNG")?;
+        crate::picture::png::write_png(&image, f).context("writing the PNG")?;
     }
     #[cfg(feature = "record")]
     if let Some(f) = rrd {
-        crate::record::sweep::log_sweep(&s, &results, f)?;
+        crate::record::sweep_series::log_sweep(&s, &results, f)?;
     }
     print!("{}", sweep::summary(&s, &results, &metric));
     println!(

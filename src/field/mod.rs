@@ -25,11 +25,11 @@
 //! - [`obstacle`]: repulsion and activation (maths §4).
 //! - [`law`]: the [`GuidanceLaw`] trait, the three built-in laws, the total
 //!   field of Eq. 22 and the parts a picture can show.
-//! - [`batch`]: any law or part on many points at once.
+//! - [`bulk`]: any law or part on many points at once.
 //! - [`path`]: paths of any shape — implicit, typed and parametric — their
 //!   fields and their geometry (maths §10).
 
-pub mod batch;
+pub mod bulk;
 pub mod gvf;
 pub mod law;
 pub mod lyapunov;

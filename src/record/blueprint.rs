@@ -21,7 +21,7 @@ use rerun::external::re_sdk_types::blueprint::archetypes::{
 use rerun::external::uuid::Uuid;
 use rerun::{EntityPath, RecordingStream, RecordingStreamBuilder, RecordingStreamResult};
 
-use super::paths;
+use super::entities;
 
 /// How far back the trails reach (seconds of simulated time).
 pub const TRAIL_S: f64 = 30.0;
@@ -75,10 +75,10 @@ fn container(kind: ContainerKind, shares: &[f32], children: Vec<Node>) -> Node {
     }
 }
 
-/// The layout for a run of these flights (their [`paths::flight`] names).
+/// The layout for a run of these flights (their [`entities::flight`] names).
 fn layout(flights: &[String]) -> Node {
-    let mut trails: Vec<String> = flights.iter().map(|f| paths::vehicle(f)).collect();
-    trails.push(paths::TARGET.to_owned());
+    let mut trails: Vec<String> = flights.iter().map(|f| entities::vehicle(f)).collect();
+    trails.push(entities::TARGET.to_owned());
     let world = view("2D", "World", &["+ /world/**"], trails);
     let error = view(
         "TimeSeries",
@@ -131,8 +131,8 @@ fn trail_ranges(dt_s: f64) -> VisibleTimeRanges {
     };
     let steps = (TRAIL_S / dt_s).round() as i64;
     VisibleTimeRanges::new([
-        window(paths::SIM_TIME, (TRAIL_S * 1e9) as i64),
-        window(paths::STEP, steps),
+        window(entities::SIM_TIME, (TRAIL_S * 1e9) as i64),
+        window(entities::STEP, steps),
     ])
 }
 
@@ -191,7 +191,7 @@ fn log_node(node: &Node, bp: &RecordingStream, dt_s: f64) -> RecordingStreamResu
     Ok(())
 }
 
-/// Sends the layout for these flights (their [`paths::flight`] names) to
+/// Sends the layout for these flights (their [`entities::flight`] names) to
 /// `rec` and makes it active (and the default).
 pub fn send(rec: &RecordingStream, flights: &[String], dt_s: f64) -> RecordingStreamResult<()> {
     let app = rec

@@ -12,30 +12,37 @@
 //! ([`AtomicFile`]) and moved into place only after the recording stream
 //! has been dropped (which writes the file's footer), so a file at `FILE` is
 //! never a broken recording: not on an error, not on Ctrl-C.
+//!
+//! - Here: the options ([`RecordOptions`], [`FieldOptions`]), the errors and
+//!   the [`Recorder`] (opening the stream, flying, finishing the file).
+//! - `logging`: what is logged, statically and at each step.
+//! - [`archetypes`]: the one scene ([`crate::picture`]) and the quiver as
+//!   rerun archetypes; [`entities`]: the entity paths and timelines;
+//!   [`blueprint`]: the layout; [`sweep_series`]: a sweep as a recording.
+//! - `viewer`: finding a viewer (the `RERUN` variable, `rerun` on the
+//!   `PATH`, one listening at a URL).
 
+pub mod archetypes;
 pub mod blueprint;
-pub mod paths;
-pub mod scene;
-pub mod sweep;
+pub mod entities;
+mod logging;
+pub mod sweep_series;
+mod viewer;
 
-use std::path::{Path, PathBuf};
+pub use viewer::{on_path, rerun_env_off, viewer_listening};
+
+use std::path::PathBuf;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
-use glam::DVec2;
 use rerun::{RecordingStream, RecordingStreamBuilder};
 
-use crate::decl::Metrics as _;
-use crate::field::batch::BatchSpec;
-use crate::field::{GuidanceLaw, LawKind, Part, wrap_angle};
+use crate::field::{GuidanceLaw, LawKind, Part};
 use crate::output::AtomicFile;
-use crate::progress;
-use crate::render::palette;
-use crate::render::quiver::{ArrowMode, Quiver, QuiverGrid, QuiverStyle};
-use crate::render::scene::{Role, Scene, Trails};
-use crate::report::{Provenance, RunReport};
-use crate::sim::{LawMetrics, Scenario, World, feasibility_warnings};
+use crate::sim::{Scenario, World};
+
+use logging::{QuiverShown, fly_logged, log_static};
 
 /// The application id recordings are filed under in the viewer.
 pub const APPLICATION_ID: &str = "circumnav";
@@ -66,8 +73,9 @@ impl Sink {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FieldOptions {
     /// The built-in law whose field is drawn (need not be flown; any other
-    /// law through [`Recorder::with_field_law`]).
-    pub law: LawKind,
+    /// law through [`Recorder::with_field_law`]); `None`: the scenario's
+    /// first law.
+    pub law: Option<LawKind>,
     /// The part of it.
     pub part: Part,
     /// Arrows per side of the square grid centred on the target.
@@ -79,7 +87,7 @@ pub struct FieldOptions {
 impl Default for FieldOptions {
     fn default() -> Self {
         Self {
-            law: LawKind::GvfNormalized,
+            law: None,
             part: Part::Total,
             grid: 32,
             every_s: 1.0,
@@ -87,33 +95,42 @@ impl Default for FieldOptions {
     }
 }
 
-/// Largest `--field-grid` accepted (a million arrows per quiver).
+/// The most arrows a side of the quiver's grid (a million arrows per
+/// quiver).
 pub const MAX_FIELD_GRID: usize = 1024;
 
 impl FieldOptions {
-    /// Checks the options against each other and their ranges.
-    pub fn validate(&self) -> Result<(), RecordError> {
-        if !self.part.applies_to(self.law) {
-            return Err(RecordError::Field(format!(
-                "--field-part {} does not exist for --field-law {} (only the GVF laws have \
-                 the parts convergence, circulation and time-varying)",
-                self.part.name(),
-                self.law.name()
-            )));
+    /// Checks the ranges, and the law and part against `scenario` (the
+    /// law must fly its path and have the part).
+    pub fn validate(&self, scenario: &Scenario) -> Result<(), RecordError> {
+        let law = self.law_for(scenario);
+        if !law.flies(scenario.path.shape) {
+            return Err(RecordError::FieldLaw {
+                law,
+                shape: scenario.path.shape.name(),
+            });
+        }
+        if !self.part.applies_to(law) {
+            return Err(RecordError::FieldPart {
+                law: law.name().to_owned(),
+                part: self.part,
+            });
         }
         if self.grid == 0 || self.grid > MAX_FIELD_GRID {
-            return Err(RecordError::Field(format!(
-                "--field-grid {} must be between 1 and {MAX_FIELD_GRID}",
-                self.grid
-            )));
+            return Err(RecordError::FieldGrid(self.grid));
         }
         if !self.every_s.is_finite() || self.every_s < 0.0 {
-            return Err(RecordError::Field(format!(
-                "--field-every {} must be a number of seconds ≥ 0 (0: no quiver)",
-                self.every_s
-            )));
+            return Err(RecordError::FieldEvery(self.every_s));
         }
         Ok(())
+    }
+
+    /// The built-in law drawn for `scenario`: [`FieldOptions::law`], else
+    /// the scenario's first law.
+    pub fn law_for(&self, scenario: &Scenario) -> LawKind {
+        self.law
+            .or_else(|| scenario.laws.first().copied())
+            .unwrap_or(LawKind::GvfNormalized)
     }
 
     /// Steps between quivers for step `dt_s` (`None`: no quiver).
@@ -142,20 +159,46 @@ pub enum RecordError {
         /// The file system's error.
         source: std::io::Error,
     },
-    /// A `--field-*` option is out of range or does not fit the law.
-    #[error("{0}")]
-    Field(String),
-    /// `--spawn` without a `rerun` executable on the `PATH`.
+    /// The quiver's law does not fly the scenario's path.
+    #[error("the quiver's law `{law}` does not fly the scenario's path (a {shape})")]
+    FieldLaw {
+        /// The law.
+        law: LawKind,
+        /// The path's shape name.
+        shape: &'static str,
+    },
+    /// The quiver's law has no such part.
     #[error(
-        "--spawn needs the rerun viewer, but no `rerun` executable is on the PATH \
+        "part `{}` does not exist for the quiver's law `{law}` (only the GVF laws have the \
+         parts convergence, circulation and time-varying)",
+        part.name()
+    )]
+    FieldPart {
+        /// The law's name.
+        law: String,
+        /// The part asked for.
+        part: Part,
+    },
+    /// The quiver's grid is empty or above [`MAX_FIELD_GRID`] a side.
+    #[error("the quiver's grid of {0} arrows a side must be 1 to {MAX_FIELD_GRID}")]
+    FieldGrid(usize),
+    /// The seconds between quivers are negative or not finite.
+    #[error("the seconds between quivers, {0}, must be a number ≥ 0 (0: no quiver)")]
+    FieldEvery(f64),
+    /// The quiver could not be computed.
+    #[error("the quiver could not be computed: {0}")]
+    Quiver(#[from] crate::picture::QuiverError),
+    /// A viewer to spawn, without a `rerun` executable on the `PATH`.
+    #[error(
+        "spawning a viewer needs the rerun viewer, but no `rerun` executable is on the PATH \
          (install it with `pip install rerun-sdk==0.36.3` or `cargo binstall rerun-cli@0.36.3`, \
-         or record to a file with --rrd FILE and open that later)"
+         or record to a file and open that later)"
     )]
     NoViewer,
-    /// `--connect` to an address where no viewer is listening.
+    /// A viewer's address where no viewer is listening.
     #[error(
-        "--connect {url}: no rerun viewer is listening there ({reason}); start one with \
-         `rerun` first, or use --spawn, or record to a file with --rrd FILE"
+        "no rerun viewer is listening at {url} ({reason}); start one with `rerun` first, \
+         or spawn one, or record to a file"
     )]
     NoViewerAt {
         /// The URL asked for.
@@ -182,14 +225,20 @@ impl RecordError {
     pub fn is_input(&self) -> bool {
         matches!(
             self,
-            Self::Output { .. } | Self::Field(_) | Self::NoViewer | Self::NoViewerAt { .. }
+            Self::Output { .. }
+                | Self::FieldLaw { .. }
+                | Self::FieldPart { .. }
+                | Self::FieldGrid(_)
+                | Self::FieldEvery(_)
+                | Self::NoViewer
+                | Self::NoViewerAt { .. }
         )
     }
 }
 
 /// How a recorded run ended.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Outcome {
+pub enum RecordingEnd {
     /// The scenario's duration was flown.
     Finished,
     /// Ctrl-C stopped it after `step` of `total` steps (time `t_s`).
@@ -207,7 +256,7 @@ pub enum Outcome {
 #[derive(Clone, Debug, PartialEq)]
 pub struct RecordSummary {
     /// How the run ended.
-    pub outcome: Outcome,
+    pub outcome: RecordingEnd,
     /// Where it went.
     pub sink: Sink,
     /// The file's size in bytes (file recordings only).
@@ -221,7 +270,7 @@ pub struct RecordSummary {
 impl RecordSummary {
     /// Whether Ctrl-C stopped the run.
     pub fn interrupted(&self) -> bool {
-        matches!(self.outcome, Outcome::Interrupted { .. })
+        matches!(self.outcome, RecordingEnd::Interrupted { .. })
     }
 
     /// One line for stderr: where, how big, how long.
@@ -236,8 +285,8 @@ impl RecordSummary {
             .map(|b| format!(" ({}, {b} bytes)", human_bytes(b)))
             .unwrap_or_default();
         let what = match self.outcome {
-            Outcome::Finished => format!("{} steps", self.steps),
-            Outcome::Interrupted { step, total, .. } => {
+            RecordingEnd::Finished => format!("{} steps", self.steps),
+            RecordingEnd::Interrupted { step, total, .. } => {
                 format!("{step} of {total} steps, interrupted")
             }
         };
@@ -262,53 +311,6 @@ pub fn human_bytes(b: u64) -> String {
     } else {
         format!("{v:.2} {}", UNITS[i])
     }
-}
-
-/// Whether the environment's `RERUN` variable turns logging off (the SDK's
-/// own reading of it: `0`, `false`, `off`, any case).
-pub fn rerun_env_off() -> bool {
-    std::env::var("RERUN").is_ok_and(|v| matches!(v.to_lowercase().as_str(), "0" | "false" | "off"))
-}
-
-/// Whether an executable called `name` is on the `PATH`.
-pub fn on_path(name: &str) -> bool {
-    let Some(path) = std::env::var_os("PATH") else {
-        return false;
-    };
-    std::env::split_paths(&path).any(|dir| is_executable(&dir.join(name)))
-}
-
-fn is_executable(p: &Path) -> bool {
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt as _;
-        p.metadata()
-            .is_ok_and(|m| m.is_file() && m.permissions().mode() & 0o111 != 0)
-    }
-    #[cfg(not(unix))]
-    {
-        p.is_file()
-    }
-}
-
-/// Whether something accepts TCP connections at the URL's host and port
-/// (`rerun+http://127.0.0.1:9876/proxy`); the error says why not.
-pub fn viewer_listening(url: &str) -> Result<(), String> {
-    use std::net::{TcpStream, ToSocketAddrs as _};
-    let rest = url.split_once("://").map_or(url, |(_, r)| r);
-    let authority = rest.split('/').next().unwrap_or(rest);
-    let addrs: Vec<_> = authority
-        .to_socket_addrs()
-        .map_err(|e| format!("cannot resolve {authority}: {e}"))?
-        .collect();
-    let mut last = format!("{authority} resolves to no address");
-    for addr in addrs {
-        match TcpStream::connect_timeout(&addr, Duration::from_secs(2)) {
-            Ok(_) => return Ok(()),
-            Err(e) => last = format!("{addr}: {e}"),
-        }
-    }
-    Err(last)
 }
 
 /// An open recording, ready to fly a world.
@@ -336,7 +338,7 @@ impl Recorder {
         scenario: &Scenario,
         interrupt: Arc<AtomicBool>,
     ) -> Result<Self, RecordError> {
-        options.field.validate()?;
+        options.field.validate(scenario)?;
         let started = Instant::now();
         let mut notes = Vec::new();
         if rerun_env_off() {
@@ -396,11 +398,10 @@ impl Recorder {
     pub fn with_field_law(mut self, law: Box<dyn GuidanceLaw>) -> Result<Self, RecordError> {
         let part = self.options.field.part;
         if !law.has_part(part) {
-            return Err(RecordError::Field(format!(
-                "the law {} has no part {} to show in the quiver",
-                law.name(),
-                part.name()
-            )));
+            return Err(RecordError::FieldPart {
+                law: law.name().to_owned(),
+                part,
+            });
         }
         self.field_law = Some(law);
         Ok(self)
@@ -437,11 +438,11 @@ impl Recorder {
             world.total_steps() - world.step_index().min(world.total_steps()),
             options.sink.describe()
         );
-        let field = Field {
+        let field = QuiverShown {
             options: options.field,
             law: field_law
                 .as_deref()
-                .unwrap_or_else(|| options.field.law.law()),
+                .unwrap_or_else(|| options.field.law_for(world.scenario()).law()),
         };
         let flights = log_static(&rec, world)?;
         let outcome = fly_logged(&rec, world, flights, &field, &interrupt)?;
@@ -467,340 +468,57 @@ impl Recorder {
     }
 }
 
-fn f2(p: DVec2) -> [f32; 2] {
-    [p.x as f32, p.y as f32]
-}
-
-/// One flight's entities and the state its events need between steps.
-struct FlightLog {
-    name: String,
-    vehicle: String,
-    heading: String,
-    radial_error: String,
-    turn_rate: String,
-    heading_error: String,
-    first_entry: bool,
-    converged: bool,
-    inside: Vec<bool>,
-}
-
-/// The static part: the scenario's text, the frame, the layout, the world's
-/// scene (its still parts, the styles of what moves) and each flight's
-/// series styles, in the flight's colour.
-fn log_static(rec: &RecordingStream, world: &World) -> Result<Vec<FlightLog>, RecordError> {
-    let scenario = world.scenario();
-    let text = format!(
-        "{}\n{}",
-        Provenance::of(scenario).comment_line(&scenario.name),
-        scenario.to_toml_string()
-    );
-    rec.log_static(paths::SCENARIO, &rerun::TextDocument::new(text))?;
-    // The world frame is x east, y north, z up. A 2-D view draws y down
-    // (image convention) whatever the view coordinates say, so `world` also
-    // carries a y flip: north is up on screen and every logged number stays
-    // in world coordinates.
-    rec.log_static(paths::WORLD, &rerun::ViewCoordinates::RFU())?;
-    rec.log_static(
-        paths::WORLD,
-        &rerun::Transform3D::from_scale([1.0, -1.0, 1.0]),
-    )?;
-    let picture = Scene::world(world, Trails::None, true);
-    scene::log_static(rec, &picture, world.target().position)?;
-    scene::log_marker_style(rec, paths::TARGET, &picture, Role::Target, "target")?;
-    let mut flights = Vec::new();
-    for f in world.flights() {
-        let key = paths::flight(f.name(), f.id);
-        let label = crate::render::scene::flight_label(f.name(), f.id);
-        let color = scene::color(palette::flight_color(f.id));
-        let vehicle = paths::vehicle(&key);
-        scene::log_marker_style(rec, &vehicle, &picture, Role::Vehicle(f.id), &label)?;
-        let heading = paths::heading(&key);
-        rec.log_static(
-            heading.as_str(),
-            &rerun::Arrows2D::update_fields().with_colors([color]),
-        )?;
-        for d in LawMetrics::METRICS {
-            rec.log_static(
-                paths::metric(&key, d.key),
-                &rerun::SeriesLines::new()
-                    .with_colors([color])
-                    .with_names([format!("{} ({label})", d.label)]),
-            )?;
-        }
-        let log = FlightLog {
-            name: label,
-            vehicle,
-            heading,
-            radial_error: paths::radial_error(&key),
-            turn_rate: paths::turn_rate(&key),
-            heading_error: paths::heading_error(&key),
-            first_entry: false,
-            converged: false,
-            inside: vec![false; scenario.obstacles.len()],
-        };
-        for path in [&log.radial_error, &log.turn_rate, &log.heading_error] {
-            rec.log_static(
-                path.as_str(),
-                &rerun::SeriesLines::new()
-                    .with_colors([color])
-                    .with_names([log.name.as_str()]),
-            )?;
-        }
-        flights.push((key, log));
-    }
-    let keys: Vec<String> = flights.iter().map(|(k, _)| k.clone()).collect();
-    blueprint::send(rec, &keys, scenario.dt_s)?;
-    Ok(flights.into_iter().map(|(_, l)| l).collect())
-}
-
-/// The quiver's law and options.
-struct Field<'a> {
-    options: FieldOptions,
-    law: &'a dyn GuidanceLaw,
-}
-
-fn set_time(rec: &RecordingStream, k: u64, dt_s: f64) {
-    rec.set_time_sequence(paths::STEP, k as i64);
-    rec.set_duration_secs(paths::SIM_TIME, k as f64 * dt_s);
-}
-
-fn event(rec: &RecordingStream, level: &str, text: String) -> Result<(), RecordError> {
-    rec.log(
-        paths::EVENTS,
-        &rerun::TextLog::new(text).with_level(level.to_owned()),
-    )?;
-    Ok(())
-}
-
-/// The quiver at the world's current instant: a square of side 6 r
-/// centred on the target, unit arrows coloured by magnitude (log), as the
-/// app draws them.
-fn log_field(rec: &RecordingStream, world: &World, field: &Field<'_>) -> Result<(), RecordError> {
-    let target = world.target();
-    let n = field.options.grid as u32;
-    let half = 3.0 * world.scenario().path_scale();
-    let c = target.position;
-    let grid = QuiverGrid {
-        x: [c.x - half, c.x + half],
-        y: [c.y - half, c.y + half],
-        nx: n,
-        ny: n,
-    };
-    let spec = BatchSpec {
-        config: world.field_config(),
-        target,
-        law: field.law,
-        part: field.options.part,
-    };
-    // Directions only: the laws' magnitudes differ by orders (gvf-sum grows
-    // with the cube of the distance); the colour carries the magnitude.
-    let style = QuiverStyle {
-        arrows: ArrowMode::Unit,
-        ..QuiverStyle::default()
-    };
-    let quiver =
-        Quiver::compute(&spec, &grid, &style).map_err(|e| RecordError::Field(e.to_string()))?;
-    rec.log(paths::FIELD, &scene::arrows(&quiver))?;
-    Ok(())
-}
-
-/// Every declared metric of every law over the samples so far, as series.
-fn log_metrics(rec: &RecordingStream, world: &World) -> Result<(), RecordError> {
-    for f in world.flights() {
-        let m = f.metrics();
-        let key = paths::flight(f.name(), f.id);
-        for d in LawMetrics::METRICS {
-            if let Some(v) = (d.get)(&m) {
-                rec.log(paths::metric(&key, d.key), &rerun::Scalars::single(v))?;
-            }
-        }
-    }
-    Ok(())
-}
-
-/// The run itself: one logged row per entity per step.
-fn fly_logged(
-    rec: &RecordingStream,
-    world: &mut World,
-    flights: Vec<FlightLog>,
-    field: &Field<'_>,
-    interrupt: &AtomicBool,
-) -> Result<Outcome, RecordError> {
-    let scenario = world.scenario().clone();
-    let dt = scenario.dt_s;
-    let total = world.total_steps();
-    let obstacles = scenario.obstacles.clone();
-    let arrow_len = 0.5 * scenario.path_scale();
-    let mut laws = flights;
-    let every = field.options.every_steps(dt);
-    let metrics_every = ((paths::METRICS_EVERY_S / dt).round() as u64).max(1);
-
-    set_time(rec, world.step_index(), dt);
-    for w in feasibility_warnings(&scenario) {
-        event(
-            rec,
-            rerun::TextLogLevel::WARN,
-            format!("warning: {}", w.message),
-        )?;
-    }
-    if every.is_some() {
-        log_field(rec, world, field)?;
-    }
-
-    let mut progress = progress::Progress::new(total);
-    let mut outcome = Outcome::Finished;
-    while !world.is_finished() {
-        if interrupt.load(Ordering::SeqCst) {
-            let k = world.step_index();
-            outcome = Outcome::Interrupted {
-                step: k,
-                total,
-                t_s: world.time(),
-            };
-            event(
-                rec,
-                rerun::TextLogLevel::WARN,
-                format!(
-                    "interrupted (Ctrl-C) at t = {:.1} s, after step {k} of {total}; \
-                     the recording holds every step flown",
-                    world.time()
-                ),
-            )?;
-            break;
-        }
-        world.step();
-        let k = world.step_index();
-        set_time(rec, k, dt);
-        let target = world.target().position;
-        rec.log(paths::TARGET, &rerun::Points2D::new([f2(target)]))?;
-        rec.log(
-            paths::PATH,
-            &rerun::Transform3D::from_translation([target.x as f32, target.y as f32, 0.0]),
-        )?;
-        for (flight, law) in world.flights().iter().zip(&mut laws) {
-            let Some(s) = flight.last else { continue };
-            rec.log(
-                law.vehicle.as_str(),
-                &rerun::Points2D::new([f2(s.position)]),
-            )?;
-            let dir = DVec2::new(s.heading.cos(), s.heading.sin()) * arrow_len;
-            rec.log(
-                law.heading.as_str(),
-                &rerun::Arrows2D::from_vectors([f2(dir)]).with_origins([f2(s.position)]),
-            )?;
-            rec.log(
-                law.radial_error.as_str(),
-                &rerun::Scalars::single(s.radial_error),
-            )?;
-            rec.log(law.turn_rate.as_str(), &rerun::Scalars::single(s.turn_rate))?;
-            let heading_error = s
-                .commanded_heading
-                .map_or(0.0, |c| wrap_angle(c - s.heading));
-            rec.log(
-                law.heading_error.as_str(),
-                &rerun::Scalars::single(heading_error),
-            )?;
-
-            let m = flight.metrics();
-            if !law.first_entry
-                && let Some(t) = m.first_entry_time_s
-            {
-                law.first_entry = true;
-                event(
-                    rec,
-                    rerun::TextLogLevel::INFO,
-                    format!(
-                        "{}: first entered the band |e| ≤ ε at t = {t:.1} s",
-                        law.name
-                    ),
-                )?;
-            }
-            if !law.converged
-                && let Some(t) = m.convergence_time_s
-            {
-                law.converged = true;
-                // Stamped where it happened (the start of the settled
-                // window), not where it was detected one orbit later.
-                let j = (t / dt).round() as u64;
-                set_time(rec, j, dt);
-                event(
-                    rec,
-                    rerun::TextLogLevel::INFO,
-                    format!(
-                        "{}: converged (settled in the band for one orbit) at t = {t:.1} s; \
-                         detected at t = {:.1} s",
-                        law.name, s.t
-                    ),
-                )?;
-                set_time(rec, k, dt);
-            }
-            for (i, o) in obstacles.iter().enumerate() {
-                let inside = (s.position - o.center).length() < o.radius;
-                if inside != law.inside[i] {
-                    law.inside[i] = inside;
-                    let verb = if inside { "entered" } else { "left" };
-                    event(
-                        rec,
-                        rerun::TextLogLevel::WARN,
-                        format!(
-                            "{}: {verb} obstacle {i}'s radius R = {} at t = {:.1} s",
-                            law.name, o.radius, s.t
-                        ),
-                    )?;
-                }
-            }
-        }
-        if every.is_some_and(|e| k.is_multiple_of(e)) {
-            log_field(rec, world, field)?;
-        }
-        if k.is_multiple_of(metrics_every) || world.is_finished() {
-            log_metrics(rec, world)?;
-        }
-        progress.update(k, world.time());
-    }
-    progress.finish();
-
-    let table = RunReport::new(world).to_table();
-    let heading = match outcome {
-        Outcome::Finished => "final metrics".to_owned(),
-        Outcome::Interrupted { step, total, .. } => {
-            format!("metrics over the {step} of {total} steps flown before the interruption")
-        }
-    };
-    event(
-        rec,
-        rerun::TextLogLevel::INFO,
-        format!("{heading}:\n{table}"),
-    )?;
-    Ok(outcome)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn field_options_are_checked() {
-        assert!(FieldOptions::default().validate().is_ok());
+        let seed = crate::presets::load_scenario("seed-pulse")
+            .expect("preset")
+            .scenario;
+        let trefoil = crate::presets::load_scenario("trefoil")
+            .expect("preset")
+            .scenario;
+        assert!(FieldOptions::default().validate(&seed).is_ok());
+        assert!(
+            FieldOptions::default().validate(&trefoil).is_ok(),
+            "the first law flies"
+        );
+        assert_eq!(
+            FieldOptions::default().law_for(&trefoil),
+            LawKind::GvfParametric
+        );
+        let normalized = FieldOptions {
+            law: Some(LawKind::GvfNormalized),
+            ..FieldOptions::default()
+        };
+        assert!(matches!(
+            normalized.validate(&trefoil),
+            Err(RecordError::FieldLaw { .. })
+        ));
         let bad_part = FieldOptions {
-            law: LawKind::Lyapunov,
+            law: Some(LawKind::Lyapunov),
             part: Part::Circulation,
             ..FieldOptions::default()
         };
-        assert!(matches!(bad_part.validate(), Err(RecordError::Field(_))));
+        assert!(matches!(
+            bad_part.validate(&seed),
+            Err(RecordError::FieldPart { .. })
+        ));
         for grid in [0, MAX_FIELD_GRID + 1] {
             let o = FieldOptions {
                 grid,
                 ..FieldOptions::default()
             };
-            assert!(o.validate().is_err(), "grid {grid}");
+            assert!(o.validate(&seed).is_err(), "grid {grid}");
         }
         for every_s in [-1.0, f64::NAN, f64::INFINITY] {
             let o = FieldOptions {
                 every_s,
                 ..FieldOptions::default()
             };
-            assert!(o.validate().is_err(), "every {every_s}");
+            assert!(o.validate(&seed).is_err(), "every {every_s}");
         }
     }
 
@@ -821,7 +539,7 @@ mod tests {
     #[test]
     fn input_errors_map_to_exit_2() {
         assert!(RecordError::NoViewer.is_input());
-        assert!(RecordError::Field(String::new()).is_input());
+        assert!(RecordError::FieldGrid(0).is_input());
         let finish = RecordError::Finish {
             path: PathBuf::from("x"),
             source: std::io::Error::other("disk full"),
@@ -846,7 +564,7 @@ mod tests {
     #[test]
     fn summary_says_where_how_big_how_long() {
         let s = RecordSummary {
-            outcome: Outcome::Interrupted {
+            outcome: RecordingEnd::Interrupted {
                 step: 12,
                 total: 3000,
                 t_s: 1.2,

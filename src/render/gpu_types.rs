@@ -4,22 +4,8 @@
 
 use bytemuck::{Pod, Zeroable};
 
-/// Number of control points of the colormap table in [`Globals::lut`].
-pub const LUT_LEN: usize = 33;
-
-/// One arrow of the quiver: an instance (WGSL `ArrowInstance`, 24 bytes).
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
-pub struct ArrowInstance {
-    /// The grid point (the arrow's middle), world coordinates.
-    pub position: [f32; 2],
-    /// The field vector there (its direction is drawn; zero: no arrow).
-    pub vector: [f32; 2],
-    /// `|vector|`, the horizontal length, for colour and scaled length.
-    pub magnitude: f32,
-    /// Padding to a multiple of 8 bytes.
-    pub _pad: f32,
-}
+pub use crate::picture::colormap::LUT_LEN;
+pub use crate::picture::quiver::ArrowInstance;
 
 /// One straight line segment, width in pixels (WGSL `LineInstance`, 48 bytes).
 #[repr(C)]

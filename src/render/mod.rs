@@ -1,25 +1,10 @@
-//! Pictures of a world: one description of what a world looks like, and
-//! the outputs that draw it.
-//!
-//! # The description (plain data, no GPU, egui or rerun)
-//! - [`scene`]: the [`Scene`] — the path (standoff circle) and its ±ε band,
-//!   the obstacles with their half-activation ring, the target and its
-//!   trail, each flight's vehicle and trail, labels and the legend — built
-//!   from a [`crate::sim::World`] by [`Scene::world`]; every item says what
-//!   it is ([`Role`]).
-//! - [`quiver`]: the arrows of a guidance field on a grid ([`Quiver`]),
-//!   computed on the CPU by [`crate::field::batch`] in f32 (exactly the
-//!   field `src/field` computes), for any [`crate::field::GuidanceLaw`];
-//!   how every output sizes, colours and shapes an arrow ([`quiver::ARROW`],
-//!   [`quiver::lod_for_length`]).
-//! - [`palette`]: every colour, flights by [`crate::sim::FlightId`];
-//!   [`colormap`]: viridis for the magnitudes.
-//! - [`view`]: the one view transform ([`WorldView`]: which world rectangle
-//!   fills the picture); [`figure`]: a [`WorldFrame`] (view, quiver, scene)
-//!   and the [`Figure`] a PNG puts around it.
+//! Drawing a picture of a world: the plain description in
+//! [`crate::picture`] (scene, quiver, palette, view, figure) drawn on the
+//! GPU (wgpu) or with egui's painter, in the app and offscreen for PNGs.
+//! Everything here needs the feature `app`.
 //!
 //! # The outputs
-//! - The GPU renderer ([`renderer`], [`app`]): [`WorldRenderer`] holds the
+//! - The GPU renderer ([`renderer`], [`callback`]): [`WorldRenderer`] holds the
 //!   pipelines and buffers (grown by capacity, never recreated per frame);
 //!   [`WorldRenderer::prepare`] turns a frame into its vertex records and
 //!   uploads them, [`WorldRenderer::paint`] draws. In the app a
@@ -30,7 +15,7 @@
 //!   a 64² one on lavapipe, whose cost is per primitive).
 //! - egui's painter ([`painter`]), where there is no GPU renderer: the same
 //!   triangles on the CPU, in one mesh.
-//! - Offscreen ([`offscreen`]): a [`Figure`] through egui-wgpu into a
+//! - Offscreen ([`offscreen`]): a [`Figure`](crate::picture::Figure) through egui-wgpu into a
 //!   texture, read back as RGBA8 (what a PNG holds); [`overlay`] draws the
 //!   text around and over the plot (axes, title, colour bar, legend,
 //!   labels) for the app and the PNG alike.
@@ -39,10 +24,10 @@
 //!
 //! ```ignore
 //! // Once, in the app's constructor:
-//! circumnav::render::app::install(cc.wgpu_render_state.as_ref()?);
+//! circumnav::render::callback::install(cc.wgpu_render_state.as_ref()?);
 //! // Each frame:
 //! let view = WorldView::fit(center, half_width, rect.size().into());
-//! let quiver = Quiver::compute(&BatchSpec { config, target, law, part },
+//! let quiver = Quiver::compute(&BulkSpec { config, target, law, part },
 //!                              &QuiverGrid::covering(&view, 64), &QuiverStyle::default())?;
 //! let scene = Scene::world(world, Trails::Given { target, flights }, true);
 //! let frame = WorldFrame { view, quiver: Some(quiver), scene };
@@ -57,33 +42,18 @@
 //! `Color32` hold them; the shaders convert when the target format is an
 //! `*Srgb` one.
 
-// The description of a picture: plain data (glam and colours), built
-// without a GPU, egui or rerun; the recorder and the sweeps use it too.
-pub mod colormap;
-pub mod figure;
+// Drawing a picture (the plain data of [`crate::picture`]): wgpu (the GPU
+// renderer, offscreen PNGs) and egui (the painter, the text around the
+// plot), for the app and `circumnav field`.
+pub mod callback;
 pub mod gpu_types;
-pub mod palette;
-pub mod quiver;
-pub mod scene;
-pub mod view;
-
-// Drawing it: wgpu (the GPU renderer, offscreen PNGs) and egui (the
-// painter, the text around the plot), for the app and `circumnav field`.
-pub mod app;
-pub mod basin;
-pub mod cli;
 pub mod offscreen;
 pub mod overlay;
 pub mod painter;
 pub mod renderer;
 
-pub use app::WorldCallback;
-pub use colormap::ColorScale;
-pub use figure::{ColorLegend, Figure, WorldFrame};
-pub use quiver::{ArrowMode, Quiver, QuiverGrid, QuiverStyle};
+pub use callback::WorldCallback;
 pub use renderer::WorldRenderer;
-pub use scene::{Role, Scene};
-pub use view::WorldView;
 
 /// The WGSL sources, as compiled into the binary (the naga test validates
 /// every one).
@@ -116,12 +86,9 @@ pub enum RenderError {
         /// The adapter's `max_texture_dimension_2d`.
         max: u32,
     },
-    /// A quiver grid of 0 or above [`quiver::MAX_GRID`] points a side.
-    #[error("grid {0} is not allowed: it must be 1 to {max} arrows a side", max = quiver::MAX_GRID)]
-    BadGrid(u32),
-    /// The part does not exist for the law, or the slices mismatch.
+    /// The quiver could not be computed (a bad grid, a part the law lacks).
     #[error(transparent)]
-    Batch(#[from] crate::field::batch::BatchError),
+    Quiver(#[from] crate::picture::quiver::QuiverError),
     /// Reading the picture back failed.
     #[error("reading the picture back from the GPU failed: {0}")]
     Readback(String),

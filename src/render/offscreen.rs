@@ -3,17 +3,14 @@
 //! same [`super::WorldCallback`] the app uses (or egui's painter, as the
 //! app's fallback draws it), and read back as RGBA8.
 
-use std::io::Write as _;
-use std::path::Path;
 use std::sync::Arc;
 
 use eframe::egui::{self, Rect, pos2, vec2};
 use eframe::egui_wgpu::{self, wgpu};
-use image::ImageEncoder as _;
 
 use super::overlay::{self, AxesStyle};
-use super::{Figure, RenderError, WorldCallback, WorldRenderer, painter};
-use crate::output::AtomicFile;
+use super::{RenderError, WorldCallback, WorldRenderer, painter};
+use crate::picture::Figure;
 
 /// The offscreen colour format: 8-bit RGBA holding sRGB-encoded values, as
 /// a PNG does (no conversion on the way out).
@@ -64,7 +61,7 @@ impl Gpu {
             ..Default::default()
         }))
         .map_err(|e| RenderError::Device(e.to_string()))?;
-        if !super::app::supports(&adapter, &device) {
+        if !super::callback::supports(&adapter, &device) {
             return Err(RenderError::Device(format!(
                 "{} cannot run the renderer (no storage buffers in vertex shaders); use \
                  Vulkan, e.g. Mesa's lavapipe",
@@ -397,25 +394,4 @@ impl OffscreenRenderer {
         self.readback.unmap();
         Ok(out)
     }
-}
-
-/// Encodes `image` as PNG into `file` and moves it into place.
-pub fn write_png(image: &image::RgbaImage, mut file: AtomicFile) -> std::io::Result<()> {
-    {
-        let enc = image::codecs::png::PngEncoder::new(&mut file);
-        enc.write_image(
-            image.as_raw(),
-            image.width(),
-            image.height(),
-            image::ExtendedColorType::Rgba8,
-        )
-        .map_err(std::io::Error::other)?;
-    }
-    file.flush()?;
-    file.commit()
-}
-
-/// Encodes `image` as PNG at `path` (atomically).
-pub fn save_png(image: &image::RgbaImage, path: &Path) -> std::io::Result<()> {
-    write_png(image, AtomicFile::create(path)?)
 }

@@ -5,12 +5,12 @@
 
 use eframe::egui::{self, Align2, Color32, FontId, Pos2, Rect, Stroke, pos2, vec2};
 
-use super::colormap;
-use super::figure::{ColorLegend, world_axis_labels};
 use super::painter::to_color32;
-use super::palette::{self, Rgba};
-use super::scene::Label;
-use super::view::{WorldView, nice_ticks, tick_label};
+use crate::picture::colormap;
+use crate::picture::figure::{ColorLegend, world_axis_labels};
+use crate::picture::palette::{self, Rgba};
+use crate::picture::scene::Label;
+use crate::picture::view::{WorldView, nice_ticks, tick_label};
 
 /// How the axes look.
 #[derive(Clone, Debug)]

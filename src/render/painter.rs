@@ -8,14 +8,14 @@
 use eframe::egui::{self, Color32, Pos2, Rect, Shape, pos2};
 use glam::DVec2;
 
-use super::figure::WorldFrame;
-use super::palette::Rgba;
-use super::quiver::{ARROW, Lod, Quiver};
-use super::view::WorldView;
+use crate::picture::figure::WorldFrame;
+use crate::picture::palette::Rgba;
+use crate::picture::quiver::{ARROW, Lod, Quiver};
+use crate::picture::view::WorldView;
 
 /// A palette colour as egui's `Color32`.
 pub fn to_color32(c: Rgba) -> Color32 {
-    let [r, g, b, a] = super::palette::to_u8(c);
+    let [r, g, b, a] = crate::picture::palette::to_u8(c);
     Color32::from_rgba_unmultiplied(r, g, b, a)
 }
 

@@ -7,11 +7,11 @@
 
 use eframe::wgpu;
 
-use super::colormap::{self, ColorScale};
 use super::gpu_types::{ArrowInstance, Globals, LineInstance, MarkerVertex};
-use super::quiver::{ARROW, ArrowMode, Lod};
-use super::scene::Scene;
-use super::{WorldFrame, WorldView};
+use crate::picture::colormap::{self, ColorScale};
+use crate::picture::quiver::{ARROW, ArrowMode, Lod};
+use crate::picture::scene::Scene;
+use crate::picture::{WorldFrame, WorldView};
 
 /// A vertex/instance buffer that grows by capacity.
 struct GrowBuffer {

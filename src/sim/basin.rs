@@ -14,7 +14,7 @@ use glam::DVec2;
 use crate::field::LawKind;
 use crate::field::path::ShapeKind;
 
-use super::batch::{BatchError, BatchSetup, FlyOptions, Outcome, Precision, Start, Verdict};
+use super::batch::{BatchError, BatchSetup, FlightOutcome, FlyOptions, Precision, Start, Verdict};
 use super::scenario::Scenario;
 
 /// The largest `--grid`.
@@ -32,19 +32,19 @@ pub const CSV_ROW_BYTES: f64 = 90.0;
 /// Why a basin was not computed.
 #[derive(Debug, thiserror::Error)]
 pub enum BasinError {
-    /// `--grid` outside 1 to [`MAX_GRID`].
-    #[error("--grid {0}: must be 1 to {MAX_GRID}")]
+    /// Cells a side outside 1 to [`MAX_GRID`].
+    #[error("{0} cells a side: must be 1 to {MAX_GRID}")]
     Grid(u32),
-    /// `--headings` outside 1 to [`MAX_HEADINGS`].
-    #[error("--headings {0}: must be 1 to {MAX_HEADINGS}")]
+    /// Headings per cell outside 1 to [`MAX_HEADINGS`].
+    #[error("{0} headings per cell: must be 1 to {MAX_HEADINGS}")]
     Headings(u32),
     /// An extent with `x0 ≥ x1` or `y0 ≥ y1`, or not finite.
-    #[error("--extent {0:?}: must be finite with x0 < x1 and y0 < y1")]
+    #[error("extent {0:?}: must be finite with x0 < x1 and y0 < y1")]
     Extent([f64; 4]),
     /// The run is too big.
     #[error(
         "{starts} starts × {laws} law(s) × {steps} steps = {estimate:.3e} vehicle-steps: \
-         more than the {MAX_VEHICLE_STEPS:e} allowed (lower --grid, --headings or --duration)"
+         more than the {MAX_VEHICLE_STEPS:e} allowed (fewer cells, headings or steps)"
     )]
     TooManySteps {
         /// Starts per law.
@@ -59,7 +59,7 @@ pub enum BasinError {
     /// The CSV would be too big.
     #[error(
         "the CSV would have {rows} rows, about {estimate:.2e} bytes: more than the {MAX_CSV_BYTES:e} \
-         allowed (lower --grid or --headings, or leave out --csv)"
+         allowed (fewer cells or headings, or no CSV)"
     )]
     CsvTooBig {
         /// Rows (starts × laws).
@@ -209,12 +209,12 @@ pub struct Basin {
     /// The starts flown.
     pub grid: BasinGrid,
     /// One outcome per start, in [`BasinGrid::starts`]'s order.
-    pub outcomes: Vec<Outcome>,
+    pub outcomes: Vec<FlightOutcome>,
 }
 
 impl Basin {
     /// The outcomes of cell `(ix, iy)`, one per heading.
-    pub fn cell(&self, ix: u32, iy: u32) -> &[Outcome] {
+    pub fn cell(&self, ix: u32, iy: u32) -> &[FlightOutcome] {
         let k = self.grid.headings as usize;
         let i = (iy as usize * self.grid.grid as usize + ix as usize) * k;
         &self.outcomes[i..i + k]

@@ -82,7 +82,7 @@ pub struct Start {
 
 /// What one flight of a batch came to.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Outcome {
+pub struct FlightOutcome {
     /// The verdict.
     pub verdict: Verdict,
     /// §7's settled convergence time `t_j` of a converged flight (`None`
@@ -285,10 +285,10 @@ impl BatchSetup {
         options: &FlyOptions,
         progress: Option<&AtomicU64>,
         interrupt: Option<&AtomicBool>,
-    ) -> Result<Vec<Outcome>, BatchError> {
+    ) -> Result<Vec<FlightOutcome>, BatchError> {
         let steps = options.steps.unwrap_or(self.steps).min(self.steps);
         let f32_path = options.precision == Precision::F32 && self.has_f32_path();
-        let chunks: Vec<Option<Vec<Outcome>>> = starts
+        let chunks: Vec<Option<Vec<FlightOutcome>>> = starts
             .par_chunks(CHUNK_LANES)
             .map(|chunk| {
                 if interrupt.is_some_and(|i| i.load(Ordering::Relaxed)) {
@@ -325,7 +325,7 @@ impl BatchSetup {
     }
 
     /// The world's step, vehicle by vehicle (maths §5.2), in f64.
-    fn fly_chunk_f64(&self, starts: &[Start], steps: u64, stop: bool) -> Vec<Outcome> {
+    fn fly_chunk_f64(&self, starts: &[Start], steps: u64, stop: bool) -> Vec<FlightOutcome> {
         let law: &dyn GuidanceLaw = self.law.law();
         let v = self.vehicle;
         let dt = self.dt_s;
@@ -405,7 +405,7 @@ impl BatchSetup {
             .collect()
     }
 
-    fn outcome(&self, t: &Tracker, position: DVec2, heading: f64, steps: u64) -> Outcome {
+    fn outcome(&self, t: &Tracker, position: DVec2, heading: f64, steps: u64) -> FlightOutcome {
         let verdict = if t.collided {
             Verdict::Collided
         } else if t.converged.is_some() {
@@ -413,7 +413,7 @@ impl BatchSetup {
         } else {
             Verdict::NotConverged
         };
-        Outcome {
+        FlightOutcome {
             verdict,
             convergence_time_s: t
                 .converged
@@ -428,12 +428,12 @@ impl BatchSetup {
 
     /// The fast path: the circle's laws in f32, other implicit paths in
     /// f64.
-    fn fly_chunk_f32(&self, starts: &[Start], steps: u64, stop: bool) -> Vec<Outcome> {
+    fn fly_chunk_f32(&self, starts: &[Start], steps: u64, stop: bool) -> Vec<FlightOutcome> {
         let cfg = &self.config;
         let path = cfg.path();
         let circle = cfg.circle_radius().is_some();
         let obstacles = !cfg.obstacles.is_empty();
-        let run = |s: &Self| -> Vec<Outcome> {
+        let run = |s: &Self| -> Vec<FlightOutcome> {
             match (self.law, self.law.gvf_mode(), circle) {
                 (LawKind::GvfParametric, _, _) => s.fly_chunk_f64(starts, steps, stop),
                 (kind, _, true) => {
@@ -499,7 +499,7 @@ impl BatchSetup {
         stop: bool,
         make: impl Fn(&TargetState) -> F,
         law: L,
-    ) -> Vec<Outcome>
+    ) -> Vec<FlightOutcome>
     where
         L: Fn(&F, V2<T>) -> V2<T>,
     {

@@ -190,8 +190,8 @@ crate::decl::metrics! {
         steady_saturated_fraction: "steady saturated frac.", "1", 3, "the steady window has not started", sweeps: true,
         /// The largest |e_k| over t_k ≥ `peak_after_s`.
         peak_abs_error: "peak |error|", "length", 4, "", sweeps: true,
-        /// Ground distance flown.
-        path_length: "path length", "length", 2, "", sweeps: true,
+        /// Ground distance flown (not the path's length).
+        distance_flown: "distance flown", "length", 2, "", sweeps: true,
         /// Lyapunov `exact` mode: the share of steps that fell back to `add`.
         exact_fallback_fraction: "exact fallback frac.", "1", 3, "the law is not Lyapunov in `exact` mode", sweeps: true,
         /// The share of the path (360 bins of equal arclength) passed within ε during the steady window (maths §10.8).
@@ -218,7 +218,7 @@ pub struct MetricsAccumulator {
     peak_abs_error: f64,
     min_distance: Vec<f64>,
     inside_steps: Vec<u64>,
-    path_length: f64,
+    distance_flown: f64,
     fallbacks: u64,
     coverage: Coverage,
 }
@@ -292,7 +292,7 @@ impl MetricsAccumulator {
             peak_abs_error: 0.0,
             min_distance: vec![f64::INFINITY; n],
             inside_steps: vec![0; n],
-            path_length: 0.0,
+            distance_flown: 0.0,
             fallbacks: 0,
             coverage: Coverage::new(),
         }
@@ -345,7 +345,7 @@ impl MetricsAccumulator {
                 self.inside_steps[i] += 1;
             }
         }
-        self.path_length += s.step_length;
+        self.distance_flown += s.step_length;
         self.fallbacks += u64::from(s.exact_fallback);
     }
 
@@ -382,7 +382,7 @@ impl MetricsAccumulator {
             steady_saturated_fraction: steady
                 .then(|| self.steady.saturated as f64 / self.steady.count as f64),
             peak_abs_error: Some(self.peak_abs_error),
-            path_length: Some(self.path_length),
+            distance_flown: Some(self.distance_flown),
             exact_fallback_fraction: self
                 .setup
                 .reports_fallback
@@ -463,7 +463,7 @@ mod tests {
         assert_eq!(m.steady_max_error, Some(0.2));
         // Peak counts t_k ≥ 1.0, i.e. k ≥ 2.
         assert_eq!(m.peak_abs_error, Some(0.5));
-        assert_eq!(m.path_length, Some(9.0));
+        assert_eq!(m.distance_flown, Some(9.0));
     }
 
     #[test]

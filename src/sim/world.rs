@@ -67,11 +67,11 @@ pub struct Flight {
     pub eta: Option<f64>,
     /// In a formation: the field's constants and airspeed this vehicle
     /// flies now (its radius or speed corrected, maths §12).
-    own: Option<Box<Own>>,
+    own: Option<Box<OwnConstants>>,
 }
 
 /// A formation vehicle's own constants, rewritten each step.
-struct Own {
+struct OwnConstants {
     config: FieldConfig,
     speed: f64,
     command: Command,
@@ -459,7 +459,7 @@ impl World {
                     series: None,
                     eta,
                     own: plan.as_ref().map(|p| {
-                        Box::new(Own {
+                        Box::new(OwnConstants {
                             config: config.clone(),
                             speed: v.speed,
                             command: Command {

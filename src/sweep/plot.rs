@@ -7,12 +7,11 @@
 
 use glam::DVec2;
 
-use crate::render::colormap::{ColorScale, viridis};
+use crate::picture::colormap::{ColorScale, viridis};
+use crate::picture::scene::Marker;
+use crate::picture::{ColorLegend, Figure, Role, Scene, WorldFrame, WorldView, palette};
+use crate::render::RenderError;
 use crate::render::offscreen::{Gpu, OffscreenRenderer};
-use crate::render::scene::Marker;
-use crate::render::{
-    ColorLegend, Figure, RenderError, Role, Scene, WorldFrame, WorldView, palette,
-};
 
 use super::{PointResult, Sweep, metric_value};
 
@@ -116,7 +115,7 @@ fn line_figure(sweep: &Sweep, results: &[PointResult], metric: &str) -> Figure {
         scene.rect(Role::Plot, a, b, palette::SHADE);
     }
     for (li, law) in sweep.base.laws.iter().enumerate() {
-        let color = palette::law_color(li);
+        let color = palette::law_color(*law);
         // Gaps where the metric is null.
         let mut run: Vec<DVec2> = Vec::new();
         for (i, r) in results.iter().enumerate() {

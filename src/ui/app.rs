@@ -13,21 +13,20 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
-use egui::{Color32, RichText};
+use egui::RichText;
 
-use crate::field::Obstacle;
 use crate::presets;
 use crate::sim::{Leg, Scenario, World};
 
-use super::bench::{Bench, BenchAction, BenchConfig};
+use super::bench::{Bench, BenchConfig};
 use super::commands::Command;
 use super::controls::{self, ControlsInput};
 use super::plots;
-use super::state::{
-    CustomLaws, Flying, RunMode, SIM_SPEED_RANGE, Settings, quiver_law, quiver_part,
-};
+use super::state::{CustomLaws, Flying, RunMode, SIM_SPEED_RANGE, Settings};
 use super::world_view::{self, SceneInput, WorldViewState};
-use crate::render::WorldView;
+use crate::picture::WorldView;
+use crate::picture::palette;
+use crate::render::painter::to_color32;
 
 /// The key of the settings in eframe's store.
 pub const SETTINGS_KEY: &str = "circumnav-settings";
@@ -79,40 +78,40 @@ impl Default for AppOptions {
     }
 }
 
-type ScreenshotSlot = Arc<Mutex<Option<Arc<egui::ColorImage>>>>;
+pub(super) type ScreenshotSlot = Arc<Mutex<Option<Arc<egui::ColorImage>>>>;
 
 /// The app.
 pub struct App {
-    settings: Settings,
-    persistence: Persistence,
-    scenario: Scenario,
-    base_legs: Vec<Leg>,
-    source: String,
-    custom_laws: CustomLaws,
-    flying: Flying,
-    mode: RunMode,
-    accumulator_s: f64,
-    end_mark: Option<f64>,
-    past_end: bool,
-    selected: Option<usize>,
-    path_text: String,
+    pub(super) settings: Settings,
+    pub(super) persistence: Persistence,
+    pub(super) scenario: Scenario,
+    pub(super) base_legs: Vec<Leg>,
+    pub(super) source: String,
+    pub(super) custom_laws: CustomLaws,
+    pub(super) flying: Flying,
+    pub(super) mode: RunMode,
+    pub(super) accumulator_s: f64,
+    pub(super) end_mark: Option<f64>,
+    pub(super) past_end: bool,
+    pub(super) selected: Option<usize>,
+    pub(super) path_text: String,
     /// The expression box's text (what was typed, parsed or not).
-    phi_text: String,
+    pub(super) phi_text: String,
     /// Why the typed φ does not parse (the last good path flies on).
-    phi_error: Option<String>,
-    message: Option<(bool, String)>,
-    view_state: WorldViewState,
-    gpu: bool,
-    exit_after_s: Option<f64>,
-    screenshot_path: Option<PathBuf>,
-    screenshot: ScreenshotSlot,
+    pub(super) phi_error: Option<String>,
+    pub(super) message: Option<(bool, String)>,
+    pub(super) view_state: WorldViewState,
+    pub(super) gpu: bool,
+    pub(super) exit_after_s: Option<f64>,
+    pub(super) screenshot_path: Option<PathBuf>,
+    pub(super) screenshot: ScreenshotSlot,
     /// When the screenshot was asked for (only to give up on it).
-    screenshot_requested: Option<Instant>,
-    closing: bool,
-    bench: Option<Bench>,
+    pub(super) screenshot_requested: Option<Instant>,
+    pub(super) closing: bool,
+    pub(super) bench: Option<Bench>,
     /// What the user should know about the adapter (a software
     /// rasterizer), until dismissed.
-    notice: Option<String>,
+    pub(super) notice: Option<String>,
 }
 
 impl App {
@@ -146,7 +145,7 @@ impl App {
             Some(_) if painter_only => false,
             // `install` declines devices the renderer cannot use; then egui's
             // painter draws the quiver and the scene.
-            Some(rs) => crate::render::app::install(rs),
+            Some(rs) => crate::render::callback::install(rs),
             None => false,
         };
         let notice = cc.wgpu_render_state.as_ref().and_then(|rs| {
@@ -331,257 +330,6 @@ impl App {
         self.view_state.gpu_quiver
     }
 
-    /// Applies a command now (what the panels' commands go through).
-    pub fn apply(&mut self, cmd: Command) {
-        match cmd {
-            Command::SetParam(p, v) => {
-                let Some(slider) = p.info().meta.slider else {
-                    return;
-                };
-                if !v.is_finite() {
-                    return;
-                }
-                let v = v.clamp(slider.lo, slider.hi);
-                // The target speed scales the legs as loaded, so passing
-                // through 0 loses nothing of their shape.
-                let base = (p.to_string() == "target.speed").then(|| self.base_legs.clone());
-                self.edit(|s| {
-                    if let Some(legs) = base.filter(|b| b.len() == s.target.legs.len()) {
-                        s.target.legs = legs;
-                    }
-                    if let Err(e) = p.set(s, v) {
-                        debug_assert!(false, "slider {p}: {e}");
-                    }
-                });
-            }
-            Command::SetChoice(path, name) => self.edit(|s| {
-                if let Err(e) = crate::sim::params::set_choice(s, &path, &name) {
-                    debug_assert!(false, "choice {path}: {e}");
-                }
-            }),
-            Command::SetShape(kind) => {
-                let scale = self.scenario.path_scale();
-                self.edit(|s| {
-                    s.path = s.path.reshaped(kind, scale);
-                    s.guidance.standoff_radius = (kind == crate::field::path::ShapeKind::Circle)
-                        .then(|| s.guidance.standoff_radius.unwrap_or(scale));
-                    let kept: Vec<_> = s.laws.iter().copied().filter(|l| l.flies(kind)).collect();
-                    s.laws = if kept.is_empty() {
-                        crate::field::LawKind::ALL
-                            .into_iter()
-                            .filter(|l| l.flies(kind))
-                            .collect()
-                    } else {
-                        kept
-                    };
-                });
-                self.phi_text = self.scenario.path.phi.clone();
-                self.phi_error = None;
-            }
-            Command::SetPhi(text) => {
-                self.phi_text = text.clone();
-                let mut candidate = self.scenario.clone();
-                candidate.path.phi = text;
-                match candidate.validate("the expression box") {
-                    Ok(()) => {
-                        self.phi_error = None;
-                        let phi = candidate.path.phi;
-                        self.edit(|s| s.path.phi = phi);
-                    }
-                    Err(e) => self.phi_error = Some(e.to_string()),
-                }
-            }
-            Command::SetLawFlown(law, on) => self.edit(|s| {
-                let mut laws: Vec<_> = crate::field::LawKind::ALL
-                    .into_iter()
-                    .filter(|l| if *l == law { on } else { s.laws.contains(l) })
-                    .collect();
-                if laws.is_empty() {
-                    laws = s.laws.clone();
-                }
-                s.laws = laws;
-            }),
-            Command::MoveObstacle { index, to } => {
-                if to.is_finite() {
-                    self.edit(|s| {
-                        if let Some(o) = s.obstacles.get_mut(index) {
-                            o.center = to;
-                        }
-                    });
-                }
-            }
-            Command::AddObstacle { at } => {
-                if at.is_finite() {
-                    let (lo, hi) = obstacle_radius_range();
-                    let r = (self.scenario.path_scale() * 0.6).clamp(lo * 10.0, hi / 2.0);
-                    let like = self.scenario.obstacles.last().copied();
-                    self.edit(|s| {
-                        s.obstacles.push(Obstacle {
-                            center: at,
-                            radius: like.map_or(r, |o| o.radius),
-                            weight: like.map_or(50.0, |o| o.weight),
-                            inner_radius: Obstacle::DEFAULT_INNER_RADIUS,
-                            activation: like.map_or_else(Default::default, |o| o.activation),
-                        });
-                    });
-                    self.selected = Some(self.scenario.obstacles.len().saturating_sub(1));
-                }
-            }
-            Command::ResizeObstacle { index, radius } => {
-                if radius.is_finite() {
-                    let (lo, hi) = obstacle_radius_range();
-                    let r = radius.clamp(lo, hi);
-                    self.edit(|s| {
-                        if let Some(o) = s.obstacles.get_mut(index) {
-                            o.radius = r;
-                            o.inner_radius = o.inner_radius.min(r * 0.5);
-                        }
-                    });
-                }
-            }
-            Command::DeleteObstacle { index } => {
-                if index < self.scenario.obstacles.len() {
-                    self.edit(|s| {
-                        s.obstacles.remove(index);
-                    });
-                    self.selected = None;
-                }
-            }
-            Command::Select(i) => {
-                self.selected = i.filter(|i| *i < self.scenario.obstacles.len());
-            }
-            Command::LoadPreset(name) => match presets::preset(&name) {
-                Some(Ok(s)) => self.load(s, format!("preset:{name}")),
-                Some(Err(e)) => self.message = Some((true, e.to_string())),
-                None => self.message = Some((true, format!("no preset named `{name}`"))),
-            },
-            Command::LoadFile(path) => {
-                if path.is_empty() {
-                    self.message = Some((true, "type a scenario file's path first".to_owned()));
-                } else {
-                    match presets::load_scenario(&path) {
-                        Ok(l) => self.load(l.scenario, l.source),
-                        Err(e) => {
-                            self.message =
-                                Some((true, format!("{e}\n(the current scenario is unchanged)")));
-                        }
-                    }
-                }
-            }
-            Command::SaveFile(path) => self.save_scenario(&path),
-            Command::Reset => {
-                self.flying = Flying::new(&self.scenario, &self.custom_laws, 0);
-                self.end_mark = None;
-                self.past_end = false;
-                self.accumulator_s = 0.0;
-            }
-            Command::Play => {
-                if self.end_mark.is_some() {
-                    self.past_end = true;
-                    self.end_mark = None;
-                }
-                self.mode = RunMode::Running;
-            }
-            Command::Pause => {
-                self.mode = RunMode::Paused;
-                self.accumulator_s = 0.0;
-            }
-            Command::Step => {
-                self.mode = RunMode::Paused;
-                self.accumulator_s = 0.0;
-                if self.end_mark.is_some() {
-                    self.past_end = true;
-                    self.end_mark = None;
-                }
-                self.flying.step();
-            }
-            Command::Continue => {
-                self.past_end = true;
-                self.end_mark = None;
-                self.mode = RunMode::Running;
-            }
-            Command::SetSimSpeed(x) => {
-                if x.is_finite() {
-                    self.settings.view.sim_speed =
-                        x.clamp(*SIM_SPEED_RANGE.start(), *SIM_SPEED_RANGE.end());
-                }
-            }
-            Command::SetQuiver(name, part) => {
-                let law = quiver_law(&self.flying.world, &name);
-                self.settings.view.quiver_part = quiver_part(law, part);
-                self.settings.view.quiver_law = law.name().to_owned();
-            }
-            Command::ResetView => self.view_state.fit_requested = true,
-        }
-    }
-
-    /// Edits a copy of the scenario; if it validates it replaces the
-    /// scenario and the world is re-flown to the current step, else the
-    /// error is shown and nothing changes.
-    fn edit(&mut self, f: impl FnOnce(&mut Scenario)) {
-        let mut s = self.scenario.clone();
-        f(&mut s);
-        if s == self.scenario {
-            return;
-        }
-        match s.validate("edited scenario") {
-            Ok(()) => {
-                let k = self.flying.world.step_index();
-                if matches!(self.message, Some((true, _))) {
-                    self.message = None;
-                }
-                self.scenario = s;
-                self.flying = Flying::new(&self.scenario, &self.custom_laws, k);
-                if self.flying.world.step_index() < k {
-                    // Too long to re-fly: the flight restarted.
-                    self.end_mark = None;
-                    self.past_end = false;
-                }
-            }
-            Err(e) => self.message = Some((true, e.to_string())),
-        }
-    }
-
-    fn load(&mut self, s: Scenario, source: String) {
-        self.message = Some((false, format!("loaded {}", s.name)));
-        self.base_legs = s.target.legs.clone();
-        self.phi_text = s.path.phi.clone();
-        self.phi_error = None;
-        self.scenario = s;
-        self.source = source;
-        if !self.source.starts_with("preset:") {
-            self.path_text = self.source.clone();
-        }
-        self.selected = None;
-        self.flying = Flying::new(&self.scenario, &self.custom_laws, 0);
-        self.end_mark = None;
-        self.past_end = false;
-        self.accumulator_s = 0.0;
-        self.mode = RunMode::Running;
-        self.view_state.fit_requested = true;
-    }
-
-    fn save_scenario(&mut self, path: &str) {
-        if path.is_empty() {
-            self.message = Some((true, "type a path to save to first".to_owned()));
-            return;
-        }
-        let text = self.scenario.to_toml_string();
-        let result =
-            crate::output::AtomicFile::create(std::path::Path::new(path)).and_then(|mut f| {
-                use std::io::Write as _;
-                f.write_all(text.as_bytes())?;
-                f.commit()
-            });
-        self.message = Some(match result {
-            Ok(()) => {
-                self.source = path.to_owned();
-                (false, format!("saved {path}"))
-            }
-            Err(e) => (true, format!("cannot save {path}: {e}")),
-        });
-    }
-
     /// The settings as they would be saved now.
     fn current_settings(&self) -> Settings {
         let mut s = self.settings.clone();
@@ -638,92 +386,6 @@ impl App {
             self.accumulator_s = 0.0;
         }
     }
-
-    /// With --exit-after S: the step the flight stops at, `round(S/dt)`,
-    /// or the end of the duration if that comes first.
-    pub fn exit_step(&self) -> Option<u64> {
-        let after = self.exit_after_s?;
-        let k = (after / self.scenario.dt_s).round();
-        // `after` is checked finite and ≥ 0 on the command line.
-        let k = if k.is_finite() && k >= 0.0 {
-            k as u64
-        } else {
-            0
-        };
-        Some(k.min(self.flying.world.total_steps()))
-    }
-
-    fn exit_and_screenshot(&mut self, ctx: &egui::Context) {
-        let Some(stop) = self.exit_step() else {
-            return;
-        };
-        if self.closing {
-            return;
-        }
-        if self.flying.world.step_index() < stop {
-            return;
-        }
-        let Some(path) = self.screenshot_path.clone() else {
-            self.closing = true;
-            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-            return;
-        };
-        let Some(requested) = self.screenshot_requested else {
-            self.screenshot_requested = Some(Instant::now());
-            let slot = self.screenshot.clone();
-            let ctx2 = ctx.clone();
-            ctx.request_screenshot(move |image| {
-                if let Ok(mut s) = slot.lock() {
-                    *s = Some(image);
-                }
-                ctx2.request_repaint();
-            });
-            return;
-        };
-        let image = self.screenshot.lock().ok().and_then(|mut s| s.take());
-        if let Some(image) = image {
-            if let Err(e) = save_png(&path, &image) {
-                eprintln!("error: cannot write the screenshot {}: {e}", path.display());
-            }
-            self.closing = true;
-            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-        } else if requested.elapsed().as_secs_f64() > 20.0 {
-            eprintln!("error: no screenshot arrived within 20 s; closing without one");
-            self.closing = true;
-            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-        }
-    }
-
-    fn bench_frame(&mut self, ctx: &egui::Context, frame: &eframe::Frame) {
-        let Some(bench) = &mut self.bench else {
-            return;
-        };
-        match bench.on_frame(frame.info().cpu_usage) {
-            BenchAction::Continue => {
-                // The measured set-up: the 64 × 64 quiver, ×1.
-                self.settings.view.grid_density = 64;
-                self.settings.view.sim_speed = 1.0;
-                self.mode = RunMode::Running;
-            }
-            BenchAction::Fast => {
-                self.settings.view.sim_speed = 100.0;
-                self.mode = RunMode::Running;
-                // Keep flying past the end, as a user at ×100 would.
-                self.past_end = true;
-                self.end_mark = None;
-            }
-            BenchAction::Finish => {
-                if !self.closing {
-                    println!("circumnav app benchmark: {} ", self.scenario.name);
-                    for line in &bench.report {
-                        println!("{line}");
-                    }
-                    self.closing = true;
-                    ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-                }
-            }
-        }
-    }
 }
 
 /// The obstacle radius slider's range (the rim drag keeps to it too).
@@ -732,19 +394,6 @@ pub fn obstacle_radius_range() -> (f64, f64) {
         .ok()
         .and_then(|p| p.info().meta.slider)
         .map_or((0.1, 100.0), |s| (s.lo, s.hi))
-}
-
-/// Writes an egui screenshot as PNG, atomically (a temporary file moved
-/// into place: never a half-written picture at `path`).
-pub fn save_png(path: &std::path::Path, image: &egui::ColorImage) -> Result<(), String> {
-    let [w, h] = image.size;
-    let mut bytes = Vec::with_capacity(w * h * 4);
-    for p in &image.pixels {
-        bytes.extend_from_slice(&p.to_srgba_unmultiplied());
-    }
-    let buf = image::RgbaImage::from_raw(w as u32, h as u32, bytes)
-        .ok_or_else(|| "screenshot buffer has the wrong size".to_owned())?;
-    crate::render::offscreen::save_png(&buf, path).map_err(|e| e.to_string())
 }
 
 /// What to tell the user when the adapter draws on the CPU (Mesa's
@@ -827,7 +476,7 @@ impl eframe::App for App {
                 if let Some(text) = &self.notice {
                     let mut dismissed = false;
                     ui.horizontal_wrapped(|ui| {
-                        ui.label(RichText::new(text).color(Color32::from_rgb(150, 80, 0)));
+                        ui.label(RichText::new(text).color(to_color32(palette::UI_NOTICE)));
                         dismissed = ui.small_button("Dismiss").clicked();
                     });
                     if dismissed {
@@ -840,7 +489,7 @@ impl eframe::App for App {
                 if let Some((true, text)) = &self.message {
                     ui.label(
                         RichText::new(format!("Error: {text}"))
-                            .color(Color32::from_rgb(180, 20, 20))
+                            .color(to_color32(palette::UI_ERROR))
                             .strong(),
                     );
                 }

@@ -10,6 +10,10 @@
 
 use std::time::Instant;
 
+use eframe::egui;
+
+use super::state::RunMode;
+
 /// How many frames to skip and to measure, and how long the memory phase
 /// flies.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -166,4 +170,37 @@ pub fn rss_kb() -> Option<u64> {
         .find_map(|l| l.strip_prefix("VmRSS:"))
         .and_then(|v| v.split_whitespace().next())
         .and_then(|v| v.parse().ok())
+}
+
+impl super::app::App {
+    pub(super) fn bench_frame(&mut self, ctx: &egui::Context, frame: &eframe::Frame) {
+        let Some(bench) = &mut self.bench else {
+            return;
+        };
+        match bench.on_frame(frame.info().cpu_usage) {
+            BenchAction::Continue => {
+                // The measured set-up: the 64 × 64 quiver, ×1.
+                self.settings.view.grid_density = 64;
+                self.settings.view.sim_speed = 1.0;
+                self.mode = RunMode::Running;
+            }
+            BenchAction::Fast => {
+                self.settings.view.sim_speed = 100.0;
+                self.mode = RunMode::Running;
+                // Keep flying past the end, as a user at ×100 would.
+                self.past_end = true;
+                self.end_mark = None;
+            }
+            BenchAction::Finish => {
+                if !self.closing {
+                    println!("circumnav app benchmark: {} ", self.scenario.name);
+                    for line in &bench.report {
+                        println!("{line}");
+                    }
+                    self.closing = true;
+                    ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+                }
+            }
+        }
+    }
 }

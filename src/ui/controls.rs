@@ -4,12 +4,13 @@
 //! one's radius, weight and activation).
 
 use eframe::egui;
-use egui::{Color32, RichText};
+use egui::RichText;
 
 use crate::field::path::ShapeKind;
 use crate::field::{LawKind, Part};
+use crate::picture::palette;
 use crate::presets::SCENARIO_PRESETS;
-use crate::render::{painter::to_color32, palette};
+use crate::render::painter::to_color32;
 use crate::sim::{Scenario, World, params};
 
 use super::commands::{Command, Param};
@@ -99,9 +100,9 @@ pub fn show(
             });
             if let Some((is_error, text)) = input.message {
                 let col = if *is_error {
-                    Color32::from_rgb(255, 110, 100)
+                    to_color32(palette::UI_FILE_ERROR)
                 } else {
-                    Color32::from_rgb(140, 220, 140)
+                    to_color32(palette::UI_FILE_OK)
                 };
                 ui.label(RichText::new(text).color(col));
             }
@@ -130,7 +131,7 @@ pub fn show(
             });
             if input.end_mark.is_some() {
                 ui.horizontal(|ui| {
-                    ui.label(RichText::new("end of scenario").color(Color32::YELLOW));
+                    ui.label(RichText::new("end of scenario").color(to_color32(palette::UI_END)));
                     if ui.button("Continue").clicked() {
                         cmds.push(Command::Continue);
                     }
@@ -279,7 +280,7 @@ pub fn show(
                 if let Some(e) = input.phi_error {
                     ui.label(
                         RichText::new(e)
-                            .color(Color32::from_rgb(190, 30, 30))
+                            .color(to_color32(palette::UI_ERROR))
                             .small(),
                     );
                     ui.label(RichText::new("the last good path flies on").small().weak());
@@ -311,14 +312,13 @@ pub fn show(
             ui.label("laws flown");
             ui.horizontal_wrapped(|ui| {
                 for law in LawKind::ALL.into_iter().filter(|l| l.flies(s.path.shape)) {
-                    let index = s.laws.iter().position(|l| *l == law);
-                    let flown = index.is_some();
+                    let flown = s.laws.contains(&law);
                     let mut on = flown;
                     let only = flown && s.laws.len() == 1;
-                    // A flown law in its colour (by its place among the laws).
+                    // A flown law in its colour (the law's own, as drawn).
                     let mut text = RichText::new(law.name());
-                    if let Some(i) = index {
-                        text = text.color(to_color32(palette::law_color(i)));
+                    if flown {
+                        text = text.color(to_color32(palette::law_color(law)));
                     }
                     let r = ui.add_enabled(!only, egui::Checkbox::new(&mut on, text));
                     if r.changed() && on != flown {

@@ -1,10 +1,12 @@
 //! The interactive app (eframe 0.37, wgpu backend): the live field, the
 //! live flight, sliders, drag-and-drop obstacles and the paper's Fig. 10.
 //!
-//! - [`app`]: the [`App`] (state, the frame loop, applying commands,
-//!   persistence, screenshots, the frame benchmark).
-//! - [`commands`]: what widgets ask for ([`Command`]) and the table of
-//!   scenario values by their declared paths ([`Param`]).
+//! - [`app`]: the [`App`] (state, the frame loop, persistence).
+//! - [`commands`]: what widgets ask for ([`Command`]), the table of
+//!   scenario values by their declared paths ([`Param`]), and
+//!   [`App::apply`], which carries a command out.
+//! - [`screenshot`]: `--exit-after S [--screenshot FILE]`; [`bench`]: the
+//!   frame benchmark (`--bench-frames`).
 //! - [`state`]: saved settings apart from runtime state (world, bounded
 //!   trails and plot history).
 //! - [`controls`], [`world_view`], [`plots`]: the three panels.
@@ -18,6 +20,7 @@ pub mod bench;
 pub mod commands;
 pub mod controls;
 pub mod plots;
+pub mod screenshot;
 pub mod state;
 pub mod world_view;
 
@@ -62,9 +65,21 @@ pub enum AppError {
     /// The window or the GPU could not be set up.
     #[error("the window could not be opened: {0}")]
     Window(String),
-    /// An option is out of range, or lacks the one it goes with.
-    #[error("{0}")]
-    Args(String),
+    /// The time to stop at is negative or not finite.
+    #[error("the time to stop at, {0}, must be a number of simulated seconds ≥ 0")]
+    ExitAfter(f64),
+    /// A screenshot asked for without a time to stop at.
+    #[error(
+        "a screenshot needs a time to stop at: the picture is taken when the flight stops there"
+    )]
+    ScreenshotWithoutExit,
+    /// The simulation speed is outside [`state::SIM_SPEED_RANGE`].
+    #[error(
+        "the simulation speed, {0}, must be between {lo} and {hi}",
+        lo = SIM_SPEED_RANGE.start(),
+        hi = SIM_SPEED_RANGE.end()
+    )]
+    Speed(f64),
 }
 
 /// Checks `args`, opens the app window and runs until it is closed. A
@@ -77,25 +92,15 @@ pub fn run_app(args: AppArgs) -> Result<(), AppError> {
     if let Some(s) = args.exit_after
         && !(s.is_finite() && s >= 0.0)
     {
-        return Err(AppError::Args(format!(
-            "--exit-after {s}: must be a number of simulated seconds ≥ 0"
-        )));
+        return Err(AppError::ExitAfter(s));
     }
     if args.screenshot.is_some() && args.exit_after.is_none() {
-        return Err(AppError::Args(
-            "--screenshot needs --exit-after S: the picture is taken when the flight stops \
-             there"
-                .to_owned(),
-        ));
+        return Err(AppError::ScreenshotWithoutExit);
     }
     if let Some(x) = args.speed
         && !(x.is_finite() && SIM_SPEED_RANGE.contains(&x))
     {
-        return Err(AppError::Args(format!(
-            "--speed {x}: must be between {} and {}",
-            SIM_SPEED_RANGE.start(),
-            SIM_SPEED_RANGE.end()
-        )));
+        return Err(AppError::Speed(x));
     }
     let bench = args.bench_frames.map(|frames| bench::BenchConfig {
         warmup_frames: 120,

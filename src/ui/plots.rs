@@ -7,9 +7,9 @@ use egui::{Color32, RichText};
 use egui_plot::{Axis, Legend, Line, LineStyle, Plot, Span, VLine};
 
 use crate::decl::Metrics as _;
+use crate::picture::palette;
+use crate::picture::scene::flight_label;
 use crate::render::painter::to_color32;
-use crate::render::palette;
-use crate::render::scene::flight_label;
 use crate::sim::{LawMetrics, ObstacleClearance, Scenario};
 
 use super::state::Flying;
@@ -21,7 +21,7 @@ fn flights(flying: &Flying) -> Vec<(String, Color32)> {
         .flights()
         .iter()
         .map(|f| {
-            let c = to_color32(palette::flight_color(f.id));
+            let c = to_color32(palette::flight_color(&flying.world, f.id));
             (flight_label(f.name(), f.id), c)
         })
         .collect()
@@ -34,15 +34,15 @@ pub fn warnings(ui: &mut egui::Ui, flying: &Flying) -> bool {
         return false;
     }
     egui::Frame::new()
-        .fill(Color32::from_rgb(90, 20, 20))
-        .stroke(egui::Stroke::new(1.5, Color32::from_rgb(255, 90, 90)))
+        .fill(to_color32(palette::UI_WARNING_FILL))
+        .stroke(egui::Stroke::new(1.5, to_color32(palette::UI_WARNING_RIM)))
         .inner_margin(6.0)
         .corner_radius(4.0)
         .show(ui, |ui| {
             for w in &flying.warnings {
                 ui.label(
                     RichText::new(format!("NOT FLYABLE AS SET: {}", w.message))
-                        .color(Color32::from_rgb(255, 210, 200))
+                        .color(to_color32(palette::UI_WARNING_TEXT))
                         .strong(),
                 );
             }
@@ -105,7 +105,7 @@ fn error_plot(
             plot.span(
                 Span::new("±ε band", -eps..=eps)
                     .axis(Axis::Y)
-                    .fill(Color32::from_rgba_unmultiplied(120, 200, 120, 40)),
+                    .fill(to_color32(palette::BAND)),
             );
             for (name, col, pts) in lines {
                 plot.line(Line::new(name, pts).color(col).width(1.5));
@@ -119,11 +119,11 @@ fn error_plot(
             }
             plot.vline(
                 VLine::new("end of scenario", duration)
-                    .color(Color32::from_gray(160))
+                    .color(to_color32(palette::UI_DURATION))
                     .style(LineStyle::dotted_dense()),
             );
             if let Some(t) = end_mark {
-                plot.vline(VLine::new("paused at end", t).color(Color32::YELLOW));
+                plot.vline(VLine::new("paused at end", t).color(to_color32(palette::UI_END)));
             }
         });
 }

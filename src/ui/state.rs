@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use crate::field::{BuiltinLaw, FieldConfig, GuidanceLaw, LawKind, LawSample, Part, TargetState};
 use crate::sim::{Scenario, Warning, World, feasibility_warnings};
 
-pub use crate::render::ColorScale;
+pub use crate::picture::ColorScale;
 
 /// View settings, saved between runs.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

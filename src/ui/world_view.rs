@@ -3,23 +3,24 @@
 //! add, Delete or the context menu to remove), pan, zoom and the readout
 //! under the cursor.
 //!
-//! What is drawn is the one scene of [`crate::render::scene`] (the same the
+//! What is drawn is the one scene of [`crate::picture::scene`] (the same the
 //! PNG figures and the recordings show), through the GPU renderer or, where
 //! there is none, egui's painter ([`crate::render::painter`]); editing
 //! happens in egui (hit-testing, the selection drawn with egui's painter),
 //! and every edit is a [`Command`].
 
 use eframe::egui;
-use egui::{Color32, Pos2, Rect, Sense, Stroke, Vec2, pos2, vec2};
+use egui::{Pos2, Rect, Sense, Stroke, Vec2, pos2, vec2};
 use glam::DVec2;
 
-use crate::field::batch::BatchSpec;
-use crate::render::painter::{self, to_color32};
-use crate::render::scene::{Role, Scene, Trails};
-use crate::render::{
-    ArrowMode, ColorLegend, Quiver, QuiverGrid, QuiverStyle, WorldCallback, WorldFrame, WorldView,
-    overlay, palette,
+use crate::field::bulk::BulkSpec;
+use crate::picture::palette;
+use crate::picture::scene::{Role, Scene, Trails};
+use crate::picture::{
+    ArrowMode, ColorLegend, Quiver, QuiverGrid, QuiverStyle, WorldFrame, WorldView,
 };
+use crate::render::painter::{self, to_color32};
+use crate::render::{WorldCallback, overlay};
 use crate::sim::Scenario;
 
 use super::commands::Command;
@@ -59,7 +60,7 @@ pub struct QuiverData {
 impl QuiverData {
     /// Evaluates the shown law and part on an `n × n` grid covering `view`.
     pub fn compute(&mut self, flying: &Flying, settings: &ViewSettings, n: u32, view: &WorldView) {
-        let grid = QuiverGrid::covering(view, n.clamp(1, crate::render::quiver::MAX_GRID));
+        let grid = QuiverGrid::covering(view, n.clamp(1, crate::picture::quiver::MAX_GRID));
         let (xs, ys) = grid.points_f32();
         self.xs = xs;
         self.ys = ys;
@@ -68,7 +69,7 @@ impl QuiverData {
         self.vy.resize(count, 0.0);
         let world = &flying.world;
         let law = quiver_law(world, &settings.quiver_law);
-        let spec = BatchSpec {
+        let spec = BulkSpec {
             config: world.field_config(),
             target: world.target(),
             law,
@@ -454,15 +455,15 @@ fn draw(
         let galley = painter.layout_no_wrap(
             text,
             egui::FontId::proportional(18.0),
-            Color32::from_rgb(255, 230, 80),
+            to_color32(palette::UI_END),
         );
         let pos = pos2(rect.center().x - galley.size().x / 2.0, rect.top() + 40.0);
         painter.rect_filled(
             Rect::from_min_size(pos, galley.size()).expand(6.0),
             4.0,
-            Color32::from_black_alpha(210),
+            to_color32(palette::UI_BANNER),
         );
-        painter.galley(pos, galley, Color32::WHITE);
+        painter.galley(pos, galley, to_color32(palette::UI_BANNER_TEXT));
     }
 }
 
@@ -490,12 +491,16 @@ fn readout(
         None => "field: —".to_owned(),
     };
     let text = format!("x {:.2}  y {:.2}    {field}", p.x, p.y);
-    let galley = painter.layout_no_wrap(text, egui::FontId::monospace(12.0), Color32::BLACK);
+    let galley = painter.layout_no_wrap(
+        text,
+        egui::FontId::monospace(12.0),
+        to_color32(palette::UI_READOUT_TEXT),
+    );
     let pos = pos2(rect.left() + 10.0, rect.bottom() - galley.size().y - 10.0);
     painter.rect_filled(
         Rect::from_min_size(pos, galley.size()).expand(4.0),
         3.0,
-        Color32::from_white_alpha(230),
+        to_color32(palette::UI_READOUT_BACK),
     );
-    painter.galley(pos, galley, Color32::BLACK);
+    painter.galley(pos, galley, to_color32(palette::UI_READOUT_TEXT));
 }

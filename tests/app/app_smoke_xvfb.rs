@@ -11,8 +11,7 @@
 use std::process::Command;
 
 use circumnav::field::LawKind;
-use circumnav::render::{colormap, palette};
-use circumnav::sim::FlightId;
+use circumnav::picture::{colormap, palette};
 
 fn rgb(c: [f32; 4]) -> [f32; 3] {
     [c[0] * 255.0, c[1] * 255.0, c[2] * 255.0]
@@ -76,10 +75,10 @@ fn real_window_shows_quiver_and_vehicles() {
         img.height()
     );
 
-    // Vehicles and trails: pixels of each flight's colour (seed-pulse flies
-    // the three laws in this order).
-    for (i, law) in LawKind::SEED.into_iter().enumerate() {
-        let c = rgb(palette::flight_color(FlightId { law: i, vehicle: 0 }));
+    // Vehicles and trails: pixels of each law's colour (seed-pulse flies
+    // the three seed laws).
+    for law in LawKind::SEED {
+        let c = rgb(palette::law_color(law));
         let n = img.pixels().filter(|p| dist2(c, p) < 30.0 * 30.0).count();
         assert!(n >= 15, "{law}: only {n} pixels of its colour");
     }

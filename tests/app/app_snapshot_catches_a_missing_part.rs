@@ -8,7 +8,7 @@
 use crate::app_support;
 use crate::picture_support;
 
-use circumnav::render::Role;
+use circumnav::picture::Role;
 use circumnav::sim::FlightId;
 use circumnav::ui::world_view::LeaveOut;
 use picture_support::{LIMITS, compare};

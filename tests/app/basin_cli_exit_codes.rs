@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::atomic::AtomicBool;
 
-use circumnav::render::basin::{BasinArgs, CommandError, run_basin};
+use circumnav::cli::basin::command::{BasinArgs, BasinCommandError, run_basin};
 
 fn fresh_dir(tag: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("circumnav-basin-cli-{}-{tag}", std::process::id()));
@@ -167,8 +167,8 @@ fn a_run_writes_csv_and_png() {
     let text = std::fs::read_to_string(&csv).expect("csv");
     assert_eq!(text.lines().count(), 1 + 8 * 8 * 2 * 2);
     let img = image::open(&png).expect("png").to_rgba8();
-    assert_eq!(img.width(), 2 * circumnav::render::basin::MAP_PX + 36);
-    assert_eq!(img.height(), 2 * circumnav::render::basin::MAP_PX + 36);
+    assert_eq!(img.width(), 2 * circumnav::picture::basin_map::MAP_PX + 36);
+    assert_eq!(img.height(), 2 * circumnav::picture::basin_map::MAP_PX + 36);
     let mut names = entries(&dir);
     names.sort();
     assert_eq!(names, ["b.csv", "b.png"]);
@@ -211,7 +211,7 @@ fn interrupted_basin_writes_nothing() {
     };
     let stop = AtomicBool::new(true);
     let e = run_basin(&args, &stop).expect_err("interrupted");
-    assert!(matches!(e, CommandError::Interrupted), "{e}");
+    assert!(matches!(e, BasinCommandError::Interrupted), "{e}");
     assert_eq!(e.exit_code(), 130);
     assert!(entries(&dir).is_empty(), "{:?}", entries(&dir));
 }

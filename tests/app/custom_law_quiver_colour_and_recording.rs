@@ -2,8 +2,9 @@
 //! one) works everywhere a built-in one does, not only in `World`: the
 //! batch evaluator and the quiver show its field (and refuse the parts it
 //! has not), the app's quiver picker offers it, the scene draws its flight
-//! in the palette's colour for its index, and a recording logs its flight
-//! and its quiver (read back with the official reader).
+//! in the first custom law's colour (its own: no built-in law's, whatever
+//! its place), and a recording logs its flight and its quiver (read back
+//! with the official reader).
 
 use crate::render_support;
 use crate::rerun_common;
@@ -11,13 +12,14 @@ use crate::rerun_common;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
-use circumnav::field::batch::{BatchError, BatchSpec};
+use circumnav::field::bulk::{BulkError, BulkSpec};
 use circumnav::field::{
     BuiltinLaw, FieldConfig, GuidanceLaw, LawKind, LawSample, Orbit, Part, TargetState,
 };
+use circumnav::picture::palette::{self, LawHue};
+use circumnav::picture::scene::{Role, Scene, Shape, Trails};
+use circumnav::picture::{Quiver, QuiverGrid, QuiverStyle, WorldFrame, WorldView};
 use circumnav::record::{FieldOptions, RecordOptions, Recorder, Sink};
-use circumnav::render::scene::{Role, Scene, Shape, Trails};
-use circumnav::render::{Quiver, QuiverGrid, QuiverStyle, WorldFrame, WorldView, palette};
 use circumnav::sim::{FlightId, Scenario, World};
 use glam::DVec2;
 
@@ -92,7 +94,7 @@ fn batch_and_quiver_show_a_custom_laws_field() {
     let c = target.position;
     let view = WorldView::from_extent(c.x - 16.0, c.x + 16.0, c.y - 16.0, c.y + 16.0);
     let grid = QuiverGrid::covering(&view, 12);
-    let spec = |law: &'static dyn GuidanceLaw, part| BatchSpec {
+    let spec = |law: &'static dyn GuidanceLaw, part| BulkSpec {
         config,
         target,
         law,
@@ -106,7 +108,7 @@ fn batch_and_quiver_show_a_custom_laws_field() {
     for part in [Part::Convergence, Part::Circulation, Part::TimeVarying] {
         let r = spec(&SPIRAL, part).eval(&xs, &ys, &mut ux, &mut uy);
         assert!(
-            matches!(r, Err(BatchError::PartNotForLaw { .. })),
+            matches!(r, Err(BulkError::PartNotForLaw { .. })),
             "{part:?}: {r:?}"
         );
         let q = Quiver::compute(&spec(&SPIRAL, part), &grid, &QuiverStyle::default());
@@ -172,19 +174,21 @@ fn batch_and_quiver_show_a_custom_laws_field() {
     }
     assert!(shown >= 140, "{shown} of 144 arrows drawn in their colour");
 
-    // Its flight, in the palette's colour for law index 3, in the legend.
+    // Its flight, in the first custom law's colour, in the legend.
     let scene = Scene::world(&w, Trails::Series, true);
     let id = FlightId { law: 3, vehicle: 0 };
     assert_eq!(w.flights()[3].id, id);
-    let want = palette::flight_color(id);
+    let want = LawHue::Custom(0).color();
+    assert_eq!(palette::flight_color(&w, id), want);
     let vehicle: Vec<_> = scene.items_of(Role::Vehicle(id)).collect();
     assert_eq!(vehicle.len(), 1);
     assert_eq!(vehicle[0].color, want);
     assert!(matches!(vehicle[0].shape, Shape::Marker { .. }));
     assert_eq!(scene.items_of(Role::Trail(id)).count(), 1);
     assert!(scene.legend.contains(&(NAME.to_owned(), want)));
-    let others: Vec<_> = (0..3)
-        .map(|law| palette::to_u8(palette::flight_color(FlightId { law, vehicle: 0 })))
+    let others: Vec<_> = LawKind::ALL
+        .into_iter()
+        .map(|law| palette::to_u8(palette::law_color(law)))
         .collect();
     assert!(!others.contains(&palette::to_u8(want)), "{others:?}");
 }
@@ -223,7 +227,7 @@ fn a_recording_logs_a_custom_laws_flight_and_quiver() {
     let convergence = RecordOptions {
         sink: Sink::File(dir.path("refused.rrd")),
         field: FieldOptions {
-            law: LawKind::GvfSum,
+            law: Some(LawKind::GvfSum),
             part: Part::Convergence,
             ..options.field
         },
@@ -258,9 +262,9 @@ fn a_recording_logs_a_custom_laws_flight_and_quiver() {
         .collect();
     assert_eq!(rec.radial_error_bits.get(NAME), Some(&bits));
 
-    // In the palette's colour for law index 3.
+    // In the first custom law's colour.
     let colours = rerun_common::static_colours(&rrd);
-    let want = palette::to_u8(palette::flight_color(FlightId { law: 3, vehicle: 0 }));
+    let want = palette::to_u8(LawHue::Custom(0).color());
     let vehicle = format!("/world/vehicles/{NAME}");
     assert_eq!(colours[&vehicle]["Points2D:colors"], vec![want]);
     assert_eq!(

@@ -38,6 +38,7 @@ mod basin_cli_exit_codes;
 mod custom_law_quiver_colour_and_recording;
 mod field_cli_bad_input_exit_2;
 mod field_cli_csv;
+mod field_cli_draws_the_first_law_by_default;
 mod field_cli_no_adapter_names_packages;
 mod field_cli_writes_png;
 #[cfg(feature = "record")]

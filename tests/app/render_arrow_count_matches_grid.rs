@@ -5,9 +5,11 @@
 
 use crate::render_support;
 
-use circumnav::field::batch::BatchSpec;
+use circumnav::field::bulk::BulkSpec;
 use circumnav::field::{FieldConfig, GuidanceParams, LawKind, Part, TargetState};
-use circumnav::render::{ArrowMode, Quiver, QuiverGrid, QuiverStyle, Scene, WorldFrame, WorldView};
+use circumnav::picture::{
+    ArrowMode, Quiver, QuiverGrid, QuiverStyle, Scene, WorldFrame, WorldView,
+};
 use render_support::*;
 
 /// Connected components (4-neighbour) of non-background pixels.
@@ -65,7 +67,7 @@ fn arrows_drawn_equal_grid_points() {
         (12, LawKind::Lyapunov, Part::Law),
         (16, LawKind::GvfSum, Part::Circulation),
     ] {
-        let spec = BatchSpec {
+        let spec = BulkSpec {
             config: &config,
             target: TargetState::default(),
             law: law.law(),

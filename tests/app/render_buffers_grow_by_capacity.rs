@@ -3,9 +3,9 @@
 
 use crate::render_support;
 
-use circumnav::field::batch::BatchSpec;
+use circumnav::field::bulk::BulkSpec;
 use circumnav::field::{FieldConfig, LawKind, Part, TargetState};
-use circumnav::render::{Quiver, QuiverGrid, QuiverStyle, Scene, WorldFrame, WorldView};
+use circumnav::picture::{Quiver, QuiverGrid, QuiverStyle, Scene, WorldFrame, WorldView};
 use render_support::*;
 
 fn frame(n: u32) -> WorldFrame {
@@ -14,7 +14,7 @@ fn frame(n: u32) -> WorldFrame {
         ..FieldConfig::default()
     };
     let view = WorldView::from_extent(-5.0, 5.0, -5.0, 5.0);
-    let spec = BatchSpec {
+    let spec = BulkSpec {
         config: &config,
         target: TargetState::default(),
         law: LawKind::Lyapunov.law(),

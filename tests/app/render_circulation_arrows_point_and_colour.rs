@@ -5,10 +5,10 @@
 
 use crate::render_support;
 
-use circumnav::field::batch::BatchSpec;
+use circumnav::field::bulk::BulkSpec;
 use circumnav::field::{FieldConfig, GuidanceParams, LawKind, Orbit, Part, TargetState};
-use circumnav::render::colormap::viridis;
-use circumnav::render::{
+use circumnav::picture::colormap::viridis;
+use circumnav::picture::{
     ArrowMode, ColorScale, Quiver, QuiverGrid, QuiverStyle, Scene, WorldFrame, WorldView,
 };
 use glam::DVec2;
@@ -33,7 +33,7 @@ fn check(orbit: Orbit, scale: ColorScale) {
         color_scale: scale,
         ..QuiverStyle::default()
     };
-    let spec = BatchSpec {
+    let spec = BulkSpec {
         config: &config,
         target,
         law: LawKind::GvfSum.law(),

@@ -9,8 +9,8 @@
 use crate::picture_support;
 use crate::render_support;
 
-use circumnav::render::scene::{Role, Scene, Trails};
-use circumnav::render::{Figure, WorldFrame, WorldView};
+use circumnav::picture::scene::{Role, Scene, Trails};
+use circumnav::picture::{Figure, WorldFrame, WorldView};
 use circumnav::sim::{FlightId, World};
 use picture_support::{LIMITS, compare};
 
@@ -46,7 +46,7 @@ fn flight(law: usize) -> FlightId {
 fn setup() -> (Figure, World, image::RgbaImage) {
     let png = std::env::temp_dir().join("circumnav-unused.png");
     let (figure, arrows) =
-        circumnav::render::cli::figure(&render_support::golden_args(png)).expect("figure");
+        circumnav::cli::field::command::figure(&render_support::golden_args(png)).expect("figure");
     assert_eq!(arrows, 24 * 24);
     let world = flown_world();
     assert_eq!(

@@ -8,7 +8,7 @@
 use crate::picture_support;
 use crate::render_support;
 
-use circumnav::render::cli::run;
+use circumnav::cli::field::command::run;
 
 #[test]
 fn full_scene_matches_golden() {

@@ -11,10 +11,10 @@ use crate::picture_support;
 use crate::render_support;
 
 use circumnav::field::Part;
-use circumnav::field::batch::BatchSpec;
+use circumnav::field::bulk::BulkSpec;
+use circumnav::picture::scene::{Scene, Trails};
+use circumnav::picture::{ArrowMode, Quiver, QuiverGrid, QuiverStyle, WorldFrame, WorldView};
 use circumnav::render::offscreen::Draw;
-use circumnav::render::scene::{Scene, Trails};
-use circumnav::render::{ArrowMode, Quiver, QuiverGrid, QuiverStyle, WorldFrame, WorldView};
 use circumnav::sim::World;
 
 /// The flown world of the golden scene.
@@ -34,7 +34,7 @@ fn world() -> World {
 fn frame(world: &World, n: u32, arrows: ArrowMode) -> WorldFrame {
     let c = world.target().position;
     let view = WorldView::from_extent(c.x - 16.0, c.x + 16.0, c.y - 16.0, c.y + 16.0);
-    let spec = BatchSpec {
+    let spec = BulkSpec {
         config: world.field_config(),
         target: world.target(),
         law: circumnav::field::LawKind::GvfNormalized.law(),

@@ -5,7 +5,7 @@
 //! its magnitude the vector's length.
 
 use circumnav::field::{LawKind, Part, TargetState};
-use circumnav::render::{Quiver, QuiverGrid, QuiverStyle, WorldView};
+use circumnav::picture::{Quiver, QuiverGrid, QuiverStyle, WorldView};
 use glam::DVec2;
 
 #[test]
@@ -22,7 +22,7 @@ fn arrows_are_the_field() {
     let grid = QuiverGrid::covering(&view, 37);
     for law in LawKind::ALL {
         for part in Part::ALL {
-            let spec = circumnav::field::batch::BatchSpec {
+            let spec = circumnav::field::bulk::BulkSpec {
                 config: &config,
                 target,
                 law: law.law(),

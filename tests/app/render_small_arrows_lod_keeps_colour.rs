@@ -5,11 +5,11 @@
 
 use crate::render_support;
 
-use circumnav::field::batch::BatchSpec;
+use circumnav::field::bulk::BulkSpec;
 use circumnav::field::{FieldConfig, LawKind, Part, TargetState};
-use circumnav::render::colormap::viridis;
-use circumnav::render::quiver::Lod;
-use circumnav::render::{
+use circumnav::picture::colormap::viridis;
+use circumnav::picture::quiver::Lod;
+use circumnav::picture::{
     ArrowMode, ColorScale, Quiver, QuiverGrid, QuiverStyle, Scene, WorldFrame, WorldView,
 };
 use glam::DVec2;
@@ -30,7 +30,7 @@ fn lod_levels_and_splat_colours() {
         color_range: Some([0.0, 30.0]),
         ..QuiverStyle::default()
     };
-    let spec = BatchSpec {
+    let spec = BulkSpec {
         config: &config,
         target: TargetState::default(),
         law: LawKind::GvfSum.law(),

@@ -3,7 +3,7 @@
 
 use crate::render_support;
 
-use circumnav::render::{Scene, WorldFrame, WorldView};
+use circumnav::picture::{Scene, WorldFrame, WorldView};
 use glam::DVec2;
 use render_support::*;
 

@@ -15,7 +15,7 @@ use crate::common;
 
 use std::io::Write as _;
 
-use circumnav::field::batch::{BatchSpec, Kernel, hand_kernel_available};
+use circumnav::field::bulk::{BulkSpec, Kernel, hand_kernel_available};
 use circumnav::field::{FieldConfig, GuidanceParams, LawKind, Orbit, Part, TargetState};
 use common::Rng;
 use glam::DVec2;
@@ -73,7 +73,7 @@ fn cases() -> Vec<(FieldConfig, TargetState, Vec<f32>, Vec<f32>)> {
 }
 
 fn eval32(
-    spec: &BatchSpec,
+    spec: &BulkSpec,
     kernel: Kernel,
     xs: &[f32],
     ys: &[f32],
@@ -94,7 +94,7 @@ fn check_against_f64(kernel: Kernel) -> f64 {
     let mut worst = 0.0f64;
     for (ci, (cfg, target, xs, ys)) in cases().iter().enumerate() {
         for part in [Part::Law, Part::Total] {
-            let spec = BatchSpec {
+            let spec = BulkSpec {
                 config: cfg,
                 target: *target,
                 law: LawKind::GvfSum.law(),
@@ -164,7 +164,7 @@ fn the_avx2_fma_kernel_points_within_a_milliradian() {
     // And it really is another code path: its reciprocal estimate and fused
     // operations round differently from the generic code on some points.
     let (cfg, target, xs, ys) = &cases()[0];
-    let spec = BatchSpec {
+    let spec = BulkSpec {
         config: cfg,
         target: *target,
         law: LawKind::GvfSum.law(),
@@ -199,7 +199,7 @@ fn the_switch_changes_nothing_where_there_is_no_kernel() {
     let n = xs.len();
     for law in LawKind::ALL {
         for part in Part::ALL.into_iter().filter(|p| p.applies_to(law)) {
-            let spec = BatchSpec {
+            let spec = BulkSpec {
                 config: &cfg,
                 target,
                 law: law.law(),
@@ -238,7 +238,7 @@ fn the_switch_changes_nothing_where_there_is_no_kernel() {
         inner_radius: 0.01,
         activation: circumnav::field::Activation::Paper,
     });
-    let spec = BatchSpec {
+    let spec = BulkSpec {
         config: &cfg,
         target,
         law: LawKind::GvfSum.law(),

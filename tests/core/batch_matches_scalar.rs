@@ -9,7 +9,7 @@
 
 use crate::common;
 
-use circumnav::field::batch::{BatchError, BatchSpec};
+use circumnav::field::bulk::{BulkError, BulkSpec};
 use circumnav::field::{FieldConfig, LawKind, Part, TargetState};
 use common::Rng;
 use glam::DVec2;
@@ -35,7 +35,7 @@ fn batch_f64_equals_scalar_and_parallel_equals_serial() {
     let n = xs.len();
     for law in LawKind::ALL {
         for part in Part::ALL.into_iter().filter(|p| p.applies_to(law)) {
-            let spec = BatchSpec {
+            let spec = BulkSpec {
                 config: &cfg,
                 target,
                 law: law.law(),
@@ -73,7 +73,7 @@ fn batch_f32_points_within_a_milliradian() {
     let mut worst = 0.0f64;
     for law in LawKind::ALL {
         for part in Part::ALL.into_iter().filter(|p| p.applies_to(law)) {
-            let spec = BatchSpec {
+            let spec = BulkSpec {
                 config: &cfg,
                 target,
                 law: law.law(),
@@ -133,7 +133,7 @@ fn term_scale(cfg: &FieldConfig, t: &TargetState, law: LawKind, part: Part, p: D
 #[test]
 fn batch_rejects_mismatched_slices_and_missing_parts() {
     let (cfg, target, xs, ys) = setup();
-    let spec = BatchSpec {
+    let spec = BulkSpec {
         config: &cfg,
         target,
         law: LawKind::GvfSum.law(),
@@ -142,9 +142,9 @@ fn batch_rejects_mismatched_slices_and_missing_parts() {
     let (mut ox, mut oy) = (vec![0.0; 3], vec![0.0; xs.len()]);
     assert!(matches!(
         spec.eval(&xs, &ys, &mut ox, &mut oy),
-        Err(BatchError::LengthMismatch { .. })
+        Err(BulkError::LengthMismatch { .. })
     ));
-    let lyap = BatchSpec {
+    let lyap = BulkSpec {
         law: LawKind::Lyapunov.law(),
         part: Part::Circulation,
         ..spec
@@ -152,7 +152,7 @@ fn batch_rejects_mismatched_slices_and_missing_parts() {
     let mut ox = vec![0.0; xs.len()];
     assert!(matches!(
         lyap.eval(&xs, &ys, &mut ox, &mut oy),
-        Err(BatchError::PartNotForLaw { .. })
+        Err(BulkError::PartNotForLaw { .. })
     ));
 }
 
@@ -176,7 +176,7 @@ fn batch_f32_holds_near_a_fast_target() {
         .collect();
     for law in [LawKind::GvfSum, LawKind::GvfNormalized] {
         for part in [Part::Law, Part::Total] {
-            let spec = BatchSpec {
+            let spec = BulkSpec {
                 config: &cfg,
                 target,
                 law: law.law(),

@@ -41,7 +41,7 @@ fn json_has_the_stable_shape() {
             "steady_turn_rate_total_variation_per_s",
             "steady_saturated_fraction",
             "peak_abs_error",
-            "path_length",
+            "distance_flown",
             "exact_fallback_fraction",
         ] {
             assert!(l.get(key).is_some(), "missing {key}");

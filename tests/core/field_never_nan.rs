@@ -4,7 +4,7 @@
 
 use crate::common;
 
-use circumnav::field::batch::BatchSpec;
+use circumnav::field::bulk::BulkSpec;
 use circumnav::field::{
     Activation, FieldConfig, GuidanceParams, LawKind, LyapunovMode, Obstacle, Orbit, Part,
     TargetState,
@@ -38,7 +38,7 @@ fn check(cfg: &FieldConfig, target: TargetState, points: &[DVec2]) {
     let ys32: Vec<f32> = ys.iter().map(|&y| y as f32).collect();
     for law in LawKind::ALL {
         for part in Part::ALL.into_iter().filter(|p| p.applies_to(law)) {
-            let spec = BatchSpec {
+            let spec = BulkSpec {
                 config: cfg,
                 target,
                 law: law.law(),

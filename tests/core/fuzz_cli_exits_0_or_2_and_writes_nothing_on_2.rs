@@ -276,7 +276,7 @@ fn check_json(stdout: &str, a: Accepted) -> Result<(), String> {
             "steady_turn_rate_total_variation_per_s",
             "steady_saturated_fraction",
             "peak_abs_error",
-            "path_length",
+            "distance_flown",
         ] {
             if !l[k].is_number() {
                 return Err(format!("{}: `{k}` is {} (not a number)", l["law"], l[k]));

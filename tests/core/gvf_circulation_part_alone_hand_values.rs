@@ -4,9 +4,7 @@
 //! gvf-sum adds `H V_circ`, gvf-normalized `H û(V_circ)`. It depends on
 //! nothing but `d`, the orbit and H.
 
-use crate::common;
-
-use circumnav::field::batch::{BatchSpec, Kernel};
+use circumnav::field::bulk::{BulkSpec, Kernel};
 use circumnav::field::gvf::circulation;
 use circumnav::field::{FieldConfig, GuidanceParams, LawKind, Orbit, Part, TargetState};
 use glam::DVec2;
@@ -118,7 +116,7 @@ fn both_gvf_laws_add_it_on_the_cpu_in_f64_and_f32() {
                     assert_vec(got, want[i], 1e-15, &what(i));
                 }
                 // The batch evaluator, both code paths, f64 and f32.
-                let spec = BatchSpec {
+                let spec = BulkSpec {
                     config: &cfg,
                     target,
                     law: law.law(),

@@ -7,9 +7,7 @@
 //! `V_circ = (2 d_y, −2 d_x)` clockwise, negated counter-clockwise;
 //! `V_tv = ((d·ċ)/ρ²) d`.
 
-use crate::common;
-
-use circumnav::field::batch::{BatchSpec, Kernel};
+use circumnav::field::bulk::{BulkSpec, Kernel};
 use circumnav::field::{FieldConfig, GuidanceParams, LawKind, Orbit, Part, TargetState};
 use glam::DVec2;
 
@@ -119,7 +117,7 @@ fn gvf_sum_gives_the_hand_values_on_every_code_path() {
         let unit = c.want / c.want.length();
         for part in [Part::Law, Part::Total] {
             let want = if part == Part::Law { c.want } else { unit };
-            let spec = BatchSpec {
+            let spec = BulkSpec {
                 config: &cfg,
                 target,
                 law: LawKind::GvfSum.law(),

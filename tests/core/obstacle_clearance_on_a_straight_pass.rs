@@ -66,10 +66,10 @@ weight = 0.0
     }
     let m = &world.metrics()[0];
     common::assert_close(
-        m.path_length.unwrap_or(f64::NAN),
+        m.distance_flown.unwrap_or(f64::NAN),
         25.0,
         1e-12,
-        "path length",
+        "distance flown",
     );
     let want = [
         // (closest, closest / R, time inside)

@@ -7,7 +7,7 @@ use crate::common;
 use crate::common::paths;
 
 use circumnav::field::gvf::GvfMode;
-use circumnav::field::path::{ImplicitField, PathBatchSpec, PathLaw};
+use circumnav::field::path::{ImplicitField, PathBulkSpec, PathLaw};
 use circumnav::field::{Orbit, Part, TargetState};
 use common::Rng;
 use glam::DVec2;
@@ -29,7 +29,7 @@ fn batch_equals_scalar_and_threads_do_not_matter() {
             (PathLaw::GvfNormalized, GvfMode::Normalized),
         ] {
             for part in Part::ALL {
-                let spec = PathBatchSpec {
+                let spec = PathBulkSpec {
                     config: &config,
                     target,
                     path: &path,
@@ -86,7 +86,7 @@ fn f32_arrows_follow_f64() {
             (PathLaw::GvfSum, GvfMode::Sum),
             (PathLaw::GvfNormalized, GvfMode::Normalized),
         ] {
-            let spec = PathBatchSpec {
+            let spec = PathBulkSpec {
                 config: &config,
                 target,
                 path: &path,

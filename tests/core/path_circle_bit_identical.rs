@@ -4,10 +4,10 @@
 
 use crate::common;
 
-use circumnav::field::batch::BatchSpec;
+use circumnav::field::bulk::BulkSpec;
 use circumnav::field::gvf::GvfMode;
 use circumnav::field::path::{
-    ImplicitField, Path, PathBatchSpec, PathGeometry, PathGvfLaw, PathLaw,
+    ImplicitField, Path, PathBulkSpec, PathGeometry, PathGvfLaw, PathLaw,
 };
 use circumnav::field::{
     Activation, BuiltinLaw, FieldConfig, GuidanceLaw, GuidanceParams, LawKind, Obstacle, Orbit,
@@ -125,13 +125,13 @@ fn batch_is_the_circle_code_in_f32_and_f64() {
         (LawKind::GvfNormalized, PathLaw::GvfNormalized),
     ] {
         for part in Part::ALL {
-            let old = BatchSpec {
+            let old = BulkSpec {
                 config: &cfg,
                 target,
                 law: law.law(),
                 part,
             };
-            let new = PathBatchSpec {
+            let new = PathBulkSpec {
                 config: &cfg,
                 target,
                 path: &path,

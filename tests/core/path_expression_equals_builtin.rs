@@ -6,7 +6,7 @@ use crate::common;
 use crate::common::paths;
 
 use circumnav::field::gvf::GvfMode;
-use circumnav::field::path::{ImplicitField, Path, PathBatchSpec, PathLaw, Shape, TargetSign};
+use circumnav::field::path::{ImplicitField, Path, PathBulkSpec, PathLaw, Shape, TargetSign};
 use circumnav::field::{Orbit, Part, TargetState};
 use common::Rng;
 use glam::DVec2;
@@ -127,7 +127,7 @@ fn same_field_in_batches() {
     for (builtin, expr) in pairs() {
         for law in [PathLaw::GvfSum, PathLaw::GvfNormalized] {
             let run = |path: &Path, part| {
-                let spec = PathBatchSpec {
+                let spec = PathBulkSpec {
                     config: &config,
                     target,
                     path,

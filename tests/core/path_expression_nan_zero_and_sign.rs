@@ -5,7 +5,7 @@
 use crate::common::paths;
 
 use circumnav::field::gvf::GvfMode;
-use circumnav::field::path::{ImplicitField, PathBatchSpec, PathLaw, Shape, TargetSign};
+use circumnav::field::path::{ImplicitField, PathBulkSpec, PathLaw, Shape, TargetSign};
 use circumnav::field::{Orbit, Part, TargetState};
 use glam::DVec2;
 use paths::{path, typed};
@@ -31,7 +31,7 @@ fn non_finite_phi_gives_zero_field_and_is_counted() {
     let want_bad = xs.iter().filter(|&&x| x < target.position.x).count();
     for law in [PathLaw::GvfSum, PathLaw::GvfNormalized] {
         for part in [Part::Law, Part::Total, Part::Convergence] {
-            let spec = PathBatchSpec {
+            let spec = PathBulkSpec {
                 config: &config,
                 target,
                 path: &p,

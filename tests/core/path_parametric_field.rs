@@ -7,7 +7,7 @@ use crate::common;
 use crate::common::paths;
 
 use circumnav::field::path::{
-    ParametricField, ParametricGains, Path, PathBatchSpec, PathGeometry, PathLaw, Shape,
+    ParametricField, ParametricGains, Path, PathBulkSpec, PathGeometry, PathLaw, Shape,
 };
 use circumnav::field::{Orbit, Part, TargetState};
 use common::Rng;
@@ -181,7 +181,7 @@ fn closest_eta_round_trips_and_pictures_use_it() {
             // A picture: each point evaluated with its closest point's η.
             let xs = [target.position.x + 7.0, target.position.x - 30.0];
             let ys = [target.position.y + 3.0, target.position.y + 11.0];
-            let spec = PathBatchSpec {
+            let spec = PathBulkSpec {
                 config: &config,
                 target,
                 path: &p,

@@ -2,8 +2,8 @@
 //! without one), plain figures, pixel probes.
 #![allow(dead_code)]
 
+use circumnav::picture::{Figure, WorldFrame, WorldView, palette};
 use circumnav::render::offscreen::{Gpu, OffscreenRenderer};
-use circumnav::render::{Figure, WorldFrame, WorldView, palette};
 use glam::DVec2;
 
 /// An offscreen renderer on the fallback (software) adapter.
@@ -70,16 +70,16 @@ pub const GOLDEN_TIME_S: f64 = 60.0;
 
 /// The `circumnav field` arguments of the golden scene: the obstacle preset
 /// flown to 60 s, gvf-normalized's total field, unit arrows, trails.
-pub fn golden_args(png: std::path::PathBuf) -> circumnav::render::cli::FieldArgs {
-    circumnav::render::cli::FieldArgs {
+pub fn golden_args(png: std::path::PathBuf) -> circumnav::cli::field::command::FieldArgs {
+    circumnav::cli::field::command::FieldArgs {
         scenario: "seed-obstacles".to_owned(),
-        law: circumnav::field::LawKind::GvfNormalized,
+        law: Some(circumnav::field::LawKind::GvfNormalized),
         part: circumnav::field::Part::Total,
         unit_arrows: true,
         grid: 24,
         size: [480, 480],
         extent: None,
-        color_scale: circumnav::render::ColorScale::Log,
+        color_scale: circumnav::picture::ColorScale::Log,
         time: GOLDEN_TIME_S,
         trajectory: true,
         activation: false,

@@ -17,7 +17,7 @@
 //! - Lyapunov (maths §3) flies circles only.
 //!
 //! The circle goes through exactly the arithmetic of [`crate::field::gvf`]
-//! (and, in batches, of [`crate::field::batch`]), so a circle path gives the
+//! (and, in batches, of [`crate::field::bulk`]), so a circle path gives the
 //! same bits as the circle code did before paths existed.
 //!
 //! [`PathGeometry`] holds what the metrics and the feasibility checks need:
@@ -60,7 +60,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-mod batch;
+mod bulk;
 pub mod expr;
 mod float;
 mod geometry;
@@ -73,7 +73,7 @@ mod trace;
 use glam::DVec2;
 
 pub use crate::field::gvf::GvfMode;
-pub use batch::{PathBatchError, PathBatchSpec, PathBatchStats, PathLaw};
+pub use bulk::{PathBulkError, PathBulkSpec, PathBulkStats, PathLaw};
 pub use expr::{ExprError, ExprErrorKind, Expression, TargetSign};
 pub use float::PathFloat;
 pub use geometry::{GeometryError, PathGeometry, Projection};

@@ -4,7 +4,7 @@
 //! carries its exact gradient `(∂x, ∂y)` (and, for the geometry, its
 //! Hessian), propagated by the chain rule instruction by instruction.
 //!
-//! Two evaluators share the per-instruction formulas ([`D`]'s methods):
+//! Two evaluators share the per-instruction formulas ([`ValueGrad`]'s methods):
 //! one point at a time, and a block of up to [`LANES`] points at a time,
 //! where each instruction is one loop over the block (structure of arrays,
 //! which the compiler vectorises). They do the same arithmetic in the same
@@ -371,22 +371,22 @@ impl Tape {
     }
 
     /// φ and its gradient at one point.
-    pub fn eval<T: PathFloat>(&self, x: T, y: T) -> D<T> {
-        let mut small = [D::constant(T::ZERO); 32];
+    pub fn eval<T: PathFloat>(&self, x: T, y: T) -> ValueGrad<T> {
+        let mut small = [ValueGrad::constant(T::ZERO); 32];
         let mut big;
-        let regs: &mut [D<T>] = if self.instrs.len() <= small.len() {
+        let regs: &mut [ValueGrad<T>] = if self.instrs.len() <= small.len() {
             &mut small[..self.instrs.len()]
         } else {
-            big = vec![D::constant(T::ZERO); self.instrs.len()];
+            big = vec![ValueGrad::constant(T::ZERO); self.instrs.len()];
             &mut big
         };
         for (i, ins) in self.instrs.iter().enumerate() {
             let (done, rest) = regs.split_at_mut(i);
             let r = |k: u32| done[k as usize];
             rest[0] = match *ins {
-                Instr::X => D::var_x(x),
-                Instr::Y => D::var_y(y),
-                Instr::Const(c) => D::constant(T::from_f64(c)),
+                Instr::X => ValueGrad::var_x(x),
+                Instr::Y => ValueGrad::var_y(y),
+                Instr::Const(c) => ValueGrad::constant(T::from_f64(c)),
                 Instr::Add(a, b) => r(a).add(r(b)),
                 Instr::Sub(a, b) => r(a).sub(r(b)),
                 Instr::Mul(a, b) => r(a).mul(r(b)),
@@ -411,14 +411,14 @@ impl Tape {
     }
 
     /// φ, its gradient and its Hessian at one point (f64; for the geometry).
-    pub fn eval_hessian(&self, x: f64, y: f64) -> Hess {
-        let mut regs: Vec<Hess> = Vec::with_capacity(self.instrs.len());
+    pub fn eval_hessian(&self, x: f64, y: f64) -> ValueGradHess {
+        let mut regs: Vec<ValueGradHess> = Vec::with_capacity(self.instrs.len());
         for ins in &self.instrs {
             let r = |k: u32| regs[k as usize];
             let v = match *ins {
-                Instr::X => Hess::var(x, 1.0, 0.0),
-                Instr::Y => Hess::var(y, 0.0, 1.0),
-                Instr::Const(c) => Hess::constant(c),
+                Instr::X => ValueGradHess::var(x, 1.0, 0.0),
+                Instr::Y => ValueGradHess::var(y, 0.0, 1.0),
+                Instr::Const(c) => ValueGradHess::constant(c),
                 Instr::Add(a, b) => r(a).lin2(r(b), 1.0, 1.0, r(a).v + r(b).v),
                 Instr::Sub(a, b) => r(a).lin2(r(b), 1.0, -1.0, r(a).v - r(b).v),
                 Instr::Mul(a, b) => {
@@ -527,7 +527,7 @@ impl Tape {
 
 /// A value with its gradient: forward-mode automatic differentiation.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct D<T> {
+pub(crate) struct ValueGrad<T> {
     pub v: T,
     pub x: T,
     pub y: T,
@@ -604,7 +604,7 @@ fn pow_int<T: PathFloat>(a: T, m: i32) -> T {
     if m < 0 { T::ONE / acc } else { acc }
 }
 
-impl<T: PathFloat> D<T> {
+impl<T: PathFloat> ValueGrad<T> {
     #[inline(always)]
     pub fn constant(v: T) -> Self {
         Self {
@@ -769,7 +769,7 @@ impl<T: PathFloat> D<T> {
 
 /// A value with its gradient and Hessian (f64), for the geometry.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Hess {
+pub(crate) struct ValueGradHess {
     pub v: f64,
     pub gx: f64,
     pub gy: f64,
@@ -807,7 +807,7 @@ fn derivs1(f: Fn1, a: f64) -> (f64, f64, f64) {
     }
 }
 
-impl Hess {
+impl ValueGradHess {
     fn constant(v: f64) -> Self {
         Self {
             v,
@@ -912,7 +912,7 @@ impl<T: PathFloat> Block<T> {
             macro_rules! lanes {
                 (|$l:ident| $e:expr) => {
                     for $l in 0..n {
-                        let r: D<T> = $e;
+                        let r: ValueGrad<T> = $e;
                         dv[$l] = r.v;
                         dx[$l] = r.x;
                         dy[$l] = r.y;
@@ -923,7 +923,7 @@ impl<T: PathFloat> Block<T> {
                 ($a:expr, |$p:ident| $e:expr) => {{
                     let (av, ax, ay) = row($a);
                     lanes!(|l| {
-                        let $p = D {
+                        let $p = ValueGrad {
                             v: av[l],
                             x: ax[l],
                             y: ay[l],
@@ -937,12 +937,12 @@ impl<T: PathFloat> Block<T> {
                     let (av, ax, ay) = row($a);
                     let (bv, bx, by) = row($b);
                     lanes!(|l| {
-                        let $p = D {
+                        let $p = ValueGrad {
                             v: av[l],
                             x: ax[l],
                             y: ay[l],
                         };
-                        let $q = D {
+                        let $q = ValueGrad {
                             v: bv[l],
                             x: bx[l],
                             y: by[l],
@@ -952,11 +952,11 @@ impl<T: PathFloat> Block<T> {
                 }};
             }
             match *ins {
-                Instr::X => lanes!(|l| D::var_x(xs[l])),
-                Instr::Y => lanes!(|l| D::var_y(ys[l])),
+                Instr::X => lanes!(|l| ValueGrad::var_x(xs[l])),
+                Instr::Y => lanes!(|l| ValueGrad::var_y(ys[l])),
                 Instr::Const(c) => {
                     let c = T::from_f64(c);
-                    lanes!(|_l| D::constant(c))
+                    lanes!(|_l| ValueGrad::constant(c))
                 }
                 Instr::Add(a, b) => two!(a, b, |p, q| p.add(q)),
                 Instr::Sub(a, b) => two!(a, b, |p, q| p.sub(q)),

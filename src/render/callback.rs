@@ -7,7 +7,8 @@ use std::sync::Arc;
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
 
-use super::{WorldFrame, WorldRenderer};
+use super::WorldRenderer;
+use crate::picture::WorldFrame;
 
 /// Builds the renderer for `render_state`'s device and target format
 /// (single-sampled, eframe's default) and stores it in the egui renderer's

@@ -1,4 +1,4 @@
-//! The one scene ([`crate::render::scene`]) and the quiver as rerun
+//! The one scene ([`crate::picture::scene`]) and the quiver as rerun
 //! archetypes: the same items, colours, widths and marker sizes the app and
 //! the PNG draw, put on the recording's entities ([`super::paths`]).
 //!
@@ -11,12 +11,12 @@
 use glam::DVec2;
 use rerun::RecordingStream;
 
-use crate::render::Quiver;
-use crate::render::palette::{self, Rgba};
-use crate::render::quiver::ARROW;
-use crate::render::scene::{Item, Role, Scene, Shape};
+use crate::picture::Quiver;
+use crate::picture::palette::{self, Rgba};
+use crate::picture::quiver::ARROW;
+use crate::picture::scene::{Item, Role, Scene, Shape};
 
-use super::{RecordError, paths};
+use super::{RecordError, entities};
 
 /// A palette colour as rerun's.
 pub fn color(c: Rgba) -> rerun::Color {
@@ -88,12 +88,12 @@ pub fn log_marker_style(
 /// The scene's parts that stand still or move with the target, as static
 /// entities: the obstacles (outlines and rings; centres named by their
 /// labels) and the path with its band, around the origin (the recorder
-/// moves `paths::PATH` to the target each step). `target` is where the
+/// moves `entities::PATH` to the target each step). `target` is where the
 /// scene's target stands.
 pub fn log_static(rec: &RecordingStream, scene: &Scene, target: DVec2) -> Result<(), RecordError> {
     let obstacle = |i: &&Item| matches!(i.role, Role::Obstacle(_));
     if let Some(s) = strips(scene.items.iter().filter(obstacle), DVec2::ZERO) {
-        rec.log_static(paths::OBSTACLES, &s)?;
+        rec.log_static(entities::OBSTACLES, &s)?;
         let (mut points, mut colors, mut radii, mut labels) =
             (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         for item in scene.items.iter().filter(obstacle) {
@@ -106,7 +106,7 @@ pub fn log_static(rec: &RecordingStream, scene: &Scene, target: DVec2) -> Result
             }
         }
         rec.log_static(
-            paths::OBSTACLE_CENTERS,
+            entities::OBSTACLE_CENTERS,
             &rerun::Points2D::new(points)
                 .with_colors(colors)
                 .with_radii(radii)
@@ -115,7 +115,7 @@ pub fn log_static(rec: &RecordingStream, scene: &Scene, target: DVec2) -> Result
     }
     let around_target = |i: &&Item| matches!(i.role, Role::Path | Role::Band);
     if let Some(s) = strips(scene.items.iter().filter(around_target), target) {
-        rec.log_static(paths::PATH, &s)?;
+        rec.log_static(entities::PATH, &s)?;
     }
     Ok(())
 }

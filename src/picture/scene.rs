@@ -424,9 +424,15 @@ impl Scene {
     }
 
     /// A flight's trail and vehicle (a heading triangle on a dark rim), in
-    /// its colour ([`palette::flight_color`]).
-    pub fn flight(&mut self, id: FlightId, position: DVec2, heading: f64, trail: &[DVec2]) {
-        let color = palette::flight_color(id);
+    /// `color` (its law's: [`palette::flight_color`]).
+    pub fn flight(
+        &mut self,
+        id: FlightId,
+        color: Rgba,
+        position: DVec2,
+        heading: f64,
+        trail: &[DVec2],
+    ) {
         self.polyline(Role::Trail(id), trail, color, 2.0);
         let shape = Shape::Marker {
             at: position,
@@ -473,8 +479,9 @@ impl Scene {
                     .collect(),
                 Trails::Given { flights, .. } => flights.get(i).cloned().unwrap_or_default(),
             };
-            s.flight(f.id, f.vehicle.position, f.vehicle.heading, &trail);
-            let entry = (flight_label(f.name(), f.id), palette::flight_color(f.id));
+            let color = palette::flight_color(world, f.id);
+            s.flight(f.id, color, f.vehicle.position, f.vehicle.heading, &trail);
+            let entry = (flight_label(f.name(), f.id), color);
             s.legend.push(entry);
         }
         s.legend.push(("target".to_owned(), palette::TARGET_TRAIL));

@@ -7,8 +7,6 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::gpu_types::LUT_LEN;
-
 /// How magnitudes map onto the colormap.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -56,6 +54,9 @@ impl ColorScale {
         }
     }
 }
+
+/// Number of control points of the colour map table (the GPU's `Globals::lut` too).
+pub const LUT_LEN: usize = 33;
 
 /// viridis at 33 evenly spaced points, sRGB.
 pub const VIRIDIS: [[f32; 3]; LUT_LEN] = [

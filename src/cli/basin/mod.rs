@@ -1,5 +1,7 @@
-//! `circumnav basin` and `circumnav singular` (maths §11): the arguments,
-//! handed to [`crate::render::basin`] (the feature `app`: the picture).
+//! `circumnav basin` and `circumnav singular` (maths §11): the flags,
+//! handed as plain options to [`command`], which runs them.
+
+pub mod command;
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -11,7 +13,7 @@ use super::{Failure, choice};
 
 /// `circumnav basin` arguments.
 #[derive(Clone, Debug, clap::Args)]
-pub(super) struct BasinArgs {
+pub(super) struct BasinFlags {
     /// A scenario file (TOML) or a preset name.
     scenario: String,
     /// Fly only this law (repeatable; default: the scenario's laws).
@@ -43,7 +45,7 @@ pub(super) struct BasinArgs {
 
 /// `circumnav singular` arguments.
 #[derive(Clone, Debug, clap::Args)]
-pub(super) struct SingularArgs {
+pub(super) struct SingularFlags {
     /// A scenario file (TOML) or a preset name.
     scenario: String,
     /// The law.
@@ -63,54 +65,44 @@ pub(super) struct SingularArgs {
     json: bool,
 }
 
-#[cfg(feature = "app")]
-fn command_failure(e: crate::render::basin::CommandError) -> Failure {
+fn command_failure(e: command::BasinCommandError) -> Failure {
     Failure::with_code(e.exit_code(), e)
 }
 
 /// Flies the basin; Ctrl-C (`interrupt`) stops it with nothing written.
-pub(super) fn basin(args: BasinArgs, interrupt: Arc<AtomicBool>) -> Result<(), Failure> {
-    #[cfg(feature = "app")]
-    {
-        let precision =
-            crate::sim::batch::Precision::from_name(&args.precision).ok_or_else(|| {
-                Failure::input(anyhow::anyhow!(
-                    "--precision {:?}: must be f32 or f64",
-                    args.precision
-                ))
-            })?;
-        let a = crate::render::basin::BasinArgs {
-            scenario: args.scenario,
-            laws: args.laws,
-            grid: args.grid,
-            headings: args.headings,
-            extent: args.extent,
-            duration_s: args.duration,
-            precision,
-            png: args.png,
-            csv: args.csv,
-            progress: true,
-        };
-        let summary = crate::render::basin::run_basin(&a, &interrupt).map_err(command_failure)?;
-        for b in &summary.basins {
-            println!(
-                "{:16} converged {:6.2} %  ({} starts)",
-                b.law.name(),
-                100.0 * b.converged_fraction(),
-                b.outcomes.len()
-            );
-        }
-        Ok(())
+pub(super) fn basin(args: BasinFlags, interrupt: Arc<AtomicBool>) -> Result<(), Failure> {
+    let precision = crate::sim::batch::Precision::from_name(&args.precision).ok_or_else(|| {
+        Failure::input(anyhow::anyhow!(
+            "--precision {:?}: must be f32 or f64",
+            args.precision
+        ))
+    })?;
+    let a = command::BasinArgs {
+        scenario: args.scenario,
+        laws: args.laws,
+        grid: args.grid,
+        headings: args.headings,
+        extent: args.extent,
+        duration_s: args.duration,
+        precision,
+        png: args.png,
+        csv: args.csv,
+        progress: true,
+    };
+    let summary = command::run_basin(&a, &interrupt).map_err(command_failure)?;
+    for b in &summary.basins {
+        println!(
+            "{:16} converged {:6.2} %  ({} starts)",
+            b.law.name(),
+            100.0 * b.converged_fraction(),
+            b.outcomes.len()
+        );
     }
-    #[cfg(not(feature = "app"))]
-    {
-        let _ = (args, interrupt);
-        Err(super::without("app", "`circumnav basin` draws its picture"))
-    }
+    Ok(())
 }
 
 /// Lists the singular points.
-pub(super) fn singular(args: SingularArgs) -> Result<(), Failure> {
+pub(super) fn singular(args: SingularFlags) -> Result<(), Failure> {
     let part = Part::from_name(&args.part)
         .filter(|p| matches!(p, Part::Law | Part::Total))
         .ok_or_else(|| {
@@ -119,29 +111,18 @@ pub(super) fn singular(args: SingularArgs) -> Result<(), Failure> {
                 args.part
             ))
         })?;
-    #[cfg(feature = "app")]
-    {
-        let a = crate::render::basin::SingularArgs {
-            scenario: args.scenario,
-            law: args.law,
-            part,
-            extent: args.extent,
-            cells: args.cells,
-        };
-        let points = crate::render::basin::run_singular(&a).map_err(command_failure)?;
-        if args.json {
-            println!("{}", crate::field::singular::to_json(&points));
-        } else {
-            print!("{}", crate::render::basin::singular_table(&points));
-        }
-        Ok(())
+    let a = command::SingularArgs {
+        scenario: args.scenario,
+        law: args.law,
+        part,
+        extent: args.extent,
+        cells: args.cells,
+    };
+    let points = command::run_singular(&a).map_err(command_failure)?;
+    if args.json {
+        println!("{}", crate::field::singular::to_json(&points));
+    } else {
+        print!("{}", command::singular_table(&points));
     }
-    #[cfg(not(feature = "app"))]
-    {
-        let _ = (args, part);
-        Err(super::without(
-            "app",
-            "`circumnav singular` lives beside the basin",
-        ))
-    }
+    Ok(())
 }

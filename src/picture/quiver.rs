@@ -1,5 +1,5 @@
 //! The quiver's data: one [`ArrowInstance`] per grid point, the field
-//! evaluated on the CPU by [`crate::field::batch`] in f32 (the very maths the
+//! evaluated on the CPU by [`crate::field::bulk`] in f32 (the very maths the
 //! simulation runs), so the arrows show exactly the field `src/field`
 //! computes; and how every output draws an arrow: its length
 //! ([`Quiver::drawn_fraction`]), colour ([`Quiver::color`]), proportions
@@ -9,12 +9,38 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::field::batch::BatchSpec;
+use crate::field::bulk::BulkSpec;
 
+use super::WorldView;
 use super::colormap::{self, ColorScale};
-use super::gpu_types::ArrowInstance;
 use super::palette::Rgba;
-use super::{RenderError, WorldView};
+use crate::field::bulk::BulkError;
+
+/// One arrow of the quiver: an instance (WGSL `ArrowInstance`, 24 bytes).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "app", derive(bytemuck::Pod, bytemuck::Zeroable))]
+pub struct ArrowInstance {
+    /// The grid point (the arrow's middle), world coordinates.
+    pub position: [f32; 2],
+    /// The field vector there (its direction is drawn; zero: no arrow).
+    pub vector: [f32; 2],
+    /// `|vector|`, the horizontal length, for colour and scaled length.
+    pub magnitude: f32,
+    /// Padding to a multiple of 8 bytes.
+    pub _pad: f32,
+}
+
+/// Why a quiver could not be computed.
+#[derive(Debug, thiserror::Error)]
+pub enum QuiverError {
+    /// A grid of 0 or above [`MAX_GRID`] points a side.
+    #[error("grid {0} is not allowed: it must be 1 to {max} arrows a side", max = MAX_GRID)]
+    BadGrid(u32),
+    /// The part does not exist for the law, or the slices mismatch.
+    #[error(transparent)]
+    Bulk(#[from] BulkError),
+}
 
 /// The most arrows a side (`--grid`): 2048² ≈ 4.2 M arrows, 100 MB of
 /// instances, under wgpu's default 256 MB buffer limit.
@@ -194,10 +220,10 @@ impl QuiverGrid {
     }
 
     /// Fails for 0 or more than [`MAX_GRID`] points a side.
-    pub fn check(&self) -> Result<(), RenderError> {
+    pub fn check(&self) -> Result<(), QuiverError> {
         for n in [self.nx, self.ny] {
             if n == 0 || n > MAX_GRID {
-                return Err(RenderError::BadGrid(n));
+                return Err(QuiverError::BadGrid(n));
             }
         }
         Ok(())
@@ -236,10 +262,10 @@ pub struct Quiver {
 impl Quiver {
     /// Evaluates `spec` on the grid (in parallel, f32) and builds the arrows.
     pub fn compute(
-        spec: &BatchSpec<'_>,
+        spec: &BulkSpec<'_>,
         grid: &QuiverGrid,
         style: &QuiverStyle,
-    ) -> Result<Self, RenderError> {
+    ) -> Result<Self, QuiverError> {
         grid.check()?;
         let (xs, ys) = grid.points_f32();
         let mut ux = vec![0.0f32; xs.len()];

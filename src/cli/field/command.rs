@@ -1,6 +1,6 @@
 //! `circumnav field`: the field picture of a scenario as a PNG, from plain
-//! options ([`FieldArgs`]); the command line that fills them (and its
-//! defaults) is `src/cli/field.rs`.
+//! options ([`FieldArgs`]); the flags that fill them (and their defaults)
+//! are in [`super`].
 
 use std::path::PathBuf;
 
@@ -8,16 +8,18 @@ use glam::DVec2;
 
 use std::fmt::Write as _;
 
-use crate::field::batch::{BatchSpec, BatchStats};
+use crate::field::bulk::{BulkSpec, BulkStats};
 use crate::field::{Activation, LawKind, Part};
 use crate::output::AtomicFile;
 use crate::presets;
 use crate::sim::World;
 
-use super::offscreen::{Gpu, OffscreenRenderer, write_png};
-use super::quiver::{ArrowMode, MAX_GRID, Quiver, QuiverGrid, QuiverStyle};
-use super::scene::{Marker, Role, Scene, Trails};
-use super::{ColorLegend, ColorScale, Figure, RenderError, WorldFrame, WorldView};
+use crate::picture::png::write_png;
+use crate::picture::quiver::{ArrowMode, MAX_GRID, Quiver, QuiverGrid, QuiverStyle};
+use crate::picture::scene::{Marker, Role, Scene, Trails};
+use crate::picture::{ColorLegend, ColorScale, Figure, QuiverError, WorldFrame, WorldView};
+use crate::render::RenderError;
+use crate::render::offscreen::{Gpu, OffscreenRenderer};
 
 /// The largest image side the command accepts before asking the adapter
 /// (which may allow less).
@@ -29,8 +31,8 @@ pub const MAX_SIZE: u32 = 65536;
 pub struct FieldArgs {
     /// A scenario file (TOML) or a preset name.
     pub scenario: String,
-    /// The law whose field is drawn.
-    pub law: LawKind,
+    /// The law whose field is drawn (`None`: the scenario's first).
+    pub law: Option<LawKind>,
     /// The part of it (the three GVF parts exist only for the GVF laws).
     pub part: Part,
     /// Every arrow the same length (colour still shows the magnitude);
@@ -101,7 +103,7 @@ pub struct FieldSummary {
 }
 
 /// The inputs of `circumnav field`, parsed and checked.
-struct Checked {
+struct CheckedField {
     law: Option<LawKind>,
     part: Option<Part>,
     color_scale: ColorScale,
@@ -111,7 +113,7 @@ struct Checked {
 }
 
 /// Checks every input of `args` and loads the scenario.
-fn check(args: &FieldArgs) -> Result<Checked, FieldError> {
+fn check(args: &FieldArgs) -> Result<CheckedField, FieldError> {
     if args.png.is_none() && args.csv.is_none() {
         return Err(input(
             "nothing to write: give --png FILE, --csv FILE or both",
@@ -122,18 +124,21 @@ fn check(args: &FieldArgs) -> Result<Checked, FieldError> {
             "--csv writes a field's vectors; --activation draws curves, not a field",
         ));
     }
-    let (law, part) = if args.activation {
-        (None, None)
-    } else if args.part.applies_to(args.law) {
-        (Some(args.law), Some(args.part))
-    } else {
-        return Err(input(format!(
-            "part `{}` does not exist for law `{}`: only the GVF laws have the parts \
-             convergence, circulation and time-varying",
-            args.part.name(),
-            args.law.name()
-        )));
+    let part_for = |law: LawKind| {
+        if args.part.applies_to(law) {
+            Ok(args.part)
+        } else {
+            Err(input(format!(
+                "part `{}` does not exist for law `{}`: only the GVF laws have the parts \
+                 convergence, circulation and time-varying",
+                args.part.name(),
+                law.name()
+            )))
+        }
     };
+    if let (false, Some(law)) = (args.activation, args.law) {
+        part_for(law)?;
+    }
     if args.grid == 0 || args.grid > MAX_GRID {
         return Err(input(format!(
             "--grid {}: must be 1 to {MAX_GRID} arrows a side",
@@ -160,6 +165,15 @@ fn check(args: &FieldArgs) -> Result<Checked, FieldError> {
         )));
     }
     let loaded = presets::load_scenario(&args.scenario).map_err(|e| input(format!("{e}")))?;
+    let (law, part) = if args.activation {
+        (None, None)
+    } else {
+        let law = args
+            .law
+            .or_else(|| loaded.scenario.laws.first().copied())
+            .unwrap_or(LawKind::GvfNormalized);
+        (Some(law), Some(part_for(law)?))
+    };
     let shape = loaded.scenario.path.shape;
     if let Some(law) = law.filter(|l| !l.flies(shape)) {
         let flies: Vec<&str> = LawKind::ALL
@@ -175,7 +189,7 @@ fn check(args: &FieldArgs) -> Result<Checked, FieldError> {
             flies.join(" or ")
         )));
     }
-    Ok(Checked {
+    Ok(CheckedField {
         law,
         part,
         color_scale: args.color_scale,
@@ -245,8 +259,8 @@ pub fn grid_csv(
     law: LawKind,
     part: Part,
     grid: &QuiverGrid,
-) -> Result<(String, BatchStats), FieldError> {
-    grid.check()?;
+) -> Result<(String, BulkStats), FieldError> {
+    grid.check().map_err(RenderError::from)?;
     let n = grid.nx as usize * grid.ny as usize;
     let (mut xs, mut ys) = (Vec::with_capacity(n), Vec::with_capacity(n));
     for j in 0..grid.ny {
@@ -257,7 +271,7 @@ pub fn grid_csv(
         }
     }
     let (mut vx, mut vy) = (vec![0.0; n], vec![0.0; n]);
-    let spec = BatchSpec {
+    let spec = BulkSpec {
         config: world.field_config(),
         target: world.target(),
         law: law.law(),
@@ -265,7 +279,7 @@ pub fn grid_csv(
     };
     let stats = spec
         .eval_par(&xs, &ys, &mut vx, &mut vy)
-        .map_err(|e| FieldError::Render(RenderError::Batch(e)))?;
+        .map_err(|e| FieldError::Render(RenderError::Quiver(QuiverError::Bulk(e))))?;
     let mut out = String::with_capacity(n * 64);
     out.push_str("x,y,vx,vy\n");
     for k in 0..n {
@@ -288,7 +302,7 @@ type FieldAt = (World, LawKind, Part);
 /// it drew (none for the activation curves).
 fn build(
     args: &FieldArgs,
-    checked: &Checked,
+    checked: &CheckedField,
 ) -> Result<(Figure, usize, Option<FieldAt>), FieldError> {
     let scenario = &checked.scenario;
     let [w, h] = checked.size;
@@ -333,13 +347,14 @@ fn build(
     let plot = Figure::plot_size([w, h], true, true);
     let view = WorldView::fit_extent(x0, x1, y0, y1, plot);
     scene.grid(&view);
-    let spec = BatchSpec {
+    let spec = BulkSpec {
         config: world.field_config(),
         target,
         law: law.law(),
         part,
     };
-    let quiver = Quiver::compute(&spec, &QuiverGrid::covering(&view, args.grid), &style)?;
+    let quiver = Quiver::compute(&spec, &QuiverGrid::covering(&view, args.grid), &style)
+        .map_err(RenderError::from)?;
     let legend = ColorLegend::of(&quiver);
     let n = quiver.arrows.len();
     let title = args.title.clone().unwrap_or_else(|| {

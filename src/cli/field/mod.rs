@@ -1,5 +1,9 @@
 //! `circumnav field`: the arguments, parsed into the renderer's plain
-//! [`FieldArgs`](crate::render::cli::FieldArgs) (the feature `app`).
+//! [`FieldArgs`](command::FieldArgs); the command itself is [`command`] (the
+//! feature `app`: it draws on the GPU).
+
+#[cfg(feature = "app")]
+pub mod command;
 
 use std::path::PathBuf;
 
@@ -8,17 +12,16 @@ use crate::field::{LawKind, Part};
 use super::{Failure, choice};
 
 /// `circumnav field` arguments. Only `--png` (or `--csv`) is required: by default the
-/// picture is gvf-normalized's total field (as a recording's quiver),
+/// picture is the scenario's first law's total field (as a recording's quiver),
 /// 32 arrows a side, 800×800, log colour scale, at T = 0, centred on the
 /// target and wide enough for the orbit and the obstacles.
 #[derive(Clone, Debug, clap::Args)]
 pub(super) struct FieldFlags {
     /// A scenario file (TOML) or a preset name (see `circumnav presets`).
     scenario: String,
-    /// Which law: gvf-sum, gvf-normalized or lyapunov.
-    #[arg(long, value_name = "LAW", default_value = super::PICTURE_LAW,
-          value_parser = choice::<LawKind>("law"))]
-    law: LawKind,
+    /// Which law (default: the scenario's first).
+    #[arg(long, value_name = "LAW", value_parser = choice::<LawKind>("law"))]
+    law: Option<LawKind>,
     /// Which part: total (Eq. 22, with obstacles), law, convergence,
     /// circulation, time-varying (these three for the GVF laws only) or
     /// repulsion.
@@ -73,7 +76,7 @@ impl FieldFlags {
         #[cfg(feature = "app")]
         {
             let args = self.into_args()?;
-            let summary = crate::render::cli::run(&args).map_err(failure)?;
+            let summary = command::run(&args).map_err(failure)?;
             if summary.non_finite > 0 {
                 eprintln!(
                     "warning: the path's φ is NaN or infinite at {} of {} grid points; \
@@ -92,15 +95,15 @@ impl FieldFlags {
 
     /// The renderer's options.
     #[cfg(feature = "app")]
-    fn into_args(self) -> Result<crate::render::cli::FieldArgs, Failure> {
-        use crate::render::ColorScale;
+    fn into_args(self) -> Result<command::FieldArgs, Failure> {
+        use crate::picture::ColorScale;
         let color_scale = ColorScale::from_name(&self.color_scale).ok_or_else(|| {
             Failure::input(anyhow::anyhow!(
                 "unknown colour scale {:?}: expected linear or log",
                 self.color_scale
             ))
         })?;
-        Ok(crate::render::cli::FieldArgs {
+        Ok(command::FieldArgs {
             scenario: self.scenario,
             law: self.law,
             part: self.part,
@@ -122,14 +125,14 @@ impl FieldFlags {
 /// Bad input (exit code 2), including a size or grid the adapter does not
 /// allow; a rendering or writing failure is 1.
 #[cfg(feature = "app")]
-fn failure(e: crate::render::cli::FieldError) -> Failure {
+fn failure(e: command::FieldError) -> Failure {
     use crate::render::RenderError;
-    use crate::render::cli::FieldError;
+    use command::FieldError;
     match e {
         FieldError::Input(_)
-        | FieldError::Render(
-            RenderError::BadSize { .. } | RenderError::BadGrid(_) | RenderError::Batch(_),
-        ) => Failure::input(e),
+        | FieldError::Render(RenderError::BadSize { .. } | RenderError::Quiver(_)) => {
+            Failure::input(e)
+        }
         FieldError::Render(_) | FieldError::Io { .. } => Failure::from(e),
     }
 }
@@ -157,14 +160,14 @@ fn parse_extent(s: &str) -> Result<[f64; 4], String> {
 mod tests {
     use clap::Parser as _;
 
-    use super::super::{Cli, Command};
+    use super::super::{Cli, Verb};
     use super::*;
 
     #[test]
     fn only_the_png_is_required_and_the_picture_is_the_recordings() {
         let cli = Cli::try_parse_from(["circumnav", "field", "seed-pulse", "--png", "f.png"]);
         let Ok(Cli {
-            command: Some(Command::Field(f)),
+            command: Some(Verb::Field(f)),
             ..
         }) = cli
         else {
@@ -173,7 +176,8 @@ mod tests {
         assert_eq!(f.png, Some(PathBuf::from("f.png")));
         assert_eq!(
             (f.law, f.part, f.grid, f.size),
-            (LawKind::GvfNormalized, Part::Total, 32, [800, 800])
+            (None, Part::Total, 32, [800, 800]),
+            "the scenario's first law"
         );
         #[cfg(feature = "record")]
         {

@@ -24,12 +24,12 @@ use rayon::prelude::*;
 
 use super::law::{FieldConfig, GuidanceLaw, LawKind, Part, Prepared, TargetState};
 use super::obstacle::Obstacle;
-use super::path::{PathBatchError, PathBatchSpec, PathFloat, PathLaw};
+use super::path::{PathBulkError, PathBulkSpec, PathFloat, PathLaw};
 use super::real::{Real, V2};
 
 /// Why a batch could not be evaluated.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-pub enum BatchError {
+pub enum BulkError {
     /// The four slices differ in length.
     #[error("batch slices differ in length: xs {xs}, ys {ys}, out_x {out_x}, out_y {out_y}")]
     LengthMismatch {
@@ -56,10 +56,10 @@ pub enum BatchError {
     Path(String),
 }
 
-impl From<PathBatchError> for BatchError {
-    fn from(e: PathBatchError) -> Self {
+impl From<PathBulkError> for BulkError {
+    fn from(e: PathBulkError) -> Self {
         match e {
-            PathBatchError::Circle(e) => e,
+            PathBulkError::Circle(e) => e,
             other => Self::Path(other.to_string()),
         }
     }
@@ -67,7 +67,7 @@ impl From<PathBatchError> for BatchError {
 
 /// What a batch met: the points where a typed φ was not finite (the field
 /// is zero there; always 0 on a circle).
-pub use super::path::PathBatchStats as BatchStats;
+pub use super::path::PathBulkStats as BulkStats;
 
 /// Which code evaluates a batch.
 ///
@@ -78,8 +78,8 @@ pub use super::path::PathBatchStats as BatchStats;
 pub enum Kernel {
     /// The fastest code the CPU supports: the hand-written AVX2+FMA kernel
     /// where it applies and [`hand_kernel_available`], else the generic code
-    /// (compiled for AVX2 when the CPU has it). What [`BatchSpec::eval`] and
-    /// [`BatchSpec::eval_par`] use.
+    /// (compiled for AVX2 when the CPU has it). What [`BulkSpec::eval`] and
+    /// [`BulkSpec::eval_par`] use.
     #[default]
     Auto,
     /// Always the generic per-point code (the maths the simulation runs),
@@ -110,7 +110,7 @@ const CHUNK: usize = 1 << 14;
 /// ([`LawKind::law`]) take their vectorised paths, any other is evaluated
 /// point by point in f64 through [`FieldConfig::part`].
 #[derive(Clone, Copy)]
-pub struct BatchSpec<'a> {
+pub struct BulkSpec<'a> {
     /// Parameters and obstacles.
     pub config: &'a FieldConfig,
     /// The target's state.
@@ -121,17 +121,17 @@ pub struct BatchSpec<'a> {
     pub part: Part,
 }
 
-impl BatchSpec<'_> {
-    fn check<T>(&self, xs: &[T], ys: &[T], ox: &[T], oy: &[T]) -> Result<(), BatchError> {
+impl BulkSpec<'_> {
+    fn check<T>(&self, xs: &[T], ys: &[T], ox: &[T], oy: &[T]) -> Result<(), BulkError> {
         if !self.law.has_part(self.part) {
-            return Err(BatchError::PartNotForLaw {
+            return Err(BulkError::PartNotForLaw {
                 law: self.law.name().to_owned(),
                 part: self.part.name(),
             });
         }
         let n = xs.len();
         if ys.len() != n || ox.len() != n || oy.len() != n {
-            return Err(BatchError::LengthMismatch {
+            return Err(BulkError::LengthMismatch {
                 xs: n,
                 ys: ys.len(),
                 out_x: ox.len(),
@@ -148,7 +148,7 @@ impl BatchSpec<'_> {
         ys: &[T],
         out_x: &mut [T],
         out_y: &mut [T],
-    ) -> Result<BatchStats, BatchError> {
+    ) -> Result<BulkStats, BulkError> {
         self.eval_with(Kernel::Auto, xs, ys, out_x, out_y)
     }
 
@@ -160,11 +160,11 @@ impl BatchSpec<'_> {
         ys: &[T],
         out_x: &mut [T],
         out_y: &mut [T],
-    ) -> Result<BatchStats, BatchError> {
+    ) -> Result<BulkStats, BulkError> {
         self.check(xs, ys, out_x, out_y)?;
         let Some(kind) = self.law.builtin() else {
             self.point_by_point(xs, ys, out_x, out_y);
-            return Ok(BatchStats::default());
+            return Ok(BulkStats::default());
         };
         if let Some(law) = self.path_law(kind) {
             return self.on_path(law, false, xs, ys, out_x, out_y);
@@ -181,7 +181,7 @@ impl BatchSpec<'_> {
             out_x,
             out_y,
         );
-        Ok(BatchStats::default())
+        Ok(BulkStats::default())
     }
 
     /// Evaluates on rayon's thread pool ([`Kernel::Auto`]; identical results
@@ -192,7 +192,7 @@ impl BatchSpec<'_> {
         ys: &[T],
         out_x: &mut [T],
         out_y: &mut [T],
-    ) -> Result<BatchStats, BatchError> {
+    ) -> Result<BulkStats, BulkError> {
         self.eval_par_with(Kernel::Auto, xs, ys, out_x, out_y)
     }
 
@@ -205,7 +205,7 @@ impl BatchSpec<'_> {
         ys: &[T],
         out_x: &mut [T],
         out_y: &mut [T],
-    ) -> Result<BatchStats, BatchError> {
+    ) -> Result<BulkStats, BulkError> {
         self.check(xs, ys, out_x, out_y)?;
         let chunks = xs
             .par_chunks(CHUNK)
@@ -214,7 +214,7 @@ impl BatchSpec<'_> {
             .zip(out_y.par_chunks_mut(CHUNK));
         let Some(kind) = self.law.builtin() else {
             chunks.for_each(|(((x, y), ox), oy)| self.point_by_point(x, y, ox, oy));
-            return Ok(BatchStats::default());
+            return Ok(BulkStats::default());
         };
         if let Some(law) = self.path_law(kind) {
             return self.on_path(law, true, xs, ys, out_x, out_y);
@@ -225,7 +225,7 @@ impl BatchSpec<'_> {
         chunks.for_each(|(((x, y), ox), oy)| {
             dispatch(&prep, kernel, kind, part, obstacles, x, y, ox, oy)
         });
-        Ok(BatchStats::default())
+        Ok(BulkStats::default())
     }
 
     /// A built-in law on a path other than a circle, or gvf-parametric on
@@ -253,18 +253,18 @@ impl BatchSpec<'_> {
         ys: &[T],
         out_x: &mut [T],
         out_y: &mut [T],
-    ) -> Result<BatchStats, BatchError> {
+    ) -> Result<BulkStats, BulkError> {
         let path = self.config.path();
         // gvf-parametric pictures need each point's closest η.
         let geometry = match law {
             PathLaw::GvfParametric(_) => Some(
                 self.config
                     .geometry_or_build()
-                    .map_err(|e| BatchError::Path(e.to_string()))?,
+                    .map_err(|e| BulkError::Path(e.to_string()))?,
             ),
             _ => None,
         };
-        let spec = PathBatchSpec {
+        let spec = PathBulkSpec {
             config: self.config,
             target: self.target,
             path: &path,
@@ -277,7 +277,7 @@ impl BatchSpec<'_> {
         } else {
             spec.eval(xs, ys, out_x, out_y)
         };
-        stats.map_err(BatchError::from)
+        stats.map_err(BulkError::from)
     }
 
     /// Any law, one point at a time, in f64 (a law of one's own).
@@ -294,7 +294,7 @@ impl BatchSpec<'_> {
     }
 }
 
-/// The bandwidth bound for [`BatchSpec::eval_par`]: copies `xs → out_x` and
+/// The bandwidth bound for [`BulkSpec::eval_par`]: copies `xs → out_x` and
 /// `ys → out_y` (the same bytes read and written) in the same chunks on the
 /// same threads.
 pub fn copy_par<T: Copy + Send + Sync>(xs: &[T], ys: &[T], out_x: &mut [T], out_y: &mut [T]) {

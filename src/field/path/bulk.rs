@@ -1,7 +1,7 @@
 //! Any path law or part on many points at once (the quiver, the CSV of
-//! `circumnav field`, the benchmark), like [`crate::field::batch`].
+//! `circumnav field`, the benchmark), like [`crate::field::bulk`].
 //!
-//! - The circle is handed to [`BatchSpec`] itself: the same bits as before
+//! - The circle is handed to [`BulkSpec`] itself: the same bits as before
 //!   paths existed, f32 kernel included.
 //! - Built-in implicit shapes: one loop per (shape, law, part), the
 //!   closed-form φ inlined, vectorised by the compiler (an AVX2 copy is
@@ -23,7 +23,7 @@ use super::implicit::ImplicitField;
 use super::parametric::{ParametricField, ParametricGains};
 use super::shapes::{Grad, Implicit};
 use super::{Path, PathGeometry, Shape, ShapeKind};
-use crate::field::batch::{BatchError, BatchSpec};
+use crate::field::bulk::{BulkError, BulkSpec};
 use crate::field::gvf::GvfMode;
 use crate::field::law::{FieldConfig, LawKind, Part, TargetState};
 use crate::field::obstacle::Obstacle;
@@ -53,10 +53,10 @@ impl PathLaw {
 
 /// Why a path batch could not be evaluated.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-pub enum PathBatchError {
+pub enum PathBulkError {
     /// The circle code refused (lengths, part).
     #[error(transparent)]
-    Circle(#[from] BatchError),
+    Circle(#[from] BulkError),
     /// The four slices differ in length.
     #[error("batch slices differ in length: xs {xs}, ys {ys}, out_x {out_x}, out_y {out_y}")]
     LengthMismatch {
@@ -92,7 +92,7 @@ pub enum PathBatchError {
 
 /// What a batch met.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct PathBatchStats {
+pub struct PathBulkStats {
     /// Points where φ or ∇φ was NaN or infinite (the field is zero there);
     /// always 0 for the circle, which keeps the circle code.
     pub non_finite: usize,
@@ -100,7 +100,7 @@ pub struct PathBatchStats {
 
 /// What to evaluate: a path law's part at one instant.
 #[derive(Clone, Copy, Debug)]
-pub struct PathBatchSpec<'a> {
+pub struct PathBulkSpec<'a> {
     /// Gains (`G, H, L`, `Δz`, orbit), airspeed, wind and obstacles.
     pub config: &'a FieldConfig,
     /// The target's state.
@@ -118,15 +118,15 @@ pub struct PathBatchSpec<'a> {
 /// Points per parallel task (as the circle code's batches).
 const CHUNK: usize = 1 << 14;
 
-impl PathBatchSpec<'_> {
-    fn check<T>(&self, xs: &[T], ys: &[T], ox: &[T], oy: &[T]) -> Result<(), PathBatchError> {
+impl PathBulkSpec<'_> {
+    fn check<T>(&self, xs: &[T], ys: &[T], ox: &[T], oy: &[T]) -> Result<(), PathBulkError> {
         let kind = self.path.kind();
         let fits = match self.law {
             PathLaw::GvfSum | PathLaw::GvfNormalized => kind.has_implicit(),
             PathLaw::GvfParametric(_) => kind.has_parametric(),
         };
         if !fits {
-            return Err(PathBatchError::LawNotForShape {
+            return Err(PathBulkError::LawNotForShape {
                 law: self.law.name(),
                 shape: kind.name(),
             });
@@ -136,17 +136,17 @@ impl PathBatchSpec<'_> {
             Part::Convergence | Part::Circulation | Part::TimeVarying
         );
         if gvf_part && matches!(self.law, PathLaw::GvfParametric(_)) {
-            return Err(PathBatchError::PartNotForLaw {
+            return Err(PathBulkError::PartNotForLaw {
                 law: self.law.name(),
                 part: self.part.name(),
             });
         }
         if matches!(self.law, PathLaw::GvfParametric(_)) && self.geometry.is_none() {
-            return Err(PathBatchError::NoGeometry);
+            return Err(PathBulkError::NoGeometry);
         }
         let n = xs.len();
         if ys.len() != n || ox.len() != n || oy.len() != n {
-            return Err(PathBatchError::LengthMismatch {
+            return Err(PathBulkError::LengthMismatch {
                 xs: n,
                 ys: ys.len(),
                 out_x: ox.len(),
@@ -179,19 +179,19 @@ impl PathBatchSpec<'_> {
         ys: &[T],
         out_x: &mut [T],
         out_y: &mut [T],
-    ) -> Result<PathBatchStats, PathBatchError> {
+    ) -> Result<PathBulkStats, PathBulkError> {
         self.check(xs, ys, out_x, out_y)?;
         if let Some((config, law)) = self.circle_spec() {
-            let spec = BatchSpec {
+            let spec = BulkSpec {
                 config: &config,
                 target: self.target,
                 law: law.law(),
                 part: self.part,
             };
             spec.eval(xs, ys, out_x, out_y)?;
-            return Ok(PathBatchStats::default());
+            return Ok(PathBulkStats::default());
         }
-        Ok(PathBatchStats {
+        Ok(PathBulkStats {
             non_finite: self.run(xs, ys, out_x, out_y),
         })
     }
@@ -203,17 +203,17 @@ impl PathBatchSpec<'_> {
         ys: &[T],
         out_x: &mut [T],
         out_y: &mut [T],
-    ) -> Result<PathBatchStats, PathBatchError> {
+    ) -> Result<PathBulkStats, PathBulkError> {
         self.check(xs, ys, out_x, out_y)?;
         if let Some((config, law)) = self.circle_spec() {
-            let spec = BatchSpec {
+            let spec = BulkSpec {
                 config: &config,
                 target: self.target,
                 law: law.law(),
                 part: self.part,
             };
             spec.eval_par(xs, ys, out_x, out_y)?;
-            return Ok(PathBatchStats::default());
+            return Ok(PathBulkStats::default());
         }
         let non_finite = xs
             .par_chunks(CHUNK)
@@ -222,7 +222,7 @@ impl PathBatchSpec<'_> {
             .zip(out_y.par_chunks_mut(CHUNK))
             .map(|(((x, y), ox), oy)| self.run(x, y, ox, oy))
             .sum();
-        Ok(PathBatchStats { non_finite })
+        Ok(PathBulkStats { non_finite })
     }
 
     /// One chunk; returns the count of non-finite φ.
