@@ -122,16 +122,19 @@ fn commands_and_their_flags_live_in_cli() {
 }
 
 /// Whether a line holds a string literal with a long flag in it
-/// (`"--grid"`, `"lower --grid or"`).
+/// (`"--grid"`, `"lower --grid or"`); another program's command line
+/// quoted in backticks (`` `vulkaninfo --summary` ``) is not ours.
 fn names_a_flag(line: &str) -> bool {
-    let mut in_str = false;
+    let (mut in_str, mut in_tick) = (false, false);
     let b = line.as_bytes();
     let mut i = 0;
     while i < b.len() {
         match b[i] {
             b'\\' if in_str => i += 1,
             b'"' => in_str = !in_str,
+            b'`' if in_str => in_tick = !in_tick,
             b'-' if in_str
+                && !in_tick
                 && b.get(i + 1) == Some(&b'-')
                 && b.get(i + 2).is_some_and(u8::is_ascii_lowercase) =>
             {
@@ -148,6 +151,7 @@ fn names_a_flag(line: &str) -> bool {
 fn no_library_error_names_a_flag() {
     assert!(names_a_flag(r#"format!("--grid {n}: {e}")"#));
     assert!(!names_a_flag(r#"let a = b--c; "x-y""#));
+    assert!(!names_a_flag(r#""(`vulkaninfo --summary` lists them)""#));
     let mut hits = Vec::new();
     for f in rust_files(&src()) {
         let r = rel(&f);

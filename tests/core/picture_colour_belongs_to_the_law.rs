@@ -15,8 +15,13 @@ use circumnav::sim::World;
 use crate::common;
 
 /// Each flight's law name → the colour of its vehicle, trail and legend
-/// entry in the scene of `world` (all three must agree).
-fn scene_colours(world: &World) -> BTreeMap<String, Rgba> {
+/// entry in the scene of `world` flown 20 steps (all three must agree).
+fn scene_colours(mut world: World) -> BTreeMap<String, Rgba> {
+    world.record_series();
+    for _ in 0..20 {
+        world.step();
+    }
+    let world = &world;
     let scene = Scene::world(world, Trails::Series, true);
     let mut out = BTreeMap::new();
     for f in world.flights() {
@@ -37,7 +42,17 @@ fn scene_colours(world: &World) -> BTreeMap<String, Rgba> {
             "{}: a legend entry in its colour",
             f.name()
         );
-        out.insert(f.name().to_owned(), vehicle[0]);
+        if f.id.vehicle == 0 {
+            out.insert(f.name().to_owned(), vehicle[0]);
+        } else {
+            // A formation's later vehicles: lighter shades of the first's.
+            let first = out[f.name()];
+            assert_eq!(
+                vehicle[0],
+                palette::vehicle_color(LawHue::in_world(world, f.id.law), f.id.vehicle)
+            );
+            assert_ne!(vehicle[0], first, "{}: vehicle {}", f.name(), f.id.vehicle);
+        }
     }
     out
 }
@@ -47,7 +62,7 @@ fn a_built_in_law_has_one_colour_in_every_preset() {
     let mut seen: BTreeMap<String, (Rgba, &str)> = BTreeMap::new();
     for (name, _) in circumnav::presets::SCENARIO_PRESETS {
         let world = World::new(&common::preset(name));
-        for (law, colour) in scene_colours(&world) {
+        for (law, colour) in scene_colours(world) {
             let kind = LawKind::ALL
                 .into_iter()
                 .find(|k| k.name() == law)
@@ -67,8 +82,8 @@ fn a_built_in_law_has_one_colour_in_every_preset() {
 
 #[test]
 fn gvf_normalized_is_orange_first_or_second() {
-    let seed = scene_colours(&World::new(&common::preset("seed-pulse")));
-    let figure8 = scene_colours(&World::new(&common::preset("figure8")));
+    let seed = scene_colours(World::new(&common::preset("seed-pulse")));
+    let figure8 = scene_colours(World::new(&common::preset("figure8")));
     let orange = palette::law_color(LawKind::GvfNormalized);
     assert_eq!(seed["gvf-normalized"], orange, "second on seed-pulse");
     assert_eq!(figure8["gvf-normalized"], orange, "first on figure8");
@@ -113,7 +128,7 @@ fn a_custom_law_gets_its_own_colour_wherever_it_stands() {
             builtin(LawKind::GvfNormalized),
         ],
     );
-    let c = scene_colours(&world);
+    let c = scene_colours(world);
     assert_eq!(c["lyapunov"], palette::law_color(LawKind::Lyapunov));
     assert_eq!(
         c["gvf-normalized"],
