@@ -94,12 +94,15 @@ if grep -E '^(egui|eframe|wgpu|winit|rerun)' "$core_tree"; then
 fi
 empty_dev_null
 cargo clippy --release --no-default-features --all-targets -- -D warnings
-# Each feature alone builds and lints clean (lint only: their tests are the
-# default build's).
-for feature in record app; do
-  empty_dev_null
-  cargo clippy --release --no-default-features --features "$feature" -- -D warnings
-done
+# Each feature alone builds and lints clean: `record` needs none of the
+# app's crates (its pictures are `picture`'s plain data), `app` none of
+# rerun's (lint only: their tests run in the full build above). With
+# `--all-targets` the dev-dependencies take part, so every shared crate has
+# the default build's features and its checked form is reused.
+empty_dev_null
+cargo clippy --release --no-default-features --features record --all-targets -- -D warnings
+empty_dev_null
+cargo clippy --release --no-default-features --features app --all-targets -- -D warnings
 phase "lean core: tests"
 empty_dev_null
 cargo test --release --no-default-features
