@@ -149,12 +149,9 @@ fn fly(world: &mut World, threads: Option<usize>, interrupt: &AtomicBool) -> boo
     let per_law = world.vehicles_per_law().max(1);
     let laws = world.flights().len() / per_law;
     let cores = std::thread::available_parallelism().map_or(1, usize::from);
-    // A formation's vehicles talk to each other every step: one thread.
-    let threads = if per_law > 1 {
-        1
-    } else {
-        threads.unwrap_or(cores).min(laws.max(1))
-    };
+    // A thread per law at most (a formation's vehicles talk to each other
+    // every step, so one law's fly together).
+    let threads = threads.unwrap_or(cores).clamp(1, laws.max(1));
     let plural = |n: usize| if n == 1 { "" } else { "s" };
     let formation = if per_law > 1 {
         format!(", {per_law} vehicles each,")

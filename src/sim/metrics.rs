@@ -349,6 +349,19 @@ impl MetricsAccumulator {
         self.fallbacks += u64::from(s.exact_fallback);
     }
 
+    /// Whether the next sample's [`StepSample::on_path`] can count (the
+    /// coverage metric, in the steady window on a closed path); where it
+    /// cannot, a caller may leave it `None` and save a projection.
+    pub fn next_uses_on_path(&self) -> bool {
+        self.setup.path_length.is_some() && self.k + 1 >= self.setup.steady_start_k
+    }
+
+    /// Whether an error of `error` is within the tracking band (a sample
+    /// outside it does not count its [`StepSample::on_path`] either).
+    pub fn in_band(&self, error: f64) -> bool {
+        error.abs() <= self.setup.epsilon
+    }
+
     /// Number of samples so far.
     pub fn samples(&self) -> u64 {
         self.k

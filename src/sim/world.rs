@@ -1,8 +1,8 @@
 //! The world: one vehicle per law (or a formation of N per law, maths §12),
 //! all flying the same scenario side by side, stepped in the order of maths
 //! §5.2: all together one step at a time ([`World::step`]), or each vehicle
-//! on a thread of its own ([`World::run_parallel`]), with the same numbers
-//! to the bit.
+//! (in a formation, each law's N vehicles together) on a thread of its own
+//! ([`World::run_parallel`]), with the same numbers to the bit.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
@@ -148,8 +148,31 @@ impl Flight {
             setup.wind,
             dt,
         );
-        // 4. The target is at t_k: sample.
+        // 4. The target is at t_k: sample. The coverage metric needs the
+        // arclength only in the steady window and within the band: the
+        // circle's distance is cheap and its arclength an arctangent, taken
+        // then; elsewhere one projection gives both, when they can count.
         let p = self.vehicle.position;
+        let relative = p - target_now.position;
+        let geometry = setup.geometry;
+        let distance = || geometry.distance(relative).unwrap_or(f64::NAN);
+        let (radial_error, arclength) = if !setup.tracks_coverage
+            || !self.metrics.next_uses_on_path()
+        {
+            (distance(), None)
+        } else if setup.circle {
+            let e = distance();
+            let s = if self.metrics.in_band(e) {
+                geometry.arclength(relative)
+            } else {
+                None
+            };
+            (e, s)
+        } else {
+            geometry
+                .project(relative)
+                .map_or((f64::NAN, None), |pr| (pr.distance, pr.arclength))
+        };
         let sample = Sample {
             t,
             position: p,
@@ -157,10 +180,7 @@ impl Flight {
             turn_rate: turn.increment / dt,
             commanded_heading: command,
             target: target_now.position,
-            radial_error: setup
-                .geometry
-                .distance(p - target_now.position)
-                .unwrap_or(f64::NAN),
+            radial_error,
             saturated: turn.saturated,
         };
         self.metrics.push(&StepSample {
@@ -170,16 +190,10 @@ impl Flight {
             position: p,
             step_length: (p - p0).length(),
             exact_fallback: law_sample.exact_fallback,
-            on_path: setup
-                .tracks_coverage
-                .then(|| {
-                    let relative = p - target_now.position;
-                    setup.geometry.arclength(relative).map(|arclength| OnPath {
-                        arclength,
-                        relative,
-                    })
-                })
-                .flatten(),
+            on_path: arclength.map(|arclength| OnPath {
+                arclength,
+                relative,
+            }),
         });
         if let Some(series) = &mut self.series {
             series.push(sample);
@@ -198,6 +212,8 @@ struct StepSetup<'a> {
     /// Whether samples need their arclength along the path (the coverage
     /// metric: closed paths only).
     tracks_coverage: bool,
+    /// Whether the path is a circle.
+    circle: bool,
 }
 
 impl<'a> StepSetup<'a> {
@@ -214,26 +230,39 @@ impl<'a> StepSetup<'a> {
             wind,
             dt_s: scenario.dt_s,
             tracks_coverage: geometry.length().is_some(),
+            circle: geometry.path().circle_radius().is_some(),
         }
     }
 }
 
-/// Steps of one vehicle a thread of [`World::run_parallel`] flies before it
-/// looks at the interrupt flag and picks a vehicle again: about 3 ms on the
+/// Vehicle-steps a thread of [`World::run_parallel`] flies before it looks
+/// at the interrupt flag and picks a lane again (one vehicle's steps, or a
+/// formation's N vehicles' steps divided by N): about 3 ms on the
 /// development machine.
 pub const PARALLEL_CHUNK: u64 = 1 << 15;
 
-/// One vehicle of a parallel run.
+/// What one lane of a parallel run flies: one vehicle, or one law's whole
+/// formation (its vehicles hear each other every step, so they fly
+/// together), with its copy of the target estimator.
+struct Crew<'a> {
+    flights: &'a mut [Flight],
+    formation: Option<&'a mut LawFormation>,
+    estimator: Option<Estimator>,
+}
+
+/// One lane of a parallel run.
 struct Lane<'a> {
-    /// The vehicle and its estimator, when no thread is flying it.
-    idle: Option<(&'a mut Flight, Option<Estimator>)>,
+    /// The lane's vehicles, when no thread is flying them.
+    idle: Option<Crew<'a>>,
+    /// Steps of one chunk of this lane.
+    chunk_steps: u64,
     /// The step it will be at when the chunk being flown ends.
     committed: u64,
     /// The step it is at.
     done: u64,
 }
 
-/// Every vehicle of a parallel run, and where they stop.
+/// Every lane of a parallel run, and where they stop.
 struct Lanes<'a> {
     lanes: Vec<Lane<'a>>,
     /// Every vehicle flies to this step: the scenario's end, or after an
@@ -246,15 +275,16 @@ struct Lanes<'a> {
 /// What the threads of a parallel run share.
 struct Pool<'a> {
     setup: StepSetup<'a>,
+    /// The formation's plan (`None`: no formation).
+    plan: Option<&'a Plan>,
     track: &'a TargetTrack,
     lanes: Mutex<Lanes<'a>>,
     interrupt: &'a AtomicBool,
-    chunk_steps: u64,
 }
 
 impl Pool<'_> {
-    /// One thread's share: chunks of the vehicle furthest behind, until no
-    /// idle vehicle is short of the stop; `progress` (the calling thread's
+    /// One thread's share: chunks of the lane furthest behind, until no
+    /// idle lane is short of the stop; `progress` (the calling thread's
     /// only) hears the steps every vehicle has done.
     fn work(&self, mut progress: Option<&mut dyn FnMut(u64, f64)>) {
         let lock = || {
@@ -277,21 +307,21 @@ impl Pool<'_> {
                     .filter(|(_, l)| l.idle.is_some() && l.committed < stop_at)
                     .min_by_key(|(_, l)| l.committed)
                     .and_then(|(i, lane)| {
-                        let (flight, estimator) = lane.idle.take()?;
+                        let crew = lane.idle.take()?;
                         let from = lane.committed;
-                        lane.committed = stop_at.min(from.saturating_add(self.chunk_steps));
-                        Some((i, flight, estimator, from, lane.committed))
+                        lane.committed = stop_at.min(from.saturating_add(lane.chunk_steps));
+                        Some((i, crew, from, lane.committed))
                     })
             };
-            let Some((i, flight, mut estimator, from, to)) = job else {
+            let Some((i, mut crew, from, to)) = job else {
                 return;
             };
-            self.fly(flight, &mut estimator, from, to);
+            self.fly(&mut crew, from, to);
             let all_done = {
                 let mut plan = lock();
                 let lane = &mut plan.lanes[i];
                 lane.done = to;
-                lane.idle = Some((flight, estimator));
+                lane.idle = Some(crew);
                 plan.lanes.iter().map(|l| l.done).min().unwrap_or(to)
             };
             if let Some(p) = progress.as_mut() {
@@ -300,20 +330,29 @@ impl Pool<'_> {
         }
     }
 
-    /// One vehicle from step `from` to step `to`: the same operations, in
-    /// the same order, as [`World::step`] does for it.
-    fn fly(&self, f: &mut Flight, estimator: &mut Option<Estimator>, from: u64, to: u64) {
+    /// One lane from step `from` to step `to`: the same operations, in
+    /// the same order, as [`World::step`] does for its vehicles.
+    fn fly(&self, crew: &mut Crew<'_>, from: u64, to: u64) {
         let dt = self.setup.dt_s;
+        let estimated = crew.estimator.is_some();
         // The world's target at t_from (`World::target` is this same call).
         let mut before_truth = self.track.state_at(from as f64 * dt);
         for k in from..to {
-            let target_before = match estimator {
+            let target_before = match &mut crew.estimator {
                 Some(e) => e.estimate(self.track, k as f64 * dt),
                 None => before_truth,
             };
-            let t = (k + 1) as f64 * dt;
-            let now = self.track.state_at(t);
-            f.step(&self.setup, &target_before, &now, t);
+            let now = self.track.state_at((k + 1) as f64 * dt);
+            let formation = self.plan.zip(crew.formation.as_deref_mut());
+            step_group(
+                crew.flights,
+                formation,
+                &self.setup,
+                k,
+                &target_before,
+                estimated,
+                &now,
+            );
             before_truth = now;
         }
     }
@@ -332,23 +371,29 @@ pub enum RunEnd {
 /// The formations of a world (one per law) and their measurements.
 struct Formations {
     plan: Plan,
-    coordinators: Vec<Coordinator>,
-    accumulators: Vec<FormationAccumulator>,
-    /// Per law, per step: each vehicle's (phase, correction, radius,
-    /// speed), then each edge's true e_ij (when recording).
-    series: Option<Vec<Vec<f64>>>,
-    /// Each vehicle's phase, law-major, and the step whose true target
-    /// they were measured against (`None`: not measured yet).
+    /// One per law, in the scenario's order.
+    laws: Vec<LawFormation>,
+}
+
+/// One law's formation in flight and its measurements: with its vehicles,
+/// all a thread needs to fly it (the laws' formations share nothing but
+/// the plan, and the radio's losses are a function of the plan's seed).
+struct LawFormation {
+    coordinator: Coordinator,
+    accumulator: FormationAccumulator,
+    /// Per step: each vehicle's (phase, correction, radius, speed), then
+    /// each edge's true e_ij (when recording).
+    series: Option<Vec<f64>>,
+    /// Each vehicle's phase, and the step whose true target they were
+    /// measured against (`None`: not measured yet).
     phases: Vec<f64>,
     phases_at: Option<u64>,
     positions: Vec<DVec2>,
 }
 
-impl Formations {
-    /// Numbers per law per step in [`Formations::series`].
-    fn stride(&self) -> usize {
-        4 * self.plan.vehicles + self.plan.edges.len()
-    }
+/// Numbers per law per step in [`LawFormation::series`].
+fn stride(plan: &Plan) -> usize {
+    4 * plan.vehicles + plan.edges.len()
 }
 
 /// One law's formation as recorded: what each step's row holds.
@@ -473,21 +518,21 @@ impl World {
             }
         }
         let formations = plan.map(|plan| Formations {
-            coordinators: (0..n_laws).map(|_| Coordinator::new(&plan)).collect(),
-            accumulators: (0..n_laws)
-                .map(|_| {
-                    FormationAccumulator::new(
+            laws: (0..n_laws)
+                .map(|_| LawFormation {
+                    coordinator: Coordinator::new(&plan),
+                    accumulator: FormationAccumulator::new(
                         plan.vehicles,
                         setup.orbit_steps,
                         setup.steady_start_k,
                         scenario.dt_s,
-                    )
+                    ),
+                    series: None,
+                    phases: vec![0.0; plan.vehicles],
+                    phases_at: None,
+                    positions: vec![DVec2::ZERO; plan.vehicles],
                 })
                 .collect(),
-            series: None,
-            phases: vec![0.0; n_laws * plan.vehicles],
-            phases_at: None,
-            positions: vec![DVec2::ZERO; plan.vehicles],
             plan,
         });
         let track = TargetTrack::new(&scenario.target);
@@ -516,10 +561,10 @@ impl World {
             f.series.get_or_insert_with(|| Vec::with_capacity(cap));
         }
         if let Some(fm) = &mut self.formations {
-            let len = cap * fm.stride();
-            let laws = fm.coordinators.len();
-            fm.series
-                .get_or_insert_with(|| (0..laws).map(|_| Vec::with_capacity(len)).collect());
+            let len = cap * stride(&fm.plan);
+            for law in &mut fm.laws {
+                law.series.get_or_insert_with(|| Vec::with_capacity(len));
+            }
         }
     }
 
@@ -591,7 +636,11 @@ impl World {
 
     /// The radio of law `law`'s formation (news on each link).
     pub fn formation_radio(&self, law: usize) -> Option<&Coordinator> {
-        self.formations.as_ref()?.coordinators.get(law)
+        self.formations
+            .as_ref()?
+            .laws
+            .get(law)
+            .map(|l| &l.coordinator)
     }
 
     /// Law `law`'s formation metrics so far, with each vehicle's (`None`
@@ -599,7 +648,7 @@ impl World {
     pub fn formation_metrics(&self, law: usize) -> Option<FormationMetrics> {
         let fm = self.formations.as_ref()?;
         let vehicles = self.law_flights(law).iter().map(Flight::metrics).collect();
-        Some(fm.accumulators.get(law)?.report(&fm.plan, vehicles))
+        Some(fm.laws.get(law)?.accumulator.report(&fm.plan, vehicles))
     }
 
     /// Law `law`'s recorded formation rows, one per step (empty unless
@@ -608,11 +657,11 @@ impl World {
         let Some(fm) = &self.formations else {
             return Vec::new();
         };
-        let stride = fm.stride();
+        let stride = stride(&fm.plan);
         let split = 4 * fm.plan.vehicles;
-        fm.series
-            .as_ref()
-            .and_then(|s| s.get(law))
+        fm.laws
+            .get(law)
+            .and_then(|l| l.series.as_ref())
             .map(|s| {
                 s.chunks_exact(stride)
                     .map(|row| FormationRow {
@@ -634,48 +683,63 @@ impl World {
             Some(e) => e.estimate(&self.track, self.k as f64 * dt),
             None => self.target,
         };
-        if let Some(fm) = &mut self.formations {
-            // Without an estimator the guidance's target is the true one
-            // the last step measured the phases against: the same numbers.
-            let measured = self.estimator.is_none() && fm.phases_at == Some(self.k);
-            coordinate(
-                fm,
-                &mut self.flights,
-                &self.geometry,
-                (!measured).then_some(&target_before),
-                self.k as f64 * dt,
-            );
-        }
+        let k = self.k;
         self.k += 1;
-        let t = self.k as f64 * dt;
-        self.target = self.track.state_at(t);
+        self.target = self.track.state_at(self.k as f64 * dt);
         let setup = StepSetup::new(&self.config, &self.geometry, &self.scenario, self.wind);
-        for f in &mut self.flights {
-            f.step(&setup, &target_before, &self.target, t);
-        }
-        if let Some(fm) = &mut self.formations {
-            measure(fm, &self.flights, &self.geometry, &self.target);
-            fm.phases_at = Some(self.k);
+        let estimated = self.estimator.is_some();
+        // The laws are independent: one after another, each law's vehicles
+        // (a formation's all together) take their step.
+        match &mut self.formations {
+            Some(Formations { plan, laws }) => {
+                for (group, law) in self.flights.chunks_exact_mut(plan.vehicles).zip(laws) {
+                    let formation = Some((&*plan, law));
+                    step_group(
+                        group,
+                        formation,
+                        &setup,
+                        k,
+                        &target_before,
+                        estimated,
+                        &self.target,
+                    );
+                }
+            }
+            None => {
+                for group in self.flights.chunks_mut(1) {
+                    step_group(
+                        group,
+                        None,
+                        &setup,
+                        k,
+                        &target_before,
+                        estimated,
+                        &self.target,
+                    );
+                }
+            }
         }
     }
 
-    /// Flies the rest of the scenario with the vehicles on up to `threads`
-    /// threads (0 counts as 1), a chunk of [`PARALLEL_CHUNK`] steps of one
-    /// vehicle at a time: each thread takes the vehicle furthest behind
-    /// that no other thread is flying, so no thread waits while there is
-    /// work and the vehicles stay within a chunk or two of each other. The
-    /// calling thread is one of them; it calls `progress` with the steps
-    /// every vehicle has done and `t_k`.
+    /// Flies the rest of the scenario with its lanes on up to `threads`
+    /// threads (0 counts as 1; more than the lanes count as the lanes). A
+    /// lane is one vehicle, or in a formation (maths §12) one law's N
+    /// vehicles, which hear each other every step and so fly together; the
+    /// laws share nothing in flight (every law's radio draws the same
+    /// losses from the plan's seed). A thread flies a chunk of
+    /// [`PARALLEL_CHUNK`] vehicle-steps of one lane at a time (a formation's
+    /// lane a chunk of `PARALLEL_CHUNK / N` steps), taking the lane
+    /// furthest behind that no other thread is flying, so no thread waits
+    /// while there is work and the lanes stay within a chunk or two of
+    /// each other. The calling thread is one of them; it calls `progress`
+    /// with the steps every lane has done and `t_k`.
     ///
-    /// When `interrupt` is set, no vehicle goes past the furthest one's
+    /// When `interrupt` is set, no lane goes past the furthest one's
     /// current chunk: those behind catch up, and every vehicle stops at the
     /// same step `k` ([`World::step_index`]). Every number is then
     /// bit-identical to `k` calls of [`World::step`], whatever `threads` is.
-    /// Each vehicle has its own copy of the target estimator, which draws
+    /// Each lane has its own copy of the target estimator, which draws
     /// what the shared one draws in [`World::step`].
-    ///
-    /// A world with a formation (maths §12) flies on one thread whatever
-    /// `threads` is: its vehicles hear each other every step.
     pub fn run_parallel(
         &mut self,
         threads: usize,
@@ -685,10 +749,11 @@ impl World {
         self.run_parallel_chunked(threads, PARALLEL_CHUNK, interrupt, progress)
     }
 
-    /// [`World::run_parallel`] with chunks of `chunk_steps` steps (0 counts
-    /// as 1): smaller chunks answer the interrupt and report progress
-    /// sooner, larger ones take the lock less often. The numbers do not
-    /// depend on it.
+    /// [`World::run_parallel`] with chunks of `chunk_steps` vehicle-steps
+    /// (a formation lane's chunk is `chunk_steps / N` steps, at least 1):
+    /// smaller chunks answer the interrupt and report progress sooner,
+    /// larger ones take the lock less often. The numbers do not depend on
+    /// it.
     pub fn run_parallel_chunked(
         &mut self,
         threads: usize,
@@ -697,13 +762,8 @@ impl World {
         progress: &mut dyn FnMut(u64, f64),
     ) -> RunEnd {
         let chunk_steps = chunk_steps.max(1);
-        // A formation's vehicles hear each other every step: they fly on
-        // one thread, in step order.
-        let workers = if self.formations.is_some() {
-            1
-        } else {
-            threads.clamp(1, self.flights.len().max(1))
-        };
+        let per_lane = self.vehicles_per_law().max(1);
+        let workers = threads.clamp(1, (self.flights.len() / per_lane).max(1));
         if self.flights.is_empty() || workers == 1 {
             // One thread: the step loop itself, the interrupt seen between
             // chunks.
@@ -720,12 +780,24 @@ impl World {
             return RunEnd::Finished;
         }
         let (k, estimator, stopped) = {
+            let (plan, mut formations) = match &mut self.formations {
+                Some(fm) => (Some(&fm.plan), fm.laws.iter_mut().map(Some).collect()),
+                None => (None, Vec::new()),
+            };
+            formations.resize_with(self.flights.len() / per_lane, || None);
+            let lane_chunk = (chunk_steps / per_lane as u64).max(1);
             let lanes = Mutex::new(Lanes {
                 lanes: self
                     .flights
-                    .iter_mut()
-                    .map(|f| Lane {
-                        idle: Some((f, self.estimator.clone())),
+                    .chunks_mut(per_lane)
+                    .zip(formations)
+                    .map(|(flights, formation)| Lane {
+                        idle: Some(Crew {
+                            flights,
+                            formation,
+                            estimator: self.estimator.clone(),
+                        }),
+                        chunk_steps: lane_chunk,
                         committed: self.k,
                         done: self.k,
                     })
@@ -735,10 +807,10 @@ impl World {
             });
             let pool = Pool {
                 setup: StepSetup::new(&self.config, &self.geometry, &self.scenario, self.wind),
+                plan,
                 track: &self.track,
                 lanes,
                 interrupt,
-                chunk_steps,
             };
             std::thread::scope(|s| {
                 let pool = &pool;
@@ -763,7 +835,7 @@ impl World {
                 .into_iter()
                 .next()
                 .and_then(|l| l.idle)
-                .and_then(|(_, e)| e);
+                .and_then(|c| c.estimator);
             (plan.stop_at, estimator, plan.stopped)
         };
         self.estimator = estimator;
@@ -797,73 +869,106 @@ impl World {
     }
 }
 
-/// Before step k: each law's formation hears its radio at `t = t_{k−1}`,
-/// with each vehicle's phase as the guidance sees the target (`target`;
-/// `None`: the phases at hand are those), and sets what each vehicle flies
-/// (maths §12).
+/// Step `k` → `k + 1` of one law's vehicles (maths §5.2): with a
+/// formation, its radio heard at `t_k` with each vehicle's phase as the
+/// guidance sees the target (`target_before`; `estimated`: the estimator's,
+/// not the truth), then each vehicle's step, then the true phases against
+/// the true target at `t_{k+1}` (`target_now`) into its metrics (and
+/// series). [`World::step`] and the threads of [`World::run_parallel`] both
+/// fly through here, so their numbers are the same by construction.
+fn step_group(
+    group: &mut [Flight],
+    formation: Option<(&Plan, &mut LawFormation)>,
+    setup: &StepSetup<'_>,
+    k: u64,
+    target_before: &TargetState,
+    estimated: bool,
+    target_now: &TargetState,
+) {
+    let t = (k + 1) as f64 * setup.dt_s;
+    match formation {
+        None => {
+            for f in group {
+                f.step(setup, target_before, target_now, t);
+            }
+        }
+        Some((plan, law)) => {
+            // Without an estimator the guidance's target is the true one
+            // the last step measured the phases against: the same numbers.
+            let measured = !estimated && law.phases_at == Some(k);
+            coordinate(
+                plan,
+                law,
+                group,
+                setup.geometry,
+                (!measured).then_some(target_before),
+                k as f64 * setup.dt_s,
+            );
+            for f in group.iter_mut() {
+                f.step(setup, target_before, target_now, t);
+            }
+            measure(plan, law, group, setup.geometry, target_now);
+            law.phases_at = Some(k + 1);
+        }
+    }
+}
+
+/// Before a step: one law's formation hears its radio at `t`, with each
+/// vehicle's phase as the guidance sees the target (`target`; `None`: the
+/// phases at hand are those), and sets what each vehicle flies (maths §12).
 fn coordinate(
-    fm: &mut Formations,
-    flights: &mut [Flight],
+    plan: &Plan,
+    law: &mut LawFormation,
+    group: &mut [Flight],
     geometry: &PathGeometry,
     target: Option<&TargetState>,
     t: f64,
 ) {
-    let plan = &fm.plan;
-    let n = plan.vehicles;
-    for ((group, coordinator), phases) in flights
-        .chunks_exact_mut(n)
-        .zip(&mut fm.coordinators)
-        .zip(fm.phases.chunks_exact_mut(n))
-    {
-        if let Some(target) = target {
-            for (phase, f) in phases.iter_mut().zip(group.iter()) {
-                *phase = plan.phase(geometry, f.vehicle.position - target.position);
-            }
+    if let Some(target) = target {
+        for (phase, f) in law.phases.iter_mut().zip(group.iter()) {
+            *phase = plan.phase(geometry, f.vehicle.position - target.position);
         }
-        coordinator.update(plan, t, phases);
-        for (f, c) in group.iter_mut().zip(coordinator.commands()) {
-            if let Some(own) = &mut f.own {
-                own.command = *c;
-                own.speed = c.speed;
-                own.config.vehicle_speed = c.speed;
-                if plan.method == super::formation::Method::Radius {
-                    own.config.guidance.standoff_radius = Some(c.radius);
-                }
+    }
+    law.coordinator.update(plan, t, &law.phases);
+    for (f, c) in group.iter_mut().zip(law.coordinator.commands()) {
+        if let Some(own) = &mut f.own {
+            own.command = *c;
+            own.speed = c.speed;
+            own.config.vehicle_speed = c.speed;
+            if plan.method == super::formation::Method::Radius {
+                own.config.guidance.standoff_radius = Some(c.radius);
             }
         }
     }
 }
 
-/// After step k: each formation's true phases against the true target
-/// at `t_k`, into its metrics (and series).
-fn measure(fm: &mut Formations, flights: &[Flight], geometry: &PathGeometry, target: &TargetState) {
-    let plan = &fm.plan;
-    let n = plan.vehicles;
-    for (law, ((group, acc), phases)) in flights
-        .chunks_exact(n)
-        .zip(&mut fm.accumulators)
-        .zip(fm.phases.chunks_exact_mut(n))
-        .enumerate()
-    {
-        for ((phase, pos), f) in phases.iter_mut().zip(&mut fm.positions).zip(group) {
-            *pos = f.vehicle.position;
-            *phase = plan.phase(geometry, f.vehicle.position - target.position);
+/// After a step: one law's formation's true phases against the true
+/// target, into its metrics (and series).
+fn measure(
+    plan: &Plan,
+    law: &mut LawFormation,
+    group: &[Flight],
+    geometry: &PathGeometry,
+    target: &TargetState,
+) {
+    for ((phase, pos), f) in law.phases.iter_mut().zip(&mut law.positions).zip(group) {
+        *pos = f.vehicle.position;
+        *phase = plan.phase(geometry, f.vehicle.position - target.position);
+    }
+    law.accumulator.push(plan, &law.phases, &law.positions);
+    if let Some(rows) = &mut law.series {
+        for (f, &phase) in group.iter().zip(law.phases.iter()) {
+            let c = f.formation_command().unwrap_or(Command {
+                correction: 0.0,
+                radius: plan.radius,
+                speed: plan.speed,
+            });
+            rows.extend_from_slice(&[phase, c.correction, c.radius, c.speed]);
         }
-        acc.push(plan, phases, &fm.positions);
-        if let Some(rows) = fm.series.as_mut().and_then(|s| s.get_mut(law)) {
-            for (f, &phase) in group.iter().zip(phases.iter()) {
-                let c = f.formation_command().unwrap_or(Command {
-                    correction: 0.0,
-                    radius: plan.radius,
-                    speed: plan.speed,
-                });
-                rows.extend_from_slice(&[phase, c.correction, c.radius, c.speed]);
-            }
-            rows.extend(
-                plan.edges
-                    .iter()
-                    .map(|e| super::formation::edge_error(phases, e)),
-            );
-        }
+        rows.extend(
+            plan.edges
+                .iter()
+                .map(|e| super::formation::edge_error(&law.phases, e)),
+        );
     }
 }
