@@ -18,10 +18,14 @@
 //!   rotation of `±ω_max dt` (no trigonometry), branch-free so that the
 //!   compiler vectorizes it. On the circle it runs in `f32`; on other
 //!   implicit paths the same kernel runs in `f64` (in `f32`, the figure-8's
-//!   crossing amplified rounding into 3.5 % of the verdicts). It reorders
-//!   the arithmetic and is judged by the verdicts it reaches (maths §11.2).
-//!   Laws that carry a virtual coordinate (gvf-parametric) have no fast
-//!   path and fly the world's `f64` step in either precision.
+//!   crossing amplified rounding into 3.5 % of the verdicts). Laws that
+//!   carry a virtual coordinate (gvf-parametric) have a fast path of their
+//!   own in `f64`, vehicle by vehicle (`χ` once a step, the same heading
+//!   rotation). It reorders the arithmetic and is judged by the verdicts it
+//!   reaches (maths §11.2). Off the circle the verdicts need the distance
+//!   to the path, an exact projection; the fast path takes it only where
+//!   bounds from the last one cannot tell the band's side
+//!   ([`DistanceBounds`]), which gives the same verdicts.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -164,6 +168,9 @@ pub struct BatchSetup {
     before: Vec<TargetState>,
     /// The true target at `t_{k+1}`, where step `k + 1` is sampled.
     now: Vec<TargetState>,
+    /// How far the true target has moved from `now[0]` to `now[k]`, summed
+    /// step by step (a bound on how far the path moved).
+    travel: Vec<f64>,
     target0: TargetState,
     eta0: Option<f64>,
 }
@@ -226,6 +233,14 @@ impl BatchSetup {
             dt_s: dt,
             steps,
             before,
+            travel: now
+                .iter()
+                .scan((0.0, None), |(sum, last): &mut (f64, Option<DVec2>), t| {
+                    *sum += last.map_or(0.0, |l| t.position.distance(l));
+                    *last = Some(t.position);
+                    Some(*sum)
+                })
+                .collect(),
             now,
         })
     }
@@ -270,9 +285,10 @@ impl BatchSetup {
         self.target0
     }
 
-    /// Whether the fast path has field code for this law.
+    /// Whether the fast path has field code for this law (every built-in
+    /// law has: gvf-parametric's is in f64).
     pub fn has_f32_path(&self) -> bool {
-        self.law != LawKind::GvfParametric
+        true
     }
 
     /// Flies every start (in parallel chunks) and returns one outcome per
@@ -435,7 +451,7 @@ impl BatchSetup {
         let obstacles = !cfg.obstacles.is_empty();
         let run = |s: &Self| -> Vec<Outcome> {
             match (self.law, self.law.gvf_mode(), circle) {
-                (LawKind::GvfParametric, _, _) => s.fly_chunk_f64(starts, steps, stop),
+                (LawKind::GvfParametric, _, _) => s.fly_chunk_parametric(starts, steps, stop),
                 (kind, _, true) => {
                     let make = |tb: &TargetState| Prepared::<f32>::new(cfg, tb);
                     match (kind, obstacles) {
@@ -489,6 +505,103 @@ impl BatchSetup {
         run(self)
     }
 
+    /// The fast path of gvf-parametric (maths §10.6), in f64, vehicle by
+    /// vehicle: `χ` once per step for both the law's vector and `η̇` (the
+    /// world evaluates it twice), the heading held as a unit vector and
+    /// turned by the fixed rotation, and the verdicts from
+    /// [`DistanceBounds`].
+    fn fly_chunk_parametric(&self, starts: &[Start], steps: u64, stop: bool) -> Vec<Outcome> {
+        let law: &dyn GuidanceLaw = self.law.law();
+        let cfg = &self.config;
+        let path = cfg.path();
+        let gains = cfg.guidance.parametric_gains();
+        let v = self.vehicle;
+        let dt = self.dt_s;
+        let max_step = v.turn_rate_max_rad_s * dt;
+        let k = StepConstants {
+            sin_a: max_step.sin(),
+            cos_a: max_step.cos(),
+            speed_dt: v.speed * dt,
+            wx: self.wind.x * dt,
+            wy: self.wind.y * dt,
+        };
+        let rate_limited = v.heading_mode == HeadingMode::RateLimited;
+        let m1 = (self.orbit_steps + 1).min(u64::from(u32::MAX - 1)) as u32;
+        let fields: Vec<Option<crate::field::path::ParametricField<'_>>> = self
+            .before
+            .iter()
+            .take(steps as usize)
+            .map(|tb| crate::field::path::ParametricField::new(&path, cfg, gains, tb))
+            .collect();
+        let mut bounds = DistanceBounds::new(self, 1, v.speed * dt);
+        starts
+            .iter()
+            .map(|st| {
+                bounds.known[0] = (f64::NAN, 0);
+                let mut p = st.position;
+                let (mut hx, mut hy) = (st.heading_rad.cos(), st.heading_rad.sin());
+                let mut eta = law
+                    .start_eta(cfg, &self.target0, st.position)
+                    .map_or(0.0, |e| self.eta0.unwrap_or(e));
+                let mut t = Tracker::default();
+                let mut streak = 0u32;
+                let mut conv = 0u32;
+                let mut flown = 0;
+                for step in 0..steps {
+                    let (tb, tn) = (&self.before[step as usize], &self.now[step as usize]);
+                    let vector = match &fields[step as usize] {
+                        Some(field) => {
+                            let chi = field.chi(p, eta);
+                            let ground = DVec2::new(v.speed * hx, v.speed * hy) + self.wind;
+                            let u = (ground - tb.velocity).length();
+                            let den = chi.h.length().max(1e-3 * chi.norm());
+                            let rate = u * chi.z / den;
+                            eta += if rate.is_finite() { rate } else { 0.0 } * dt;
+                            let l = chi.h.normalize_or_zero() * cfg.vehicle_speed + (tb.velocity - cfg.wind);
+                            if l.is_finite() { l } else { DVec2::ZERO }
+                        }
+                        None => DVec2::ZERO,
+                    };
+                    let total = if cfg.obstacles.is_empty() {
+                        vector
+                    } else {
+                        let t = vector.normalize_or_zero() + cfg.repulsion(p);
+                        if t.is_finite() { t } else { DVec2::ZERO }
+                    };
+                    let tv = V2::new(total.x, total.y);
+                    (hx, hy) = if rate_limited {
+                        turn_rate_limited(hx, hy, tv, &k)
+                    } else {
+                        turn_bang_bang(hx, hy, tv, &k)
+                    };
+                    p += DVec2::new(k.speed_dt * hx + k.wx, k.speed_dt * hy + k.wy);
+                    let e = bounds.error(0, step, steps, streak, conv, m1, || {
+                        self.geometry.distance(p - tn.position).unwrap_or(f64::NAN)
+                    });
+                    let sample = (step + 1) as u32;
+                    streak = if e.abs() <= self.epsilon { streak + 1 } else { 0 };
+                    if conv == 0 && streak == m1 {
+                        conv = sample + 1 - m1;
+                    }
+                    for &(c, r) in &self.obstacles {
+                        let d = (p - c).length();
+                        t.min_obstacle = t.min_obstacle.min(d - r);
+                        t.collided |= d < r;
+                    }
+                    flown = step + 1;
+                    if stop && self.is_final(t.collided, conv != 0, step + 1, u64::from(streak), steps)
+                    {
+                        break;
+                    }
+                }
+                t.streak = u64::from(streak);
+                t.converged = (conv != 0).then_some(u64::from(conv));
+                let heading = crate::field::wrap_angle(hy.atan2(hx));
+                self.outcome(&t, p, heading, flown)
+            })
+            .collect()
+    }
+
     /// The fast step over one chunk, in `T`: `make` builds the field's constants for
     /// a step's target, `law` evaluates the law's vector at a point.
     #[inline(always)]
@@ -538,6 +651,7 @@ impl BatchSetup {
         let avx2 = std::arch::is_x86_feature_detected!("avx2");
         #[cfg(not(target_arch = "x86_64"))]
         let avx2 = false;
+        let mut bounds = DistanceBounds::new(self, n, v.speed * dt);
         let mut flown = steps;
         for step in 0..steps {
             let field = make(&self.before[step as usize]);
@@ -574,13 +688,13 @@ impl BatchSetup {
                     lanes_step::<T, F, L, OBSTACLES, false>(l, &field, &law, obstacles, &k, circle)
                 }
             }
-            match circle_r {
-                Some(_) => {}
-                None => {
-                    for i in 0..n {
-                        let d = DVec2::new(l.x[i].to_f64(), l.y[i].to_f64()) - c;
-                        l.err[i] = f(self.geometry.distance(d).unwrap_or(f64::NAN));
-                    }
+            if circle_r.is_none() {
+                for i in 0..n {
+                    let p = DVec2::new(l.x[i].to_f64(), l.y[i].to_f64());
+                    let e = bounds.error(i, step, steps, l.streak[i], l.conv[i], m1, || {
+                        self.geometry.distance(p - c).unwrap_or(f64::NAN)
+                    });
+                    l.err[i] = f(e);
                 }
             }
             for i in 0..CHUNK_LANES {
@@ -811,6 +925,80 @@ fn turn_rate_limited<T: Real>(hx: T, hy: T, t: V2<T>, k: &StepConstants<T>) -> (
         (t.x / tl, t.y / tl)
     } else {
         (bx, by)
+    }
+}
+
+/// The fast path's distance to the path off the circle, for the verdicts
+/// (maths §11.2): an exact projection costs hundreds of nanoseconds, and a
+/// verdict needs only whether `|e| ≤ ε` at each sample, until it is
+/// final. The distance to the path is 1-Lipschitz in `p − c`, and `p − c`
+/// moves by at most `(v + |w|) dt` plus the target's step each step, so
+/// from the last exact distance `D` at step `k0` the distance at step `k`
+/// lies in `D ± slack(k0, k)`: where that interval is wholly inside or
+/// wholly outside the band (with a margin for the projection's own
+/// rounding), the sample's side is known without projecting; only where
+/// it straddles the band's edge is the exact projection taken again. A
+/// flight that has settled, or can no longer settle before the end, needs
+/// no distance at all. The verdicts and convergence times are those of an
+/// exact projection at every sample.
+struct DistanceBounds<'a> {
+    /// Per lane: the last exact `|e|` (NaN: none yet) and its step.
+    known: Vec<(f64, u64)>,
+    /// A bound on how far a vehicle moves in one step.
+    vehicle_step: f64,
+    /// [`BatchSetup::travel`].
+    travel: &'a [f64],
+    epsilon: f64,
+    /// The margin for the projection's rounding.
+    tolerance: f64,
+}
+
+impl<'a> DistanceBounds<'a> {
+    fn new(setup: &'a BatchSetup, lanes: usize, speed_dt: f64) -> Self {
+        // The heading vector is unit to rounding; the margin covers it.
+        let vehicle_step = (speed_dt + setup.wind.length() * setup.dt_s) * (1.0 + 1e-9);
+        Self {
+            known: vec![(f64::NAN, 0); lanes],
+            vehicle_step,
+            travel: &setup.travel,
+            epsilon: setup.epsilon,
+            tolerance: 1e-9 * setup.epsilon.max(f64::MIN_POSITIVE),
+        }
+    }
+
+    /// The error to use for lane `i` at `step` (sample `step + 1`):
+    /// `exact()` where the bounds do not decide; a value on the right side
+    /// of the band where they do (and where the verdict is final, any).
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn error(
+        &mut self,
+        i: usize,
+        step: u64,
+        steps: u64,
+        streak: u32,
+        conv: u32,
+        m1: u32,
+        exact: impl FnOnce() -> f64,
+    ) -> f64 {
+        // Settled, or too few samples left to settle: the error no longer
+        // changes the verdict.
+        let sample = step + 1;
+        if conv != 0 || sample + u64::from(m1.saturating_sub(streak + 1)) > steps {
+            return f64::INFINITY;
+        }
+        let (d, at) = self.known[i];
+        let moved = (step - at) as f64 * self.vehicle_step
+            + (self.travel[step as usize] - self.travel[at as usize]) * (1.0 + 1e-9);
+        if d - moved > self.epsilon + self.tolerance {
+            return d - moved;
+        }
+        if d + moved + self.tolerance < self.epsilon {
+            return d + moved;
+        }
+        let e = exact();
+        self.known[i] = (e.abs(), step);
+        e
     }
 }
 

@@ -643,6 +643,13 @@ impl PathGeometry {
     /// The projection of `d = p − c` on the path; `None` when `d` is not
     /// finite.
     pub fn project(&self, d: DVec2) -> Option<Projection> {
+        self.project_with(d, true)
+    }
+
+    /// [`PathGeometry::project`], with the arclength only when `arclength`
+    /// is asked for (`None` otherwise): the foot and the distance are the
+    /// same numbers either way.
+    fn project_with(&self, d: DVec2, arclength: bool) -> Option<Projection> {
         if !d.is_finite() {
             return None;
         }
@@ -690,17 +697,20 @@ impl PathGeometry {
                 {
                     dist = -dist;
                 }
-                let i = ((w / dw) as usize).min(*n - 1);
-                let s0 = curve.s[0][i];
-                let mut s = s0 + gl_length(param, i as f64 * dw, w);
-                let total = curve.s[0][*n];
-                if s >= total {
-                    s -= total;
-                }
+                let s = arclength.then(|| {
+                    let i = ((w / dw) as usize).min(*n - 1);
+                    let s0 = curve.s[0][i];
+                    let mut s = s0 + gl_length(param, i as f64 * dw, w);
+                    let total = curve.s[0][*n];
+                    if s >= total {
+                        s -= total;
+                    }
+                    s.max(0.0)
+                });
                 Some(Projection {
                     foot: self.path.from_path_frame(foot),
                     distance: dist,
-                    arclength: Some(s.max(0.0)),
+                    arclength: s,
                     param: Some(w),
                 })
             }
@@ -724,7 +734,11 @@ impl PathGeometry {
                 let phi = hessian(shape, q.x, q.y).map_or(0.0, |(p, _, _)| p);
                 let dist = (q - foot).length();
                 let dist = if phi < 0.0 { -dist } else { dist };
-                let arclength = self.traced_arclength(curve, kappa, near.id, foot);
+                let arclength = if arclength {
+                    self.traced_arclength(curve, kappa, near.id, foot)
+                } else {
+                    None
+                };
                 Some(Projection {
                     foot: self.path.from_path_frame(foot),
                     distance: dist,
@@ -910,7 +924,7 @@ impl PathGeometry {
         if let Kind::Circle { r } = self.kind {
             return d.is_finite().then(|| d.length() - r);
         }
-        self.project(d).map(|p| p.distance)
+        self.project_with(d, false).map(|p| p.distance)
     }
 
     /// The arclength position of the closest path point, in `[0, length)`
