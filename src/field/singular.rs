@@ -77,35 +77,40 @@ pub fn find(field: &(dyn Fn(DVec2) -> DVec2 + Sync), grid: &SearchGrid) -> Vec<S
     let ox = x0 - OFFSET * hx;
     let oy = y0 - OFFSET * hy;
     let s = EDGE_SAMPLES;
-    // Angles on the lattice of edge samples: (m·s + 1)² points, evaluated
-    // once each (every edge sample lies on a horizontal or a vertical line
-    // of this lattice; the interior points are never used but the layout
-    // keeps indices simple for rows).
+    // The lattice of edge samples has (m·s + 1)² points; only those on a
+    // cell's edge are evaluated, each once: every lattice row `j = jj·s` in
+    // full, and on every lattice column `i = ii·s` the points between two
+    // rows.
     let side = m * s + 1;
     let point = |i: usize, j: usize| {
         DVec2::new(ox + i as f64 * hx / s as f64, oy + j as f64 * hy / s as f64)
     };
     use rayon::prelude::*;
-    let rows: Vec<Vec<Option<f64>>> = (0..side)
-        .into_par_iter()
-        .map(|j| {
-            (0..side)
-                .map(|i| {
-                    // Only points on a cell's edge are needed.
-                    if i % s != 0 && j % s != 0 {
-                        return None;
-                    }
-                    let v = field(point(i, j));
-                    (v != DVec2::ZERO && v.is_finite()).then(|| v.y.atan2(v.x))
-                })
-                .collect()
-        })
-        .collect();
-    let scale = field_scale(field, &point, side, s);
+    let lines = |row: bool| -> Vec<Vec<DVec2>> {
+        (0..=m)
+            .into_par_iter()
+            .map(|line| {
+                (0..side)
+                    .map(|k| match (row, k % s == 0) {
+                        (true, _) => field(point(k, line * s)),
+                        // Taken from the rows.
+                        (false, true) => DVec2::ZERO,
+                        (false, false) => field(point(line * s, k)),
+                    })
+                    .collect()
+            })
+            .collect()
+    };
+    let lattice = Lattice {
+        rows: lines(true),
+        cols: lines(false),
+        s,
+    };
+    let scale = field_scale(&lattice, m);
     let mut found: Vec<SingularPoint> = Vec::new();
     for cj in 0..m {
         for ci in 0..m {
-            let Some(index) = winding(&rows, ci * s, cj * s, s) else {
+            let Some(index) = lattice.winding(ci * s, cj * s) else {
                 continue;
             };
             if index == 0 {
@@ -137,18 +142,95 @@ pub fn find(field: &(dyn Fn(DVec2) -> DVec2 + Sync), grid: &SearchGrid) -> Vec<S
     found
 }
 
+/// The field on the edge samples of the search lattice.
+struct Lattice {
+    /// `rows[jj][i]`: lattice row `j = jj·s`, every `i`.
+    rows: Vec<Vec<DVec2>>,
+    /// `cols[ii][j]`: lattice column `i = ii·s`, the `j` off the rows.
+    cols: Vec<Vec<DVec2>>,
+    s: usize,
+}
+
+impl Lattice {
+    /// The field at lattice point `(i, j)`, which lies on a row or a column.
+    fn at(&self, i: usize, j: usize) -> DVec2 {
+        if j % self.s == 0 {
+            self.rows[j / self.s][i]
+        } else {
+            self.cols[i / self.s][j]
+        }
+    }
+
+    /// The winding number of the field's direction around the cell whose
+    /// bottom-left lattice sample is `(i0, j0)` (`None` where the field is
+    /// zero or not finite on its boundary): the signed quarter turns
+    /// between consecutive samples, by quadrant (a step of two quadrants
+    /// turns the way the cross product says; exactly opposite turns
+    /// clockwise), over four. It is the sum of each step's angle wrapped
+    /// to `[−π, π)`, over 2π, without an arctangent.
+    fn winding(&self, i0: usize, j0: usize) -> Option<i32> {
+        let s = self.s;
+        let corner = [(i0, j0), (i0 + s, j0), (i0 + s, j0 + s), (i0, j0 + s)];
+        let edge = |e: usize, k: usize| {
+            let (a, b) = (corner[e], corner[(e + 1) % 4]);
+            // Lattice steps along the edge, `k` of `s`.
+            let along = |u: usize, v: usize| match v.cmp(&u) {
+                std::cmp::Ordering::Greater => u + k,
+                std::cmp::Ordering::Less => u - k,
+                std::cmp::Ordering::Equal => u,
+            };
+            (along(a.0, b.0), along(a.1, b.1))
+        };
+        let valid = |v: DVec2| (v != DVec2::ZERO && v.is_finite()).then_some(v);
+        let mut prev = valid(self.at(i0, j0))?;
+        let mut q_prev = quadrant(prev);
+        let mut quarters = 0i32;
+        for e in 0..4 {
+            for k in 1..=s {
+                let (i, j) = if k == s { corner[(e + 1) % 4] } else { edge(e, k) };
+                let v = valid(self.at(i, j))?;
+                let q = quadrant(v);
+                quarters += match (q - q_prev).rem_euclid(4) {
+                    0 => 0,
+                    1 => 1,
+                    3 => -1,
+                    _ => {
+                        if prev.perp_dot(v) > 0.0 {
+                            2
+                        } else {
+                            -2
+                        }
+                    }
+                };
+                (prev, q_prev) = (v, q);
+            }
+        }
+        Some(quarters / 4)
+    }
+}
+
+/// The quadrant of a nonzero vector: 0 for angles in `[0, π/2)`, 1 in
+/// `[π/2, π)`, 2 in `[π, 3π/2)`, 3 in `[3π/2, 2π)`.
+fn quadrant(v: DVec2) -> i32 {
+    if v.x > 0.0 && v.y >= 0.0 {
+        0
+    } else if v.x <= 0.0 && v.y > 0.0 {
+        1
+    } else if v.x < 0.0 && v.y <= 0.0 {
+        2
+    } else {
+        3
+    }
+}
+
 /// A typical size of the field on the grid (the median of its lengths on
 /// the corner lattice), for Newton's tolerance.
-fn field_scale(
-    field: &(dyn Fn(DVec2) -> DVec2 + Sync),
-    point: &dyn Fn(usize, usize) -> DVec2,
-    side: usize,
-    s: usize,
-) -> f64 {
-    let mut lengths: Vec<f64> = (0..side)
-        .step_by(s)
-        .flat_map(|j| (0..side).step_by(s).map(move |i| (i, j)))
-        .map(|(i, j)| field(point(i, j)).length())
+fn field_scale(lattice: &Lattice, m: usize) -> f64 {
+    let s = lattice.s;
+    let mut lengths: Vec<f64> = lattice
+        .rows
+        .iter()
+        .flat_map(|row| (0..=m).map(move |ii| row[ii * s].length()))
         .filter(|l| l.is_finite())
         .collect();
     if lengths.is_empty() {
@@ -157,34 +239,6 @@ fn field_scale(
     lengths.sort_by(f64::total_cmp);
     let med = lengths[lengths.len() / 2];
     if med > 0.0 { med } else { 1.0 }
-}
-
-/// The winding number of the field's angle around the cell whose
-/// bottom-left lattice sample is `(i0, j0)` (`None` where the field is zero
-/// or not finite on its boundary).
-fn winding(rows: &[Vec<Option<f64>>], i0: usize, j0: usize, s: usize) -> Option<i32> {
-    let mut path: Vec<(usize, usize)> = Vec::with_capacity(4 * s + 1);
-    for k in 0..s {
-        path.push((i0 + k, j0));
-    }
-    for k in 0..s {
-        path.push((i0 + s, j0 + k));
-    }
-    for k in 0..s {
-        path.push((i0 + s - k, j0 + s));
-    }
-    for k in 0..s {
-        path.push((i0, j0 + s - k));
-    }
-    path.push((i0, j0));
-    let mut total = 0.0;
-    let mut prev = rows[j0][i0]?;
-    for &(i, j) in &path[1..] {
-        let a = rows[j][i]?;
-        total += super::wrap_angle(a - prev);
-        prev = a;
-    }
-    Some((total / std::f64::consts::TAU).round() as i32)
 }
 
 /// The central-difference Jacobian of `field` at `p` with step `h`.
@@ -277,8 +331,51 @@ pub fn find_in(
     target: &TargetState,
     grid: &SearchGrid,
 ) -> Vec<SingularPoint> {
-    let f = |p: DVec2| config.part(law, part, target, p).unwrap_or(DVec2::ZERO);
-    find(&f, grid)
+    use super::LawKind;
+    use super::V2;
+    // The field's constants once for the whole search, not at every point
+    // (the same numbers as `FieldConfig::part`, which builds them per call).
+    let kind = law.builtin().filter(|_| law.has_part(part));
+    match kind {
+        Some(kind) if kind != LawKind::GvfParametric && config.circle_radius().is_some() => {
+            let prepared = super::law::Prepared::<f64>::new(config, target);
+            let f = |p: DVec2| {
+                prepared
+                    .eval(kind, part, &config.obstacles, V2::from_glam(p))
+                    .to_glam()
+            };
+            find(&f, grid)
+        }
+        Some(LawKind::GvfParametric) if matches!(part, Part::Law | Part::Total) => {
+            // Each point with the η of its closest path point (maths §10.6),
+            // as the law's `law_vector` takes it.
+            let path = config.path();
+            let gains = config.guidance.parametric_gains();
+            let (Ok(geometry), Some(field)) = (
+                config.geometry_or_build(),
+                super::path::ParametricField::new(&path, config, gains, target),
+            ) else {
+                let f = |p: DVec2| config.part(law, part, target, p).unwrap_or(DVec2::ZERO);
+                return find(&f, grid);
+            };
+            let finite = |v: DVec2| if v.is_finite() { v } else { DVec2::ZERO };
+            let f = |p: DVec2| {
+                let eta = geometry
+                    .closest_param(p - target.position)
+                    .map_or(0.0, |w| field.eta_of_w(w));
+                let v = finite(field.law_vector(p, eta));
+                match part {
+                    Part::Law => v,
+                    _ => finite(v.normalize_or_zero() + config.repulsion(p)),
+                }
+            };
+            find(&f, grid)
+        }
+        _ => {
+            let f = |p: DVec2| config.part(law, part, target, p).unwrap_or(DVec2::ZERO);
+            find(&f, grid)
+        }
+    }
 }
 
 /// `{"points": [{"x", "y", "index", "kind"}, ...]}` (positions are
