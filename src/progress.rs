@@ -8,6 +8,7 @@
 
 use std::ffi::OsStr;
 use std::io::{IsTerminal as _, Write};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
 /// Wait this long before drawing anything.
@@ -43,6 +44,8 @@ pub struct Progress {
     /// The widest line drawn, so clearing covers it.
     drawn_width: usize,
     total: u64,
+    /// What is counted (`None`: simulation steps, with their time).
+    unit: Option<&'static str>,
 }
 
 impl Progress {
@@ -66,7 +69,17 @@ impl Progress {
             last_draw: None,
             drawn_width: 0,
             total,
+            unit: None,
         }
+    }
+
+    /// The same bar counting `unit` (e.g. `"starts"`) instead of
+    /// simulation steps: it shows `done/total unit` and the time left at
+    /// the rate so far, and no simulated time.
+    #[must_use]
+    pub fn counting(mut self, unit: &'static str) -> Self {
+        self.unit = Some(unit);
+        self
     }
 
     /// A bar over `total` steps drawn on `out`, timed by `clock` (read now
@@ -80,6 +93,7 @@ impl Progress {
             last_draw: None,
             drawn_width: 0,
             total,
+            unit: None,
         }
     }
 
@@ -108,7 +122,10 @@ impl Progress {
             return;
         }
         self.last_draw = Some(now);
-        let line = render(done, self.total, t_s, elapsed);
+        let line = match self.unit {
+            None => render(done, self.total, t_s, elapsed),
+            Some(unit) => render_count(done, self.total, unit, elapsed),
+        };
         let width = line.chars().count();
         // Pad to the widest line so far, so a shorter line leaves no tail.
         let pad = self.drawn_width.saturating_sub(width);
@@ -153,6 +170,54 @@ pub fn render(done: u64, total: u64, t_s: f64, elapsed: Duration) -> String {
         frac * 100.0,
         elapsed.as_secs_f64()
     )
+}
+
+/// A counting bar's text, e.g.
+/// `[#######.......]  42%  860/2048 starts  3.1 s, about 4.3 s left`.
+pub fn render_count(done: u64, total: u64, unit: &str, elapsed: Duration) -> String {
+    let frac = if total == 0 {
+        1.0
+    } else {
+        (done as f64 / total as f64).clamp(0.0, 1.0)
+    };
+    let filled = (frac * WIDTH as f64).round() as usize;
+    let spent = elapsed.as_secs_f64();
+    let left = if frac > 0.0 && frac < 1.0 {
+        format!(", about {:.1} s left", spent * (1.0 - frac) / frac)
+    } else {
+        String::new()
+    };
+    format!(
+        "[{}{}] {:3.0}%  {done}/{total} {unit}  {spent:.1} s{left}",
+        "#".repeat(filled),
+        ".".repeat(WIDTH - filled),
+        frac * 100.0,
+    )
+}
+
+/// Runs `work` on a thread of its own while this thread keeps `bar` up to
+/// date with the count `done` that the work raises, looking every `poll`;
+/// then draws the final count, clears the bar and returns what the work
+/// returned (a panic in the work is passed on).
+pub fn while_counting<R: Send>(
+    bar: &mut Progress,
+    done: &AtomicU64,
+    poll: Duration,
+    work: impl FnOnce() -> R + Send,
+) -> R {
+    std::thread::scope(|scope| {
+        let worker = scope.spawn(work);
+        while !worker.is_finished() {
+            bar.update(done.load(Ordering::Relaxed), 0.0);
+            std::thread::sleep(poll);
+        }
+        bar.update(done.load(Ordering::Relaxed), 0.0);
+        bar.finish();
+        match worker.join() {
+            Ok(r) => r,
+            Err(panic) => std::panic::resume_unwind(panic),
+        }
+    })
 }
 
 #[cfg(test)]

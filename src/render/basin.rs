@@ -179,29 +179,18 @@ pub fn run_basin(args: &BasinArgs, interrupt: &AtomicBool) -> Result<BasinSummar
     grid.check_size(laws.len(), s.steps(), args.csv.is_some())?;
     let total = grid.starts_len() * laws.len() as u64;
     let done = AtomicU64::new(0);
-    let finished = AtomicBool::new(false);
-    let basins = std::thread::scope(|scope| {
-        if args.progress {
-            scope.spawn(|| {
-                let mut bar = crate::progress::Progress::new(total);
-                while !finished.load(Ordering::Relaxed) {
-                    bar.update(done.load(Ordering::Relaxed), 0.0);
-                    std::thread::sleep(std::time::Duration::from_millis(100));
-                }
-                bar.finish();
-            });
-        }
-        let r = basin::compute(
-            &s,
-            &laws,
-            &grid,
-            args.precision,
-            Some(&done),
-            Some(interrupt),
-        );
-        finished.store(true, Ordering::Relaxed);
-        r
-    })?;
+    let mut bar = if args.progress {
+        crate::progress::Progress::new(total)
+    } else {
+        crate::progress::Progress::silent(total)
+    }
+    .counting("starts");
+    let basins = crate::progress::while_counting(
+        &mut bar,
+        &done,
+        std::time::Duration::from_millis(50),
+        || basin::compute(&s, &laws, &grid, args.precision, Some(&done), Some(interrupt)),
+    )?;
     if interrupt.load(Ordering::Relaxed) {
         return Err(CommandError::Interrupted);
     }
