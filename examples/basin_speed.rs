@@ -9,7 +9,20 @@
 //! - the same in f64 (the world's own arithmetic) on one core;
 //! - `World` flying gvf-normalized alone on one core;
 //! - the basin `seed-pulse --law gvf-normalized --grid 64 --headings 8`
-//!   (f32) in this process.
+//!   (f32) in this process;
+//! - off the circle (issue 18: within 10× of seed-pulse's f32 cost per
+//!   vehicle-step): figure8 (both laws), ellipse-convoy (its laws) and the
+//!   typed expression of `docs/scenarios/expression.toml`, each law's
+//!   batch over the starts of `--grid 16 --headings 8` flown all of its
+//!   steps on all cores (vehicle-steps/s and the cost per vehicle-step
+//!   against seed-pulse's), then that basin (stopping at final verdicts)
+//!   timed, with its verdicts compared start by start with the same fast
+//!   path projecting at every sample (the fast path before the distance
+//!   bounds) and with the world's f64 arithmetic;
+//! - the singular-point search of a 64² view (issue 18: ≤ 2 ms for
+//!   gvf-sum, gvf-normalized and lyapunov on seed-pulse, ≤ 20 ms for
+//!   gvf-parametric), the best of five, for each law's `law` part (and
+//!   gvf-parametric on figure8 too).
 
 use std::time::Instant;
 
@@ -111,5 +124,113 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         basin_s,
         100.0 * b[0].converged_fraction()
     );
+    off_circle(all, cores)?;
+    singular_search()?;
+    Ok(())
+}
+
+/// The singular-point search of a 64² view over the default extent, at the
+/// target's state at t = 0: the best of five runs.
+fn singular_search() -> Result<(), Box<dyn std::error::Error>> {
+    use circumnav::field::Part;
+    use circumnav::field::singular::{self, SearchGrid};
+    let cases = [
+        ("seed-pulse", LawKind::GvfSum),
+        ("seed-pulse", LawKind::GvfNormalized),
+        ("seed-pulse", LawKind::Lyapunov),
+        ("seed-pulse", LawKind::GvfParametric),
+        ("figure8", LawKind::GvfParametric),
+        ("figure8", LawKind::GvfNormalized),
+    ];
+    for (name, law) in cases {
+        let s = circumnav::presets::load_scenario(name)?.scenario;
+        let config = s.field_config();
+        let target = circumnav::sim::TargetTrack::new(&s.target).state_at(0.0);
+        let grid = SearchGrid {
+            extent: BasinGrid::default_extent(&s),
+            cells: 64,
+        };
+        let mut best = f64::INFINITY;
+        let mut found = 0;
+        for _ in 0..5 {
+            let t = Instant::now();
+            found = singular::find_in(&config, law.law(), Part::Law, &target, &grid).len();
+            best = best.min(t.elapsed().as_secs_f64());
+        }
+        println!(
+            "singular search {name} {law} law, 64² view: {:.2} ms, {found} points",
+            best * 1e3
+        );
+    }
+    Ok(())
+}
+
+/// Off the circle: each law's rate and basin against seed-pulse's f32 rate
+/// `circle_rate` on `cores` threads.
+fn off_circle(circle_rate: f64, cores: usize) -> Result<(), Box<dyn std::error::Error>> {
+    let here = env!("CARGO_MANIFEST_DIR");
+    let expression = format!("{here}/docs/scenarios/expression.toml");
+    for name in ["figure8", "ellipse-convoy", expression.as_str()] {
+        let scenario = circumnav::presets::load_scenario(name)?.scenario;
+        let grid = BasinGrid::new(BasinGrid::default_extent(&scenario), 16, 8)?;
+        let starts = grid.starts();
+        for &law in &scenario.laws {
+            let mut setup = BatchSetup::new(&scenario, law)?;
+            let steps = setup.steps();
+            let all_steps = FlyOptions {
+                steps: None,
+                stop_when_final: false,
+                precision: Precision::F32,
+            };
+            let t = Instant::now();
+            setup.fly(&starts, &all_steps, None, None)?;
+            let rate = (starts.len() as f64 * steps as f64) / t.elapsed().as_secs_f64();
+            let basin_opts = FlyOptions {
+                stop_when_final: true,
+                ..all_steps
+            };
+            let t = Instant::now();
+            let fast = setup.fly(&starts, &basin_opts, None, None)?;
+            let basin_s = t.elapsed().as_secs_f64();
+            setup.set_exact_every_sample(true);
+            let t = Instant::now();
+            let exact = setup.fly(&starts, &basin_opts, None, None)?;
+            let exact_s = t.elapsed().as_secs_f64();
+            let t = Instant::now();
+            let world = setup.fly(
+                &starts,
+                &FlyOptions {
+                    precision: Precision::F64,
+                    ..basin_opts
+                },
+                None,
+                None,
+            )?;
+            let world_s = t.elapsed().as_secs_f64();
+            let as_basin = |outcomes| basin::Basin {
+                law,
+                grid,
+                outcomes,
+            };
+            let (fast, exact, world) = (as_basin(fast), as_basin(exact), as_basin(world));
+            let (same, times) = basin::agreement(&fast, &exact, 1e-9);
+            let (same64, times64) = basin::agreement(&fast, &world, scenario.dt_s);
+            println!(
+                "{} {law}: batch f32 path, {cores} threads: {:.1} M vehicle-steps/s, {:.1}× \
+                 seed-pulse's cost per vehicle-step; basin grid 16 × 8: {basin_s:.3} s \
+                 (projecting every sample: {exact_s:.3} s; f64: {world_s:.3} s); verdicts as projecting every \
+                 sample {:.2} %, times {:.2} %; as the world's f64 {:.2} %, times within dt {:.2} %; \
+                 converged {:.1} %",
+                scenario.name,
+                rate / 1e6,
+                circle_rate / rate,
+                100.0 * same,
+                100.0 * times,
+                100.0 * same64,
+                100.0 * times64,
+                100.0 * fast.converged_fraction()
+            );
+        }
+    }
     Ok(())
 }

@@ -173,6 +173,8 @@ pub struct BatchSetup {
     travel: Vec<f64>,
     target0: TargetState,
     eta0: Option<f64>,
+    /// Whether the fast path projects at every sample (no bounds).
+    exact_every_sample: bool,
 }
 
 impl BatchSetup {
@@ -226,6 +228,7 @@ impl BatchSetup {
                 .collect(),
             target0: track.state_at(0.0),
             eta0: scenario.path.eta0,
+            exact_every_sample: false,
             config,
             geometry,
             vehicle: v,
@@ -283,6 +286,13 @@ impl BatchSetup {
     /// The target's true state at `t_0`.
     pub fn target0(&self) -> TargetState {
         self.target0
+    }
+
+    /// Makes the fast path take the exact projection at every sample, as it
+    /// did before [`DistanceBounds`] (for comparing the two: their verdicts
+    /// and times are the same).
+    pub fn set_exact_every_sample(&mut self, on: bool) {
+        self.exact_every_sample = on;
     }
 
     /// Whether the fast path has field code for this law (every built-in
@@ -951,6 +961,8 @@ struct DistanceBounds<'a> {
     epsilon: f64,
     /// The margin for the projection's rounding.
     tolerance: f64,
+    /// [`BatchSetup::set_exact_every_sample`].
+    exact_every_sample: bool,
 }
 
 impl<'a> DistanceBounds<'a> {
@@ -963,6 +975,7 @@ impl<'a> DistanceBounds<'a> {
             travel: &setup.travel,
             epsilon: setup.epsilon,
             tolerance: 1e-9 * setup.epsilon.max(f64::MIN_POSITIVE),
+            exact_every_sample: setup.exact_every_sample,
         }
     }
 
@@ -984,17 +997,19 @@ impl<'a> DistanceBounds<'a> {
         // Settled, or too few samples left to settle: the error no longer
         // changes the verdict.
         let sample = step + 1;
-        if conv != 0 || sample + u64::from(m1.saturating_sub(streak + 1)) > steps {
-            return f64::INFINITY;
-        }
-        let (d, at) = self.known[i];
-        let moved = (step - at) as f64 * self.vehicle_step
-            + (self.travel[step as usize] - self.travel[at as usize]) * (1.0 + 1e-9);
-        if d - moved > self.epsilon + self.tolerance {
-            return d - moved;
-        }
-        if d + moved + self.tolerance < self.epsilon {
-            return d + moved;
+        if !self.exact_every_sample {
+            if conv != 0 || sample + u64::from(m1.saturating_sub(streak + 1)) > steps {
+                return f64::INFINITY;
+            }
+            let (d, at) = self.known[i];
+            let moved = (step - at) as f64 * self.vehicle_step
+                + (self.travel[step as usize] - self.travel[at as usize]) * (1.0 + 1e-9);
+            if d - moved > self.epsilon + self.tolerance {
+                return d - moved;
+            }
+            if d + moved + self.tolerance < self.epsilon {
+                return d + moved;
+            }
         }
         let e = exact();
         self.known[i] = (e.abs(), step);

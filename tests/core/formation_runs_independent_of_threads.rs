@@ -29,7 +29,13 @@ fn scenarios() -> Vec<Scenario> {
     let speed = common::formation::parse(
         r#"dt_s = 0.1
 duration_s = 300.0
-laws = ["gvf-sum", "lyapunov"]
+laws = ["gvf-sum", "gvf-normalized"]
+[guidance]
+g = 1.0
+h = 1.0
+l = 1.0
+plane_offset = 1.0
+orbit = "ccw"
 [path]
 shape = "ellipse"
 a = 6.0

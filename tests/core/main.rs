@@ -11,6 +11,7 @@ mod fuzz_support;
 
 mod bad_scenarios_exit_2;
 mod basin_csv_and_limits;
+mod basin_distance_bounds_keep_the_verdicts;
 mod basin_progress_bar_on_a_fake_clock;
 mod basin_f32_agrees_with_f64;
 mod basin_verdicts_match_world;
