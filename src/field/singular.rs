@@ -91,7 +91,7 @@ pub fn find(field: &(dyn Fn(DVec2) -> DVec2 + Sync), grid: &SearchGrid) -> Vec<S
             .into_par_iter()
             .map(|line| {
                 (0..side)
-                    .map(|k| match (row, k % s == 0) {
+                    .map(|k| match (row, k.is_multiple_of(s)) {
                         (true, _) => field(point(k, line * s)),
                         // Taken from the rows.
                         (false, true) => DVec2::ZERO,
@@ -154,7 +154,7 @@ struct Lattice {
 impl Lattice {
     /// The field at lattice point `(i, j)`, which lies on a row or a column.
     fn at(&self, i: usize, j: usize) -> DVec2 {
-        if j % self.s == 0 {
+        if j.is_multiple_of(self.s) {
             self.rows[j / self.s][i]
         } else {
             self.cols[i / self.s][j]
@@ -187,7 +187,11 @@ impl Lattice {
         let mut quarters = 0i32;
         for e in 0..4 {
             for k in 1..=s {
-                let (i, j) = if k == s { corner[(e + 1) % 4] } else { edge(e, k) };
+                let (i, j) = if k == s {
+                    corner[(e + 1) % 4]
+                } else {
+                    edge(e, k)
+                };
                 let v = valid(self.at(i, j))?;
                 let q = quadrant(v);
                 quarters += match (q - q_prev).rem_euclid(4) {

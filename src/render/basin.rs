@@ -189,7 +189,16 @@ pub fn run_basin(args: &BasinArgs, interrupt: &AtomicBool) -> Result<BasinSummar
         &mut bar,
         &done,
         std::time::Duration::from_millis(50),
-        || basin::compute(&s, &laws, &grid, args.precision, Some(&done), Some(interrupt)),
+        || {
+            basin::compute(
+                &s,
+                &laws,
+                &grid,
+                args.precision,
+                Some(&done),
+                Some(interrupt),
+            )
+        },
     )?;
     if interrupt.load(Ordering::Relaxed) {
         return Err(CommandError::Interrupted);

@@ -567,7 +567,8 @@ impl BatchSetup {
                             let den = chi.h.length().max(1e-3 * chi.norm());
                             let rate = u * chi.z / den;
                             eta += if rate.is_finite() { rate } else { 0.0 } * dt;
-                            let l = chi.h.normalize_or_zero() * cfg.vehicle_speed + (tb.velocity - cfg.wind);
+                            let l = chi.h.normalize_or_zero() * cfg.vehicle_speed
+                                + (tb.velocity - cfg.wind);
                             if l.is_finite() { l } else { DVec2::ZERO }
                         }
                         None => DVec2::ZERO,
@@ -589,7 +590,11 @@ impl BatchSetup {
                         self.geometry.distance(p - tn.position).unwrap_or(f64::NAN)
                     });
                     let sample = (step + 1) as u32;
-                    streak = if e.abs() <= self.epsilon { streak + 1 } else { 0 };
+                    streak = if e.abs() <= self.epsilon {
+                        streak + 1
+                    } else {
+                        0
+                    };
                     if conv == 0 && streak == m1 {
                         conv = sample + 1 - m1;
                     }
@@ -599,7 +604,8 @@ impl BatchSetup {
                         t.collided |= d < r;
                     }
                     flown = step + 1;
-                    if stop && self.is_final(t.collided, conv != 0, step + 1, u64::from(streak), steps)
+                    if stop
+                        && self.is_final(t.collided, conv != 0, step + 1, u64::from(streak), steps)
                     {
                         break;
                     }

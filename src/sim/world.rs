@@ -156,23 +156,22 @@ impl Flight {
         let relative = p - target_now.position;
         let geometry = setup.geometry;
         let distance = || geometry.distance(relative).unwrap_or(f64::NAN);
-        let (radial_error, arclength) = if !setup.tracks_coverage
-            || !self.metrics.next_uses_on_path()
-        {
-            (distance(), None)
-        } else if setup.circle {
-            let e = distance();
-            let s = if self.metrics.in_band(e) {
-                geometry.arclength(relative)
+        let (radial_error, arclength) =
+            if !setup.tracks_coverage || !self.metrics.next_uses_on_path() {
+                (distance(), None)
+            } else if setup.circle {
+                let e = distance();
+                let s = if self.metrics.in_band(e) {
+                    geometry.arclength(relative)
+                } else {
+                    None
+                };
+                (e, s)
             } else {
-                None
+                geometry
+                    .project(relative)
+                    .map_or((f64::NAN, None), |pr| (pr.distance, pr.arclength))
             };
-            (e, s)
-        } else {
-            geometry
-                .project(relative)
-                .map_or((f64::NAN, None), |pr| (pr.distance, pr.arclength))
-        };
         let sample = Sample {
             t,
             position: p,

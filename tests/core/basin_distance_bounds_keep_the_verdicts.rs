@@ -14,7 +14,10 @@ use circumnav::sim::batch::{BatchSetup, FlyOptions, Precision};
 use crate::common;
 
 fn expression() -> Scenario {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/scenarios/expression.toml");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/docs/scenarios/expression.toml"
+    );
     circumnav::presets::load_scenario(path)
         .unwrap_or_else(|e| panic!("{path}: {e}"))
         .scenario
@@ -26,8 +29,8 @@ fn bounded_distances_give_the_verdicts_of_a_projection_every_sample() {
     // Long enough to converge and to stop early; short enough for a test.
     convoy.duration_s = 400.0;
     for s in [common::preset("figure8"), convoy, expression()] {
-        let grid = BasinGrid::new(BasinGrid::default_extent(&s), 6, 4)
-            .unwrap_or_else(|e| panic!("{e}"));
+        let grid =
+            BasinGrid::new(BasinGrid::default_extent(&s), 6, 4).unwrap_or_else(|e| panic!("{e}"));
         let starts = grid.starts();
         for &law in &s.laws {
             let mut setup = BatchSetup::new(&s, law).unwrap_or_else(|e| panic!("{e}"));

@@ -48,10 +48,12 @@ fn ticking() -> Clock {
 fn a_basin_draws_its_starts_then_clears_the_line() {
     let s = common::preset("seed-pulse");
     let laws = [LawKind::GvfSum, LawKind::Lyapunov];
-    let grid = BasinGrid::new(BasinGrid::default_extent(&s), 8, 4).unwrap_or_else(|e| panic!("{e}"));
+    let grid =
+        BasinGrid::new(BasinGrid::default_extent(&s), 8, 4).unwrap_or_else(|e| panic!("{e}"));
     let total = grid.starts_len() * laws.len() as u64;
     let screen = Screen::default();
-    let mut bar = Progress::with_output(total, Box::new(screen.clone()), ticking()).counting("starts");
+    let mut bar =
+        Progress::with_output(total, Box::new(screen.clone()), ticking()).counting("starts");
     let done = AtomicU64::new(0);
     let basins = while_counting(&mut bar, &done, Duration::from_millis(1), || {
         basin::compute(&s, &laws, &grid, Precision::F32, Some(&done), None)
@@ -67,7 +69,10 @@ fn a_basin_draws_its_starts_then_clears_the_line() {
     }
     // The last drawing is the whole count, then the line is blanked.
     let last = lines[lines.len() - 1].trim_end();
-    assert!(last.contains(&format!("100%  {total}/{total} starts")), "{last:?}");
+    assert!(
+        last.contains(&format!("100%  {total}/{total} starts")),
+        "{last:?}"
+    );
     assert!(text.ends_with('\r'), "not cleared: {text:?}");
     let width = lines.iter().map(|l| l.chars().count()).max().unwrap_or(0);
     assert!(text.ends_with(&format!("\r{:width$}\r", "")), "{text:?}");
@@ -76,7 +81,10 @@ fn a_basin_draws_its_starts_then_clears_the_line() {
 #[test]
 fn the_count_shows_the_time_left() {
     let half = render_count(512, 2048, "starts", Duration::from_secs(3));
-    assert!(half.contains(" 25%  512/2048 starts  3.0 s, about 9.0 s left"), "{half}");
+    assert!(
+        half.contains(" 25%  512/2048 starts  3.0 s, about 9.0 s left"),
+        "{half}"
+    );
     let full = render_count(2048, 2048, "starts", Duration::from_secs(12));
     assert!(full.ends_with("100%  2048/2048 starts  12.0 s"), "{full}");
     assert!(render_count(0, 0, "starts", Duration::ZERO).contains("100%"));

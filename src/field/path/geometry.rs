@@ -91,9 +91,21 @@ impl Curve {
         }
     }
 
+    /// The nearest segment to `q`. The search starts from this thread's
+    /// last answer (projections come in runs of nearby points: a flight's
+    /// steps, a picture's pixels), which only bounds it sooner: the answer
+    /// does not depend on it ([`SegmentIndex::nearest_from`]).
     fn nearest(&self, q: DVec2) -> Option<super::index::Nearest> {
+        use std::cell::Cell;
+        thread_local! {
+            static LAST: Cell<Option<super::index::SegId>> = const { Cell::new(None) };
+        }
         let refs: Vec<&[DVec2]> = self.chains.iter().map(|c| c.as_slice()).collect();
-        self.index.nearest(&refs, q)
+        let near = self.index.nearest_from(&refs, q, LAST.with(Cell::get));
+        if let Some(n) = &near {
+            LAST.with(|l| l.set(Some(n.id)));
+        }
+        near
     }
 
     fn bbox_side(&self) -> f64 {

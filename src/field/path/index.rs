@@ -115,11 +115,36 @@ impl SegmentIndex {
 
     /// The nearest segment to `p` (ties: the first in chain, segment
     /// order), or `None` when there are no segments or `p` is not finite.
+    #[cfg(test)]
     pub fn nearest(&self, chains: &[&[DVec2]], p: DVec2) -> Option<Nearest> {
+        self.nearest_from(chains, p, None)
+    }
+
+    /// [`SegmentIndex::nearest`], starting from segment `hint` (any
+    /// segment, e.g. the nearest to a point close by; ignored when out of
+    /// range): its distance bounds the search from the start, so far fewer
+    /// boxes are opened. The answer is the same: the least (distance,
+    /// chain, segment) over every segment, whatever the hint.
+    pub fn nearest_from(
+        &self,
+        chains: &[&[DVec2]],
+        p: DVec2,
+        hint: Option<SegId>,
+    ) -> Option<Nearest> {
         if !p.is_finite() {
             return None;
         }
-        let mut best: Option<Nearest> = None;
+        let mut best: Option<Nearest> = hint.and_then(|id| {
+            let c = chains.get(id.chain as usize)?;
+            let s = id.seg as usize;
+            let (t, point, dist2) = segment_foot(*c.get(s)?, *c.get(s + 1)?, p);
+            Some(Nearest {
+                id,
+                t,
+                point,
+                dist2,
+            })
+        });
         let better = |n: &Nearest, b: &Option<Nearest>| match b {
             None => true,
             Some(b) => {
@@ -206,6 +231,38 @@ mod tests {
                 .flat_map(|c| c.windows(2).map(|w| segment_foot(w[0], w[1], p).2))
                 .fold(f64::INFINITY, f64::min);
             assert_eq!(got.dist2, want, "at {p}");
+            // Any hint (the nearest to another point, or out of range)
+            // gives the same answer, to the bit.
+            for hint in [
+                Some(SegId {
+                    chain: u32::from(p.x > 0.0),
+                    seg: (p.y.abs() as u32) % 36,
+                }),
+                Some(got.id),
+                Some(SegId {
+                    chain: 5,
+                    seg: 9999,
+                }),
+                None,
+            ] {
+                let h = idx.nearest_from(&chains, p, hint).expect("segments");
+                assert_eq!(h.id, got.id, "at {p} from {hint:?}");
+                assert_eq!(
+                    (
+                        h.t.to_bits(),
+                        h.dist2.to_bits(),
+                        h.point.x.to_bits(),
+                        h.point.y.to_bits()
+                    ),
+                    (
+                        got.t.to_bits(),
+                        got.dist2.to_bits(),
+                        got.point.x.to_bits(),
+                        got.point.y.to_bits()
+                    ),
+                    "at {p} from {hint:?}"
+                );
+            }
         }
     }
 }
