@@ -11,7 +11,9 @@ mod fuzz_support;
 
 mod bad_scenarios_exit_2;
 mod basin_csv_and_limits;
+mod basin_distance_bounds_keep_the_verdicts;
 mod basin_f32_agrees_with_f64;
+mod basin_progress_bar_on_a_fake_clock;
 mod basin_verdicts_match_world;
 mod batch_f32_both_gvf_sum_kernels_match_f64;
 mod batch_f64_equals_world;
@@ -32,6 +34,7 @@ mod formation_out_of_order_reported;
 mod formation_perfect_spacing_no_correction;
 mod formation_radio_seeded_and_shared_by_laws;
 mod formation_reports_json_csv_table;
+mod formation_run_says_its_threads;
 mod formation_runs_independent_of_threads;
 mod formation_sweep_parameters;
 mod formation_total_loss_flies_the_plain_law;
