@@ -520,7 +520,7 @@ impl BatchSetup {
     /// world evaluates it twice), the heading held as a unit vector and
     /// turned by the fixed rotation, and the verdicts from
     /// [`DistanceBounds`].
-    fn fly_chunk_parametric(&self, starts: &[Start], steps: u64, stop: bool) -> Vec<Outcome> {
+    fn fly_chunk_parametric(&self, starts: &[Start], steps: u64, stop: bool) -> Vec<FlightOutcome> {
         let law: &dyn GuidanceLaw = self.law.law();
         let cfg = &self.config;
         let path = cfg.path();
