@@ -147,10 +147,10 @@ pub(super) fn merge(args: MergeArgs) -> Result<(), Failure> {
                 .map_err(Failure::input)
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let merged = sweep::merge_csv(&inputs).map_err(Failure::input)?;
     let mut out = AtomicFile::create(&args.output)
         .with_context(|| format!("cannot write the merged CSV file {}", args.output.display()))
         .map_err(Failure::input)?;
+    let merged = sweep::merge_csv(&inputs).map_err(Failure::input)?;
     out.write_all(merged.as_bytes())?;
     out.commit().context("writing the merged CSV")?;
     Ok(())

@@ -177,6 +177,19 @@ pub fn run_basin(args: &BasinArgs, interrupt: &AtomicBool) -> Result<BasinSummar
     };
     let grid = BasinGrid::new(extent, args.grid, args.headings)?;
     grid.check_size(laws.len(), s.steps(), args.csv.is_some())?;
+    // Both outputs are opened (as temporary files beside them) before any
+    // flight, so a path that cannot be written is refused up front (exit
+    // 2), as `run` refuses it, not after the whole grid has flown.
+    let open = |path: &std::path::Path, what: &str| {
+        AtomicFile::create(path).map_err(|e| {
+            CommandError::Input(format!(
+                "cannot write the {what} file {}: {e}",
+                path.display()
+            ))
+        })
+    };
+    let csv_file = args.csv.as_deref().map(|p| open(p, "CSV")).transpose()?;
+    let png_file = args.png.as_deref().map(|p| open(p, "PNG")).transpose()?;
     let total = grid.starts_len() * laws.len() as u64;
     let done = AtomicU64::new(0);
     let finished = AtomicBool::new(false);
@@ -191,16 +204,24 @@ pub fn run_basin(args: &BasinArgs, interrupt: &AtomicBool) -> Result<BasinSummar
                 bar.finish();
             });
         }
-        let r = basin::compute(
+        // Set `finished` however the flights end, a panic included: else
+        // the scope would wait for the progress thread for ever (a hang
+        // that ignored Ctrl-C).
+        struct Finish<'a>(&'a AtomicBool);
+        impl Drop for Finish<'_> {
+            fn drop(&mut self) {
+                self.0.store(true, Ordering::Relaxed);
+            }
+        }
+        let _finish = Finish(&finished);
+        basin::compute(
             &s,
             &laws,
             &grid,
             args.precision,
             Some(&done),
             Some(interrupt),
-        );
-        finished.store(true, Ordering::Relaxed);
-        r
+        )
     })?;
     if interrupt.load(Ordering::Relaxed) {
         return Err(CommandError::Interrupted);
@@ -211,9 +232,8 @@ pub fn run_basin(args: &BasinArgs, interrupt: &AtomicBool) -> Result<BasinSummar
         let path = path.display().to_string();
         move |source| CommandError::Io { path, source }
     };
-    let csv = match &args.csv {
-        Some(path) => {
-            let mut f = AtomicFile::create(path).map_err(io(path))?;
+    let csv = match (&args.csv, csv_file) {
+        (Some(path), Some(mut f)) => {
             {
                 let mut w = std::io::BufWriter::new(&mut f);
                 basin::write_csv(&basins, &mut w).map_err(io(path))?;
@@ -221,11 +241,10 @@ pub fn run_basin(args: &BasinArgs, interrupt: &AtomicBool) -> Result<BasinSummar
             }
             Some((f, path))
         }
-        None => None,
+        _ => None,
     };
-    if let Some(path) = &args.png {
+    if let (Some(path), Some(f)) = (&args.png, png_file) {
         let image = basin_image(&s, &basins);
-        let f = AtomicFile::create(path).map_err(io(path))?;
         write_png(&image, f).map_err(io(path))?;
     }
     if let Some((f, path)) = csv {

@@ -327,30 +327,30 @@ pub fn write_csv(basins: &[Basin], out: &mut dyn Write) -> std::io::Result<()> {
 }
 
 /// Compares two basins of the same starts (maths §11.2's f32 test): the
-/// share of starts with the same verdict, and the share of starts that
-/// converge in both whose times are within `tolerance_s` of each other
-/// (1 when none converges in both).
-pub fn agreement(a: &Basin, b: &Basin, tolerance_s: f64) -> (f64, f64) {
+/// share of starts with the same verdict, and among the starts that
+/// converge in either basin, the share that converge in both with times
+/// within `tolerance_s` of each other — `None` when no start converges in
+/// either (there are no times to compare: that is no evidence of
+/// agreement, so it is not scored as 1).
+pub fn agreement(a: &Basin, b: &Basin, tolerance_s: f64) -> (f64, Option<f64>) {
     let n = a.outcomes.len().min(b.outcomes.len());
     let same = (0..n)
         .filter(|&i| a.outcomes[i].verdict == b.outcomes[i].verdict)
         .count();
-    let both: Vec<(f64, f64)> = (0..n)
-        .filter_map(|i| {
-            Some((
-                a.outcomes[i].convergence_time_s?,
-                b.outcomes[i].convergence_time_s?,
-            ))
-        })
-        .collect();
-    let close = both
-        .iter()
-        .filter(|(x, y)| (x - y).abs() <= tolerance_s)
-        .count();
-    let times = if both.is_empty() {
-        1.0
-    } else {
-        close as f64 / both.len() as f64
-    };
+    let (mut either, mut close) = (0usize, 0usize);
+    for i in 0..n {
+        match (
+            a.outcomes[i].convergence_time_s,
+            b.outcomes[i].convergence_time_s,
+        ) {
+            (None, None) => {}
+            (Some(x), Some(y)) => {
+                either += 1;
+                close += usize::from((x - y).abs() <= tolerance_s);
+            }
+            _ => either += 1,
+        }
+    }
+    let times = (either > 0).then(|| close as f64 / either as f64);
     (same as f64 / n.max(1) as f64, times)
 }

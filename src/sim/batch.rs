@@ -166,6 +166,9 @@ pub struct BatchSetup {
     now: Vec<TargetState>,
     target0: TargetState,
     eta0: Option<f64>,
+    /// Fly the fast path's plain loop even where the CPU has AVX2 (see
+    /// [`Self::force_plain_loop`]).
+    plain_loop: bool,
 }
 
 impl BatchSetup {
@@ -219,6 +222,7 @@ impl BatchSetup {
                 .collect(),
             target0: track.state_at(0.0),
             eta0: scenario.path.eta0,
+            plain_loop: false,
             config,
             geometry,
             vehicle: v,
@@ -268,6 +272,23 @@ impl BatchSetup {
     /// The target's true state at `t_0`.
     pub fn target0(&self) -> TargetState {
         self.target0
+    }
+
+    /// Makes the fast path fly its plain loop even where the CPU has AVX2,
+    /// so that a test can compare the two loops on any machine (the AVX2
+    /// loop is the same IEEE operations in the same order: the same bits).
+    pub fn force_plain_loop(&mut self, plain: bool) {
+        self.plain_loop = plain;
+    }
+
+    /// Whether the fast path flies its AVX2 loop here: the CPU has AVX2 and
+    /// [`Self::force_plain_loop`] was not asked for.
+    pub fn uses_avx2_loop(&self) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        let avx2 = std::arch::is_x86_feature_detected!("avx2");
+        #[cfg(not(target_arch = "x86_64"))]
+        let avx2 = false;
+        avx2 && !self.plain_loop
     }
 
     /// Whether the fast path has field code for this law.
@@ -534,10 +555,7 @@ impl BatchSetup {
             lanes.hx[i] = f(st.heading_rad.cos());
             lanes.hy[i] = f(st.heading_rad.sin());
         }
-        #[cfg(target_arch = "x86_64")]
-        let avx2 = std::arch::is_x86_feature_detected!("avx2");
-        #[cfg(not(target_arch = "x86_64"))]
-        let avx2 = false;
+        let avx2 = self.uses_avx2_loop();
         let mut flown = steps;
         for step in 0..steps {
             let field = make(&self.before[step as usize]);

@@ -28,6 +28,12 @@ pub enum WarningKind {
     PhiNegated,
     /// Two vehicles of a formation start at the same point (maths §12).
     FormationSameStart,
+    /// A formation's explicit edges ask two vehicles for the same place,
+    /// or list one link twice ([`super::sanity::formation_warnings`]).
+    FormationEdges,
+    /// The default tracking band off circles already holds the vehicle's
+    /// start ([`super::sanity::epsilon_holds_start`]).
+    EpsilonHoldsStart,
 }
 
 /// One warning, with a message that gives the numbers.
@@ -70,6 +76,20 @@ pub fn feasibility_warnings_on(s: &Scenario, geometry: &PathGeometry) -> Vec<War
             code: WarningKind::FormationSameStart,
             message,
         });
+    }
+    if let Some(message) = super::sanity::epsilon_holds_start(s, geometry) {
+        out.push(Warning {
+            code: WarningKind::EpsilonHoldsStart,
+            message,
+        });
+    }
+    if let Some(spec) = &s.formation {
+        for message in super::sanity::formation_warnings(spec) {
+            out.push(Warning {
+                code: WarningKind::FormationEdges,
+                message,
+            });
+        }
     }
     if let Some(r) = curvature.filter(|&r| r < r_min) {
         out.push(Warning {

@@ -342,7 +342,7 @@ impl crate::decl::Section for FormationSpec {
                 ));
             }
         }
-        Ok(())
+        super::sanity::check_formation(self, at)
     }
 }
 
@@ -649,8 +649,13 @@ impl Coordinator {
                 .links
                 .iter()
                 .map(|_| Channel {
+                    // Room for the messages of one delay, but never more
+                    // than a few pages up front: a delay of 1e9 s asked for
+                    // 80 GB here (the queue grows if it must).
                     in_flight: VecDeque::with_capacity(
-                        (plan.radio.delay_s / plan.radio.period_s).ceil() as usize + 2,
+                        ((plan.radio.delay_s / plan.radio.period_s).ceil() as usize)
+                            .saturating_add(2)
+                            .min(256),
                     ),
                     latest: None,
                 })

@@ -520,4 +520,34 @@ mod tests {
         c.push(at(20.15, 2.25), 36.0, 0.01);
         assert_eq!(covered(&c), 13);
     }
+
+    /// Across the path's origin, both ways, by hand: length 36, bins of
+    /// 0.1. Forwards from 35.75 in steps of 0.1 (35.75, 35.85, 35.95,
+    /// 0.05, 0.15): the arcs are [35.75, 35.85], …, [35.95, 36.05] (bins
+    /// 357, 358, 359 and 360 ≡ 0), [0.05, 0.15] (0, 1): bins 357..=359 and
+    /// 0..=1, five, not the 355 between 0.15 and 35.75 the long way round.
+    /// Clockwise (the arclength falling) from 0.25 to 35.95: bins 2, 1, 0,
+    /// 359 — four.
+    #[test]
+    fn coverage_wraps_across_the_origin_both_ways() {
+        let at = |s: f64, x: f64| {
+            Some(OnPath {
+                arclength: s,
+                relative: DVec2::new(x, 0.0),
+            })
+        };
+        let covered =
+            |c: &Coverage| -> Vec<usize> { (0..COVERAGE_BINS).filter(|&i| c.covered[i]).collect() };
+        let mut c = Coverage::new();
+        for (i, s) in [35.75, 35.85, 35.95, 0.05, 0.15].into_iter().enumerate() {
+            c.push(at(s, 0.1 * i as f64), 36.0, 0.01);
+        }
+        assert_eq!(covered(&c), [0, 1, 357, 358, 359]);
+        let mut c = Coverage::new();
+        for (i, s) in [0.25, 0.15, 0.05, 35.95].into_iter().enumerate() {
+            c.push(at(s, -0.1 * i as f64), 36.0, 0.01);
+        }
+        assert_eq!(covered(&c), [0, 1, 2, 359]);
+        assert!((c.share() - 4.0 / 360.0).abs() < 1e-15);
+    }
 }

@@ -12,6 +12,7 @@ pub mod formation;
 pub mod metrics;
 pub mod params;
 pub mod path;
+pub mod sanity;
 pub mod scenario;
 pub mod target;
 pub mod vehicle;

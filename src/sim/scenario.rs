@@ -158,7 +158,7 @@ crate::decl::section! {
         /// Tracking band ε of the metrics.
         epsilon "epsilon": Option<f64> = Meta::new()
             .unit("length")
-            .derived("0.1 r")
+            .derived("0.1 r on a circle; 0.05 × the path's size on another closed or bounded path; 0.1 R_min on a line")
             .rule(Rule::Positive),
         /// `peak_abs_error` counts the samples with t_k ≥ this.
         peak_after_s "peak_after_s": f64 = Meta::new().unit("s").or(0.0).rule(Rule::NonNegative),
@@ -220,8 +220,10 @@ impl crate::decl::Section for Scenario {
         if steps > MAX_STEPS {
             return bad(format!("asks for more than {MAX_STEPS:e} steps of dt_s"));
         }
-        self.path
+        let path = self
+            .path
             .build(self.guidance.standoff_radius, &at.sub("path"))?;
+        super::sanity::check_zero_set(&path, &at.sub("path"))?;
         let shape = self.path.shape;
         for (i, law) in self.laws.iter().enumerate() {
             if !law.flies(shape) {

@@ -6,6 +6,8 @@
 //! `cargo test --release --test app <module>::`.
 #[path = "../app_support/mod.rs"]
 mod app_support;
+#[path = "../fuzz_support/mod.rs"]
+mod fuzz_support;
 #[path = "../picture_support/mod.rs"]
 mod picture_support;
 #[path = "../render_support/mod.rs"]
@@ -41,8 +43,11 @@ mod field_cli_csv;
 mod field_cli_no_adapter_names_packages;
 mod field_cli_writes_png;
 #[cfg(feature = "record")]
+mod field_csv_grid_and_parametric_by_hand;
 mod flight_colours_match_the_palette_in_png_and_recording;
+mod fuzz_cli_basin_singular_field_exit_0_or_2;
 mod headless_commands_keep_stderr_quiet;
+mod outputs_checked_before_any_work;
 mod picture_update_refused_under_ci;
 mod render_arrow_count_matches_grid;
 mod render_buffers_grow_by_capacity;
@@ -54,3 +59,4 @@ mod render_quiver_matches_field;
 mod render_small_arrows_lod_keeps_colour;
 mod render_standoff_circle_position;
 mod shaders_validate_with_naga;
+mod singular_json_values_by_hand;

@@ -3,6 +3,7 @@
 
 pub mod child;
 pub mod formation;
+pub mod paths;
 
 use circumnav::presets;
 use circumnav::sim::Scenario;

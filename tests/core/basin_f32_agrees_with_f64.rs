@@ -24,7 +24,7 @@ fn check_scenario(s: &circumnav::sim::Scenario, name: &str, grid: u32, headings:
         let orbit_s = setup.orbit_steps() as f64 * setup.dt_s();
         let (verdicts, times) = basin::agreement(a, b, orbit_s);
         eprintln!(
-            "{name} {}: verdicts {:.4}, times {:.4}, converged f32 {:.3} f64 {:.3}",
+            "{name} {}: verdicts {:.4}, times {:?}, converged f32 {:.3} f64 {:.3}",
             a.law,
             verdicts,
             times,
@@ -37,6 +37,13 @@ fn check_scenario(s: &circumnav::sim::Scenario, name: &str, grid: u32, headings:
             a.law,
             100.0 * verdicts
         );
+        // No start converging in either basin is no agreement of times:
+        // only the all-collided scenario may have none.
+        let times = match times {
+            Some(t) => t,
+            None if all_collided(a) && all_collided(b) => continue,
+            None => panic!("{name} {}: no start converged in either basin", a.law),
+        };
         assert!(
             times >= 0.95,
             "{name} {}: convergence times within one orbit for {:.2} % (< 95 %)",
@@ -44,6 +51,12 @@ fn check_scenario(s: &circumnav::sim::Scenario, name: &str, grid: u32, headings:
             100.0 * times
         );
     }
+}
+
+fn all_collided(b: &basin::Basin) -> bool {
+    b.outcomes
+        .iter()
+        .all(|o| o.verdict == circumnav::sim::batch::Verdict::Collided)
 }
 
 #[test]

@@ -3,7 +3,7 @@
 //! (maths §7): on every machine the generic path is forced with
 //! [`Kernel::Generic`]; the kernel runs under [`Kernel::Auto`] where the CPU
 //! has AVX2 and FMA, and where it does not, the test says so on the
-//! terminal instead of passing quietly.
+//! terminal instead of passing quietly (and fails when `CI` is set).
 //!
 //! The bound: the f32 arrow is within 1e-3 rad of the f64 one wherever the
 //! field is not near zero, i.e. where `|V| ≥ 1e-3 (|G V_conv| + |H V_circ| +
@@ -149,6 +149,13 @@ fn the_generic_f32_path_points_within_a_milliradian() {
 #[test]
 fn the_avx2_fma_kernel_points_within_a_milliradian() {
     if !hand_kernel_available() {
+        // Under CI a machine without the kernel's instructions must not
+        // pass this test untested.
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "CI is set and this CPU has no AVX2+FMA: the hand-written gvf-sum kernel \
+             cannot be tested here"
+        );
         // Straight to the terminal: the test harness captures `eprintln!`
         // of a passing test, not writes to the stream itself.
         let _ = writeln!(

@@ -44,7 +44,50 @@ fn json_has_the_stable_shape() {
             "path_length",
             "exact_fallback_fraction",
         ] {
-            assert!(l.get(key).is_some(), "missing {key}");
+            // Present (a null counts as present: `get` is Some for it).
+            assert!(
+                l.as_object().is_some_and(|o| o.contains_key(key)),
+                "missing {key}"
+            );
+        }
+        // And of the right kind: numbers always, except the figures after
+        // convergence, which are numbers exactly when it converged (only
+        // lyapunov does here: tests/golden/outputs/seed-obstacles.json).
+        for key in [
+            "first_entry_time_s",
+            "steady_rms_error",
+            "steady_max_error",
+            "turn_rate_total_variation_per_s",
+            "turn_rate_sign_flips_per_s",
+            "saturated_fraction",
+            "steady_turn_rate_sign_flips_per_s",
+            "steady_turn_rate_total_variation_per_s",
+            "steady_saturated_fraction",
+            "peak_abs_error",
+            "path_length",
+        ] {
+            assert!(l[key].is_f64(), "{}: {key} = {}", l["law"], l[key]);
+        }
+        let converged = l["law"] == "lyapunov";
+        for key in [
+            "convergence_time_s",
+            "rms_error_after_convergence",
+            "max_error_after_convergence",
+        ] {
+            assert_eq!(
+                l[key].is_f64(),
+                converged,
+                "{}: {key} = {}",
+                l["law"],
+                l[key]
+            );
+            assert_eq!(
+                l[key].is_null(),
+                !converged,
+                "{}: {key} = {}",
+                l["law"],
+                l[key]
+            );
         }
         assert!(l["steady_rms_error"].is_f64());
         assert!(l["exact_fallback_fraction"].is_null());
@@ -58,8 +101,14 @@ fn json_has_the_stable_shape() {
             "min_distance_over_radius",
             "time_inside_s",
         ] {
-            assert!(obs[1].get(key).is_some(), "missing obstacles[].{key}");
+            // Every law enters both keep-out circles here: all numbers.
+            assert!(
+                obs[1][key].is_number(),
+                "obstacles[1].{key} = {}",
+                obs[1][key]
+            );
         }
+        assert_eq!(obs[1]["index"], 1);
     }
     let p = &v["provenance"];
     assert_eq!(p["version"], env!("CARGO_PKG_VERSION"));

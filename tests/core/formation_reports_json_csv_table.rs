@@ -45,8 +45,17 @@ fn json_csv_and_table_carry_the_formation() {
             "steady_phase_max_deg",
             "min_separation",
         ] {
-            assert!(f.get(key).is_some(), "no {key} in {f}");
+            // Present, as a number or (not yet measured) null: `get` alone
+            // is Some for a null too.
+            assert!(
+                f.as_object().is_some_and(|o| o.contains_key(key))
+                    && (f[key].is_f64() || f[key].is_null()),
+                "no {key} in {f}"
+            );
         }
+        // 30 s: the steady window has not started, yet vehicles have flown.
+        assert!(f["steady_phase_rms_deg"].is_null(), "{f}");
+        assert!(f["min_separation"].as_f64().is_some_and(|d| d > 0.0), "{f}");
         assert!(f["order_ok"].is_boolean());
         let vehicles = f["vehicles"]
             .as_array()

@@ -318,10 +318,57 @@ fn the_docs_example_scenarios_load_and_fly() {
         shapes.push(s.path.shape.name());
         let mut w = World::new(&s);
         w.run_to_end();
-        assert!(
-            w.metrics().iter().all(|m| m.first_entry_time_s.is_some()),
-            "{name}"
-        );
+        let eps = s.epsilon();
+        for (f, m) in w.flights().iter().zip(w.metrics()) {
+            // Every law settles on the path and stays within the band.
+            assert!(m.convergence_time_s.is_some(), "{name} {}: {m:?}", m.law);
+            assert!(
+                m.steady_max_error.is_some_and(|e| e <= eps),
+                "{name} {}: steady max error {:?} > ε = {eps}",
+                m.law,
+                m.steady_max_error
+            );
+            // And ends on the curve, by each shape's own formula (the
+            // target stays at the origin).
+            let p = f.vehicle.position;
+            let off = docs_example_distance(name, p);
+            assert!(
+                off <= 2.0 * eps,
+                "{name} {}: ends {off} from the curve at {p} (ε = {eps})",
+                m.law
+            );
+        }
     }
     assert_eq!(shapes, ["cassini", "line", "lissajous", "expression"]);
+}
+
+/// How far `p` is from the docs example `name`'s curve, from the curve's
+/// closed form (first order, |φ|/|∇φ|, for the implicit ones).
+fn docs_example_distance(name: &str, p: glam::DVec2) -> f64 {
+    let (x, y) = (p.x, p.y);
+    match name {
+        // a = 15, b = 17: φ = (PQ − b⁴)/b², P = (x−a)² + y², Q = (x+a)² + y².
+        "cassini" => {
+            let (a, b2) = (15.0, 289.0);
+            let (pp, q) = ((x - a).powi(2) + y * y, (x + a).powi(2) + y * y);
+            let phi = (pp * q - b2 * b2) / b2;
+            let g = glam::DVec2::new(2.0 * ((x - a) * q + (x + a) * pp), 2.0 * y * (pp + q)) / b2;
+            phi.abs() / g.length()
+        }
+        // offset 5 at 30°: y' = −x sin 30° + y cos 30°, the distance |y' − 5|.
+        "line" => (-0.5 * x + 0.75f64.sqrt() * y - 5.0).abs(),
+        // (60 sin 3w, 42 sin 2w), period 2π: the nearest of 200 000 samples.
+        "lissajous" => (0..200_000)
+            .map(|k| {
+                let w = std::f64::consts::TAU * f64::from(k) / 200_000.0;
+                glam::DVec2::new(60.0 * (3.0 * w).sin(), 42.0 * (2.0 * w).sin()).distance(p)
+            })
+            .fold(f64::INFINITY, f64::min),
+        // φ = x²/2 + y² + 20 sin(x/4) − 300.
+        _ => {
+            let phi = x * x / 2.0 + y * y + 20.0 * (x / 4.0).sin() - 300.0;
+            let g = glam::DVec2::new(x + 5.0 * (x / 4.0).cos(), 2.0 * y);
+            phi.abs() / g.length()
+        }
+    }
 }

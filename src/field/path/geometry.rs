@@ -901,6 +901,10 @@ impl PathGeometry {
         if v < 0.0 {
             v += total;
         }
+        // Never panic in `clamp` (a NaN bound): no arclength instead.
+        if !(v.is_finite() && total.is_finite() && total > 0.0) {
+            return None;
+        }
         Some(v.clamp(0.0, total * (1.0 - f64::EPSILON)))
     }
 

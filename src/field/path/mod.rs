@@ -327,13 +327,15 @@ impl Shape {
             Self::Superellipse { a, b, n } => {
                 positive("a", a)?;
                 positive("b", b)?;
-                if n.is_finite() && n >= 2.0 {
+                if n.is_finite() && (2.0..=MAX_SUPERELLIPSE_N).contains(&n) {
                     Ok(())
                 } else {
                     Err(ShapeError {
                         key: "n",
                         value: n,
-                        reason: "must be a finite number ≥ 2",
+                        reason: "must be a number from 2 to 100 (beyond, |x/a|ⁿ overflows f64 \
+                                 a few path sizes away, where the field would stop steering, \
+                                 and the corners are too sharp to trace)",
                     })
                 }
             }
@@ -387,6 +389,11 @@ impl Shape {
         }
     }
 }
+
+/// The largest superellipse exponent `n`: `3ⁿ` (three half-sizes out, the
+/// basin's default extent) stays far inside f64 (5e47), and the corners'
+/// radius of curvature (~a/n) above the tracer's resolution.
+pub const MAX_SUPERELLIPSE_N: f64 = 100.0;
 
 /// A shape with its orientation: the path the vehicle flies, in the
 /// target's frame (the default: the unit circle).

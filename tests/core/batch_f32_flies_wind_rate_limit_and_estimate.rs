@@ -1,0 +1,250 @@
+//! The f32 fast path (`sim/batch.rs`) flies wind, the rate-limited heading
+//! and an estimated target as the f64 path (the world's own arithmetic,
+//! bit for bit: `batch_f64_equals_world`) does, within stated tolerances:
+//!
+//! - after 60 steps (before rounding differences can grow through the
+//!   feedback loop), every vehicle is within 1e-3 m of its f64 twin and its
+//!   heading within 1e-3 rad (f32 keeps positions to ~1e-6 relative at
+//!   these sizes, ~1e-5 m a step at most);
+//! - over the whole flight the verdicts agree for every start, and the
+//!   settled convergence times agree to the step for at least 80 % of the
+//!   converged starts and within 1 s for all of them;
+//! - flown step counts: with `stop_when_final = false` exactly the steps
+//!   asked; with it, the fast path stops a chunk at the first multiple of 64
+//!   steps where every lane is final, so it flies at least as many steps as
+//!   the slowest f64 flight of its chunk and fewer than 64 more (or `N`).
+//!
+//! And the fast path's plain loop, forced, gives the automatic choice's
+//! numbers to the bit (the AVX2 loop where the CPU has it); under `CI` a
+//! CPU without AVX2 fails the test instead of passing untested.
+
+use crate::common;
+
+use std::io::Write as _;
+
+use circumnav::field::LawKind;
+use circumnav::sim::batch::{BatchSetup, FlyOptions, Outcome, Precision, Start, Verdict};
+use circumnav::sim::{EstimateConfig, HeadingMode, Scenario, Wind};
+use glam::DVec2;
+
+fn starts(scale: f64) -> Vec<Start> {
+    let mut v = Vec::new();
+    for i in 0..8 {
+        for j in 0..8 {
+            v.push(Start {
+                position: DVec2::new(
+                    (i as f64 / 3.5 - 1.0) * 2.5 * scale,
+                    (j as f64 / 3.5 - 1.0) * 2.5 * scale,
+                ),
+                heading_rad: -3.0 + 0.77 * ((i * 8 + j) % 8) as f64,
+            });
+        }
+    }
+    v
+}
+
+/// The seed's pulse with wind, the rate-limited heading and an estimated
+/// (noisy, delayed) target.
+fn windy_estimated(mode: HeadingMode) -> Scenario {
+    let mut s = common::preset("seed-pulse");
+    s.vehicle.heading_mode = mode;
+    s.wind = Wind {
+        speed: 0.3,
+        direction_rad: 0.7,
+    };
+    s.estimate = Some(EstimateConfig {
+        position_noise: 0.3,
+        velocity_noise: 0.05,
+        delay_s: 0.5,
+        seed: 7,
+    });
+    s
+}
+
+fn fly(
+    setup: &BatchSetup,
+    starts: &[Start],
+    steps: Option<u64>,
+    stop: bool,
+    p: Precision,
+) -> Vec<Outcome> {
+    setup
+        .fly(
+            starts,
+            &FlyOptions {
+                steps,
+                stop_when_final: stop,
+                precision: p,
+            },
+            None,
+            None,
+        )
+        .expect("not interrupted")
+}
+
+fn heading_gap(a: f64, b: f64) -> f64 {
+    circumnav::field::wrap_angle(a - b).abs()
+}
+
+fn check_short(s: &Scenario, law: LawKind, scale: f64, tag: &str) {
+    let setup = BatchSetup::new(s, law).unwrap_or_else(|e| panic!("{tag}: {e}"));
+    assert!(setup.has_f32_path(), "{tag} {law}: no fast path");
+    let st = starts(scale);
+    let a = fly(&setup, &st, Some(60), false, Precision::F32);
+    let b = fly(&setup, &st, Some(60), false, Precision::F64);
+    let mut worst = (0.0f64, 0.0f64);
+    for (i, (x, y)) in a.iter().zip(&b).enumerate() {
+        assert_eq!(x.steps, 60, "{tag} {law} start {i}: f32 steps");
+        assert_eq!(y.steps, 60, "{tag} {law} start {i}: f64 steps");
+        let dp = (x.position - y.position).length();
+        let dh = heading_gap(x.heading, y.heading);
+        worst = (worst.0.max(dp), worst.1.max(dh));
+        assert!(
+            dp <= 1e-3 && dh <= 1e-3,
+            "{tag} {law} start {i} after 60 steps: f32 at {} heading {}, f64 at {} heading {} \
+             (Δp {dp:e} m, Δθ {dh:e} rad)",
+            x.position,
+            x.heading,
+            y.position,
+            y.heading
+        );
+    }
+    eprintln!(
+        "{tag} {law}: worst Δp {:e} m, Δθ {:e} rad after 60 steps",
+        worst.0, worst.1
+    );
+}
+
+fn check_whole(s: &Scenario, law: LawKind, scale: f64, tag: &str) {
+    let setup = BatchSetup::new(s, law).unwrap_or_else(|e| panic!("{tag}: {e}"));
+    let st = starts(scale);
+    let n = setup.steps();
+    let a = fly(&setup, &st, None, false, Precision::F32);
+    let b = fly(&setup, &st, None, false, Precision::F64);
+    let (mut same, mut both) = (0, 0);
+    for (i, (x, y)) in a.iter().zip(&b).enumerate() {
+        assert_eq!((x.steps, y.steps), (n, n), "{tag} {law} start {i}: steps");
+        assert_eq!(x.verdict, y.verdict, "{tag} {law} start {i}: verdict");
+        if let (Some(t32), Some(t64)) = (x.convergence_time_s, y.convergence_time_s) {
+            both += 1;
+            same += usize::from(t32 == t64);
+            assert!(
+                (t32 - t64).abs() <= 1.0,
+                "{tag} {law} start {i}: settled at {t32} s in f32, {t64} s in f64"
+            );
+        }
+    }
+    eprintln!("{tag} {law}: {same} of {both} convergence times equal to the step");
+    assert!(
+        both > 0,
+        "{tag} {law}: no start converged (the test needs some)"
+    );
+    assert!(
+        same * 5 >= both * 4,
+        "{tag} {law}: only {same} of {both} convergence times equal to the step"
+    );
+    // Stopping at final verdicts: at most 63 steps past the slowest f64
+    // flight of the chunk, never fewer.
+    let a = fly(&setup, &st, None, true, Precision::F32);
+    let b = fly(&setup, &st, None, true, Precision::F64);
+    let slowest = b.iter().map(|o| o.steps).max().expect("starts");
+    for (i, x) in a.iter().enumerate() {
+        assert!(
+            x.steps == n || (x.steps >= slowest && x.steps < slowest + 64 && x.steps % 64 == 0),
+            "{tag} {law} start {i}: f32 stopped after {} steps, the slowest f64 flight after {slowest} (N = {n})",
+            x.steps
+        );
+        assert_eq!(
+            x.verdict, b[i].verdict,
+            "{tag} {law} start {i}: verdict when stopping"
+        );
+    }
+}
+
+#[test]
+fn circle_with_wind_bang_bang_and_estimate() {
+    let s = windy_estimated(HeadingMode::BangBang);
+    for law in LawKind::SEED {
+        check_short(&s, law, 4.0, "seed-pulse wind+estimate bang-bang");
+    }
+}
+
+#[test]
+fn circle_with_wind_rate_limited_and_estimate() {
+    let s = windy_estimated(HeadingMode::RateLimited);
+    for law in LawKind::SEED {
+        check_short(&s, law, 4.0, "seed-pulse wind+estimate rate-limited");
+        check_whole(&s, law, 4.0, "seed-pulse wind+estimate rate-limited");
+    }
+}
+
+#[test]
+fn implicit_path_with_wind_rate_limited_and_estimate() {
+    let mut s = common::preset("ellipse-convoy");
+    s.duration_s = s.duration_s.min(200.0);
+    s.vehicle.heading_mode = HeadingMode::RateLimited;
+    s.wind = Wind {
+        speed: 0.2,
+        direction_rad: -1.1,
+    };
+    s.estimate = Some(EstimateConfig {
+        position_noise: 0.2,
+        velocity_noise: 0.02,
+        delay_s: 0.3,
+        seed: 3,
+    });
+    let scale = s.path_scale();
+    for law in s.laws.clone() {
+        if law == LawKind::GvfParametric {
+            continue;
+        }
+        check_short(&s, law, scale * 0.8, "ellipse-convoy wind+estimate");
+    }
+}
+
+#[test]
+fn plain_loop_gives_the_automatic_choice_to_the_bit() {
+    let s = windy_estimated(HeadingMode::RateLimited);
+    for mode in [HeadingMode::BangBang, HeadingMode::RateLimited] {
+        let mut s = s.clone();
+        s.vehicle.heading_mode = mode;
+        for law in LawKind::SEED {
+            let auto = BatchSetup::new(&s, law).expect("setup");
+            let mut plain = BatchSetup::new(&s, law).expect("setup");
+            plain.force_plain_loop(true);
+            assert!(!plain.uses_avx2_loop());
+            let st = starts(4.0);
+            let a = fly(&auto, &st, None, true, Precision::F32);
+            let b = fly(&plain, &st, None, true, Precision::F32);
+            for (i, (x, y)) in a.iter().zip(&b).enumerate() {
+                let bits = |o: &Outcome| {
+                    (
+                        o.position.x.to_bits(),
+                        o.position.y.to_bits(),
+                        o.heading.to_bits(),
+                        o.steps,
+                        o.convergence_time_s.map(f64::to_bits),
+                        o.verdict == Verdict::Converged,
+                    )
+                };
+                assert_eq!(
+                    bits(x),
+                    bits(y),
+                    "{mode} {law} start {i}: auto {x:?} plain {y:?}"
+                );
+            }
+        }
+    }
+    let auto = BatchSetup::new(&s, LawKind::GvfSum).expect("setup");
+    if !auto.uses_avx2_loop() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "CI is set and this CPU has no AVX2: the fast path's AVX2 loop was not tested"
+        );
+        let _ = writeln!(
+            std::io::stderr(),
+            "\n*** plain_loop_gives_the_automatic_choice_to_the_bit: this CPU has no AVX2, so \
+             the automatic choice was the plain loop too: the AVX2 loop was NOT tested ***\n"
+        );
+    }
+}
