@@ -41,8 +41,8 @@ fn field_rows(args: &[&str]) -> Vec<[f64; 4]> {
 
 #[test]
 fn rows_are_the_cell_centres_bottom_row_first_x_fastest() {
-    // Extent [−10, 10]², 4 cells a side: spacing 5, centres −7.5, −2.5,
-    // 2.5, 7.5; row j (from the bottom) then column i.
+    // Extent [−10, 10]², 4 cells a side: along x spacing 5, centres −7.5,
+    // −2.5, 2.5, 7.5; row j (from the bottom) then column i.
     let d = dir("order");
     let csv = d.join("f.csv");
     let rows = field_rows(&[
@@ -59,15 +59,25 @@ fn rows_are_the_cell_centres_bottom_row_first_x_fastest() {
     ]);
     let c = [-7.5, -2.5, 2.5, 7.5];
     assert_eq!(rows.len(), 16);
+    // The picture's map is wider than tall here, so the view keeps the
+    // extent's x range exactly and widens its y range about the extent's
+    // centre (0): the rows are evenly spaced by some dy, symmetric about
+    // 0 (−1.5dy, −0.5dy, 0.5dy, 1.5dy) and cover [−10, 10].
+    let dy = rows[4][1] - rows[0][1];
+    assert!(
+        4.0 * dy >= 20.0 - 1e-9,
+        "the rows span {} < the extent's 20",
+        4.0 * dy
+    );
     for (k, r) in rows.iter().enumerate() {
         let (i, j) = (k % 4, k / 4);
+        let y = (j as f64 - 1.5) * dy;
         assert!(
-            (r[0] - c[i]).abs() < 1e-12 && (r[1] - c[j]).abs() < 1e-12,
-            "row {k}: ({}, {}), want ({}, {})",
+            (r[0] - c[i]).abs() < 1e-12 && (r[1] - y).abs() < 1e-9 * dy.max(1.0),
+            "row {k}: ({}, {}), want ({}, {y})",
             r[0],
             r[1],
-            c[i],
-            c[j]
+            c[i]
         );
     }
 }

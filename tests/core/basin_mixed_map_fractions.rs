@@ -13,16 +13,16 @@ use circumnav::sim::{Scenario, TargetPath, World};
 use glam::DVec2;
 
 /// A still orbit (r = 4.29 m, 1 m/s: one orbit ≈ 27 s) beside one obstacle
-/// at (9, 0), R = 2.5, flown 45 s: near starts settle, starts that meet
-/// the obstacle collide, far starts (more than ~22 m from the orbit) cannot
-/// reach the orbit and fly a whole orbit on it in 45 s.
+/// at (9, 0), R = 2.5, flown 120 s: near starts settle, starts that meet
+/// the obstacle collide, far starts (more than ~90 m from the orbit) cannot
+/// reach the orbit and fly a whole orbit on it in 120 s.
 fn mixed() -> Scenario {
     let mut s = common::preset("seed-obstacles");
     s.target = TargetPath::still(DVec2::ZERO);
     s.obstacles.truncate(1);
     s.obstacles[0].center = DVec2::new(9.0, 0.0);
     s.obstacles[0].radius = 2.5;
-    s.duration_s = 45.0;
+    s.duration_s = 120.0;
     s
 }
 
@@ -68,9 +68,9 @@ fn counts(b: &Basin) -> [usize; 3] {
 #[test]
 fn fractions_equal_the_worlds_count() {
     let s = mixed();
-    // ±30 m: the corners are 38 m out, 34 m from the orbit: 34 s to reach
-    // it plus one 27 s orbit to settle is more than 45 s.
-    let g = BasinGrid::new([-30.0, 30.0, -30.0, 30.0], 7, 4).expect("grid");
+    // ±80 m: the corners are 113 m out, 109 m from the orbit: 109 s to
+    // reach it plus one 27 s orbit to settle is more than 120 s.
+    let g = BasinGrid::new([-80.0, 80.0, -80.0, 80.0], 7, 4).expect("grid");
     let total = g.starts_len() as usize;
     let f64s = basin::compute(&s, &s.laws, &g, Precision::F64, None, None).expect("f64");
     let f32s = basin::compute(&s, &s.laws, &g, Precision::F32, None, None).expect("f32");

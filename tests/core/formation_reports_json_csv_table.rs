@@ -53,8 +53,10 @@ fn json_csv_and_table_carry_the_formation() {
                 "no {key} in {f}"
             );
         }
-        // 30 s: the steady window has not started, yet vehicles have flown.
-        assert!(f["steady_phase_rms_deg"].is_null(), "{f}");
+        // 30 s: the steady window (from 22.6 s here) has started, so its
+        // figures are numbers; and the vehicles have flown apart.
+        assert!(f["steady_phase_rms_deg"].is_f64(), "{f}");
+        assert!(f["steady_phase_max_deg"].is_f64(), "{f}");
         assert!(f["min_separation"].as_f64().is_some_and(|d| d > 0.0), "{f}");
         assert!(f["order_ok"].is_boolean());
         let vehicles = f["vehicles"]

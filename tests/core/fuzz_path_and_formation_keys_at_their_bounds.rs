@@ -77,7 +77,7 @@ const OTHER: &[&str] = &[
 /// The head of every scenario: 10 s (100 steps), a still target, seed-pulse's vehicle.
 const HEAD: &str = "dt_s = 0.1\nduration_s = 10.0\n\
     [vehicle]\nspeed = 1.0\nturn_rate_max_deg_s = 20.0\nstart = [-10.0, 0.0]\n\
-    [target]\nstart = [0.0, 0.0]\n";
+    [target]\nstart = [0.0, 0.0]\n[[target.legs]]\nspeed = 0.0\nduration_s = 1.0\n";
 
 /// A `[path]` table of each shape, its required keys set.
 const SHAPES: &[(&str, &str)] = &[
