@@ -74,6 +74,8 @@ fn fractions_equal_the_worlds_count() {
     let total = g.starts_len() as usize;
     let f64s = basin::compute(&s, &s.laws, &g, Precision::F64, None, None).expect("f64");
     let f32s = basin::compute(&s, &s.laws, &g, Precision::F32, None, None).expect("f32");
+    // Each law's map has two verdicts at least; all three appear.
+    let mut seen = [false; 3];
     for (b64, b32) in f64s.iter().zip(&f32s) {
         let want = world_counts(&s, b64.law, &g);
         eprintln!(
@@ -83,10 +85,13 @@ fn fractions_equal_the_worlds_count() {
             counts(b32)
         );
         assert!(
-            want.iter().all(|&c| c > 0),
+            want.iter().filter(|&&c| c > 0).count() >= 2,
             "{}: the map is not mixed: {want:?}",
             b64.law
         );
+        for (k, &c) in want.iter().enumerate() {
+            seen[k] |= c > 0;
+        }
         assert_eq!(counts(b64), want, "{}: f64 basin vs World", b64.law);
         let frac = want[0] as f64 / total as f64;
         assert_eq!(b64.converged_fraction(), frac, "{}", b64.law);
@@ -110,6 +115,10 @@ fn fractions_equal_the_worlds_count() {
             want[1]
         );
     }
+    assert_eq!(
+        seen, [true; 3],
+        "converged, collided, not-converged all seen"
+    );
 }
 
 fn outcome(verdict: Verdict, t: Option<f64>) -> Outcome {

@@ -77,14 +77,12 @@ const OTHER: &[&str] = &[
 /// The head of every scenario: 10 s (100 steps), a still target, seed-pulse's vehicle.
 const HEAD: &str = "dt_s = 0.1\nduration_s = 10.0\n\
     [vehicle]\nspeed = 1.0\nturn_rate_max_deg_s = 20.0\nstart = [-10.0, 0.0]\n\
-    [target]\nstart = [0.0, 0.0]\n[[target.legs]]\nspeed = 0.0\nduration_s = 1.0\n";
+    [target]\nstart = [0.0, 0.0]\n[[target.legs]]\nspeed = 0.0\nduration_s = 1.0\n\
+    [guidance]\nstandoff_radius = 4.0\n";
 
 /// A `[path]` table of each shape, its required keys set.
 const SHAPES: &[(&str, &str)] = &[
-    (
-        "circle",
-        "[guidance]\nstandoff_radius = 4.0\n[path]\nshape = \"circle\"\n",
-    ),
+    ("circle", "[path]\nshape = \"circle\"\n"),
     (
         "ellipse",
         "[path]\nshape = \"ellipse\"\na = 30.0\nb = 20.0\n",
@@ -114,10 +112,8 @@ const SHAPES: &[(&str, &str)] = &[
 ];
 
 /// A formation of three on the circle, ring graph; and one with edges.
-const FORMATION: &str = "[guidance]\nstandoff_radius = 4.3\n\
-    [formation]\nvehicles = 3\n[formation.radio]\nperiod_s = 0.2\n";
-const EDGES: &str = "[guidance]\nstandoff_radius = 4.3\n\
-    [formation]\nvehicles = 3\ngraph = \"edges\"\nmethod = \"speed\"\n\
+const FORMATION: &str = "[formation]\nvehicles = 3\n[formation.radio]\nperiod_s = 0.2\n";
+const EDGES: &str = "[formation]\nvehicles = 3\ngraph = \"edges\"\nmethod = \"speed\"\n\
     [[formation.edges]]\nfrom = 0\nto = 1\nlead_deg = 120.0\n\
     [[formation.edges]]\nfrom = 1\nto = 2\nlead_deg = 120.0\n";
 
