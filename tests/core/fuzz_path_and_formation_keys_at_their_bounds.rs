@@ -231,7 +231,10 @@ fn case(text: String, dotted: String, path: bool) -> Result<bool, String> {
     // The basin and the singular-point search (the slow part) for one case
     // in four; every accepted case flies its World.
     static CASES: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    let path = path && CASES.fetch_add(1, std::sync::atomic::Ordering::Relaxed) % 4 == 0;
+    let path = path
+        && CASES
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+            .is_multiple_of(4);
     let (tx, rx) = mpsc::channel();
     let t = text.clone();
     let d = dotted.clone();
