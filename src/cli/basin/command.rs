@@ -177,6 +177,19 @@ pub fn run_basin(
     };
     let grid = BasinGrid::new(extent, args.grid, args.headings)?;
     grid.check_size(laws.len(), s.steps(), args.csv.is_some())?;
+    // Both outputs are opened (as temporary files beside them) before any
+    // flight, so a path that cannot be written is refused up front (exit
+    // 2), as `run` refuses it, not after the whole grid has flown.
+    let open = |path: &std::path::Path, what: &str| {
+        AtomicFile::create(path).map_err(|e| {
+            BasinCommandError::Input(format!(
+                "cannot write the {what} file {}: {e}",
+                path.display()
+            ))
+        })
+    };
+    let csv_file = args.csv.as_deref().map(|p| open(p, "CSV")).transpose()?;
+    let png_file = args.png.as_deref().map(|p| open(p, "PNG")).transpose()?;
     let total = grid.starts_len() * laws.len() as u64;
     let done = AtomicU64::new(0);
     let mut bar = if args.progress {
@@ -209,9 +222,8 @@ pub fn run_basin(
         let path = path.display().to_string();
         move |source| BasinCommandError::Io { path, source }
     };
-    let csv = match &args.csv {
-        Some(path) => {
-            let mut f = AtomicFile::create(path).map_err(io(path))?;
+    let csv = match (&args.csv, csv_file) {
+        (Some(path), Some(mut f)) => {
             {
                 let mut w = std::io::BufWriter::new(&mut f);
                 basin::write_csv(&basins, &mut w).map_err(io(path))?;
@@ -219,11 +231,10 @@ pub fn run_basin(
             }
             Some((f, path))
         }
-        None => None,
+        _ => None,
     };
-    if let Some(path) = &args.png {
+    if let (Some(path), Some(f)) = (&args.png, png_file) {
         let image = basin_image(&s, &basins);
-        let f = AtomicFile::create(path).map_err(io(path))?;
         write_png(&image, f).map_err(io(path))?;
     }
     if let Some((f, path)) = csv {
