@@ -219,18 +219,26 @@ fn off_circle(circle_rate: f64, cores: usize) -> Result<(), Box<dyn std::error::
                 "{} {law}: batch f32 path, {cores} threads: {:.1} M vehicle-steps/s, {:.1}× \
                  seed-pulse's cost per vehicle-step; basin grid 16 × 8: {basin_s:.3} s \
                  (projecting every sample: {exact_s:.3} s; f64: {world_s:.3} s); verdicts as projecting every \
-                 sample {:.2} %, times {:.2} %; as the world's f64 {:.2} %, times within dt {:.2} %; \
+                 sample {:.2} %, times {}; as the world's f64 {:.2} %, times within dt {}; \
                  converged {:.1} %",
                 scenario.name,
                 rate / 1e6,
                 circle_rate / rate,
                 100.0 * same,
-                100.0 * times,
+                percent(times),
                 100.0 * same64,
-                100.0 * times64,
+                percent(times64),
                 100.0 * fast.converged_fraction()
             );
         }
     }
     Ok(())
+}
+
+/// A share as a percentage, or what its absence means.
+fn percent(share: Option<f64>) -> String {
+    share.map_or_else(
+        || "— (no start converged in either)".to_owned(),
+        |s| format!("{:.2} %", 100.0 * s),
+    )
 }

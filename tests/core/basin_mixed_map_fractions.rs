@@ -8,7 +8,7 @@
 use crate::common;
 
 use circumnav::sim::basin::{self, Basin, BasinGrid};
-use circumnav::sim::batch::{Outcome, Precision, Verdict};
+use circumnav::sim::batch::{FlightOutcome, Precision, Verdict};
 use circumnav::sim::{Scenario, TargetPath, World};
 use glam::DVec2;
 
@@ -121,8 +121,8 @@ fn fractions_equal_the_worlds_count() {
     );
 }
 
-fn outcome(verdict: Verdict, t: Option<f64>) -> Outcome {
-    Outcome {
+fn outcome(verdict: Verdict, t: Option<f64>) -> FlightOutcome {
+    FlightOutcome {
         verdict,
         convergence_time_s: t,
         min_obstacle_distance: None,
@@ -136,7 +136,7 @@ fn outcome(verdict: Verdict, t: Option<f64>) -> Outcome {
 fn agreement_without_converged_starts_is_not_perfect() {
     let g = BasinGrid::new([-1.0, 1.0, -1.0, 1.0], 1, 2).expect("grid");
     let law = circumnav::field::LawKind::GvfSum;
-    let basin = |o: Vec<Outcome>| Basin {
+    let basin = |o: Vec<FlightOutcome>| Basin {
         law,
         grid: g,
         outcomes: o,

@@ -28,7 +28,7 @@ use crate::common;
 use std::io::Write as _;
 
 use circumnav::field::LawKind;
-use circumnav::sim::batch::{BatchSetup, FlyOptions, Outcome, Precision, Start, Verdict};
+use circumnav::sim::batch::{BatchSetup, FlyOptions, FlightOutcome, Precision, Start, Verdict};
 use circumnav::sim::{EstimateConfig, HeadingMode, Scenario, Wind};
 use glam::DVec2;
 
@@ -72,7 +72,7 @@ fn fly(
     steps: Option<u64>,
     stop: bool,
     p: Precision,
-) -> Vec<Outcome> {
+) -> Vec<FlightOutcome> {
     setup
         .fly(
             starts,
@@ -169,15 +169,15 @@ fn check_whole(s: &Scenario, law: LawKind, scale: f64, tag: &str) -> (usize, usi
 fn check_stopping(
     setup: &BatchSetup,
     st: &[Start],
-    a: &[Outcome],
-    b: &[Outcome],
+    a: &[FlightOutcome],
+    b: &[FlightOutcome],
     law: LawKind,
     tag: &str,
 ) {
     let n = setup.steps();
     for (p, full) in [(Precision::F32, a), (Precision::F64, b)] {
         let stop = fly(setup, st, None, true, p);
-        let bits = |o: &Outcome| {
+        let bits = |o: &FlightOutcome| {
             (
                 o.position.x.to_bits(),
                 o.position.y.to_bits(),
@@ -299,7 +299,7 @@ fn plain_loop_gives_the_automatic_choice_to_the_bit() {
             let a = fly(&auto, &st, None, true, Precision::F32);
             let b = fly(&plain, &st, None, true, Precision::F32);
             for (i, (x, y)) in a.iter().zip(&b).enumerate() {
-                let bits = |o: &Outcome| {
+                let bits = |o: &FlightOutcome| {
                     (
                         o.position.x.to_bits(),
                         o.position.y.to_bits(),
