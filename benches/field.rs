@@ -2,6 +2,7 @@
 //! law, beside a plain copy of the same bytes (the bandwidth bound). The
 //! ratios, with the numpy baseline, come from `cargo run --release --example speed`.
 
+use circumnav::choice::Choice as _;
 use circumnav::field::batch::{BatchSpec, copy_par};
 use circumnav::field::{FieldConfig, GuidanceParams, LawKind, Part, TargetState};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
@@ -40,7 +41,7 @@ fn bench(c: &mut Criterion) {
     g.bench_function("copy_bound", |b| {
         b.iter(|| copy_par(&xs, &ys, &mut ox, &mut oy))
     });
-    for law in LawKind::ALL {
+    for &law in LawKind::ALL {
         for part in [Part::Law, Part::Total] {
             let spec = BatchSpec {
                 config: &config,

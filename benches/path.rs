@@ -4,6 +4,7 @@
 //! The ratio itself, measured in one sitting, comes from
 //! `cargo run --release --example path_speed`.
 
+use circumnav::choice::Choice as _;
 use circumnav::field::path::{
     Expression, ParametricGains, Path, PathBatchSpec, PathGeometry, PathLaw, Shape,
 };

@@ -13,6 +13,7 @@
 //! Rounds alternate the built-in and the typed path, so drift hits both
 //! alike; figures are medians over rounds with the min–max spread.
 
+use circumnav::choice::Choice as _;
 use std::time::Instant;
 
 use exmex::Express;

@@ -18,6 +18,7 @@
 //! figures are medians over rounds with the min–max spread. Both cores are
 //! used by the Rust side (rayon, one task per 16 K points); numpy runs on one.
 
+use circumnav::choice::Choice as _;
 use std::path::PathBuf;
 use std::process::Command;
 use std::time::Instant;
@@ -138,7 +139,7 @@ fn main() -> anyhow::Result<()> {
     let seed_pulse = circumnav::presets::load_scenario("seed-pulse")?.scenario;
     for _ in 0..rounds {
         copy.push(n as f64 / time_calls(|| copy_par(&xs, &ys, &mut ox, &mut oy)));
-        for (i, law) in LawKind::ALL.into_iter().enumerate() {
+        for (i, law) in LawKind::ALL.iter().copied().enumerate() {
             let spec = BatchSpec {
                 config: &config,
                 target,
@@ -177,7 +178,7 @@ fn main() -> anyhow::Result<()> {
         gbs(c)
     );
     let np = (!numpy.is_empty()).then(|| median_spread(&mut numpy));
-    for (law, rates) in LawKind::ALL.into_iter().zip(&mut laws) {
+    for (law, rates) in LawKind::ALL.iter().copied().zip(&mut laws) {
         let (m, lo, hi) = median_spread(rates);
         let vs_numpy = np.map_or(String::new(), |(n, _, _)| format!(", {:.1}× numpy", m / n));
         println!(

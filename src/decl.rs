@@ -335,25 +335,7 @@ pub fn degrees_for_file(rad: f64) -> f64 {
     d0
 }
 
-/// A named choice among a few (`cw`/`ccw`, `bang-bang`/`rate-limited`, …).
-pub trait Choice: Copy + PartialEq + 'static {
-    /// Every value, in the order messages list them.
-    const ALL: &'static [Self];
-    /// The name in files.
-    fn name(self) -> &'static str;
-    /// The value named `s`.
-    fn from_name(s: &str) -> Option<Self> {
-        Self::ALL.iter().copied().find(|c| c.name() == s)
-    }
-    /// Every name, comma-separated.
-    fn names() -> String {
-        Self::ALL
-            .iter()
-            .map(|c| format!("`{}`", c.name()))
-            .collect::<Vec<_>>()
-            .join(", ")
-    }
-}
+pub use crate::choice::Choice;
 
 /// One segment of a parameter path: `obstacles[1].center[0]` is
 /// `obstacles`, `1`, `center`, `0`.
@@ -1303,75 +1285,6 @@ macro_rules! section {
 }
 
 pub use crate::section;
-
-/// Declares a choice once: the enum, the name of each value in files (also
-/// its serde name), and [`Choice`].
-///
-/// ```ignore
-/// choice! {
-///     /// Orbit direction.
-///     pub enum Orbit {
-///         /// Clockwise.
-///         Cw = "cw",
-///         /// Counter-clockwise.
-///         Ccw = "ccw",
-///     }
-/// }
-/// ```
-#[macro_export]
-macro_rules! choice {
-    (
-        $(#[$attr:meta])*
-        pub enum $name:ident {
-            $(
-                $(#[$vattr:meta])*
-                $variant:ident = $vname:literal
-            ),* $(,)?
-        }
-    ) => {
-        $(#[$attr])*
-        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-        pub enum $name {
-            $(
-                $(#[$vattr])*
-                #[serde(rename = $vname)]
-                $variant,
-            )*
-        }
-
-        impl $name {
-            /// Every value, in the order messages list them.
-            pub const ALL: [Self; [$($vname),*].len()] = [$(Self::$variant),*];
-
-            /// The name in files.
-            pub fn name(self) -> &'static str {
-                match self {
-                    $(Self::$variant => $vname,)*
-                }
-            }
-
-            /// The value named `s`.
-            pub fn from_name(s: &str) -> Option<Self> {
-                Self::ALL.into_iter().find(|c| c.name() == s)
-            }
-        }
-
-        impl $crate::decl::Choice for $name {
-            const ALL: &'static [Self] = &Self::ALL;
-            fn name(self) -> &'static str {
-                $name::name(self)
-            }
-        }
-
-        impl std::fmt::Display for $name {
-            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-                f.write_str(self.name())
-            }
-        }
-    };
-}
-
-pub use crate::choice;
 
 /// Why a file could not be read into a section.
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -36,6 +36,7 @@
 //! simulation, the sweeps and the headless commands (`run`, `sweep`,
 //! `merge`, `presets`) without any of them.
 
+pub mod choice;
 pub mod cli;
 pub mod decl;
 pub mod field;

@@ -1,6 +1,7 @@
 //! `circumnav basin` and `circumnav singular` (maths §11): the arguments,
 //! handed to [`crate::render::basin`] (the feature `app`: the picture).
 
+use crate::choice::Choice as _;
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;

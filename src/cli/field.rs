@@ -1,6 +1,7 @@
 //! `circumnav field`: the arguments, parsed into the renderer's plain
 //! [`FieldArgs`](crate::render::cli::FieldArgs) (the feature `app`).
 
+use crate::choice::Choice as _;
 use std::path::PathBuf;
 
 use crate::field::{LawKind, Part};

@@ -20,6 +20,7 @@
 //! Each point is independent, so the parallel variants give bit-identical
 //! results for any thread count.
 
+use crate::choice::Choice as _;
 use rayon::prelude::*;
 
 use super::law::{FieldConfig, GuidanceLaw, LawKind, Part, Prepared, TargetState};

@@ -4,6 +4,7 @@
 //! vector. The total field normalizes that vector to unit length and adds the
 //! obstacles' repulsion (maths §4.4); the vehicle flies the total's angle.
 
+use crate::choice::Choice as _;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
@@ -16,17 +17,33 @@ use super::lyapunov;
 use super::obstacle::{self, Obstacle};
 use super::real::{Real, V2};
 
-crate::decl::choice! {
-    /// Orbit direction, one scenario-wide choice for every law (maths §1).
-    #[derive(Default)]
-    pub enum Orbit {
-        /// Clockwise (the seed's GVF figures).
-        #[default]
-        Cw = "cw",
-        /// Counter-clockwise.
-        Ccw = "ccw",
-    }
+/// Orbit direction, one scenario-wide choice for every law (maths §1).
+#[derive(
+    Default,
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    serde::Serialize,
+    serde::Deserialize,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
+#[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
+pub enum Orbit {
+    /// Clockwise (the seed's GVF figures).
+    #[default]
+    Cw,
+    /// Counter-clockwise.
+    Ccw,
 }
+
+impl crate::choice::Choice for Orbit {}
 
 impl Orbit {
     /// +1 for counter-clockwise, −1 for clockwise.
@@ -38,34 +55,67 @@ impl Orbit {
     }
 }
 
-crate::decl::choice! {
-    /// How the Lyapunov field accounts for a moving target (maths §3.3).
-    #[derive(Default)]
-    pub enum LyapunovMode {
-        /// Command the direction of `V_L + c`, `c = ċ − w` (the seed's).
-        #[default]
-        Add = "add",
-        /// Make the velocity relative to the target point along `V_L` (wind
-        /// triangle), falling back to `add` where that has no solution.
-        Exact = "exact",
-    }
+/// How the Lyapunov field accounts for a moving target (maths §3.3).
+#[derive(
+    Default,
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    serde::Serialize,
+    serde::Deserialize,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
+#[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
+pub enum LyapunovMode {
+    /// Command the direction of `V_L + c`, `c = ċ − w` (the seed's).
+    #[default]
+    Add,
+    /// Make the velocity relative to the target point along `V_L` (wind
+    /// triangle), falling back to `add` where that has no solution.
+    Exact,
 }
 
-crate::decl::choice! {
-    /// The three built-in laws, in the order tables and plots show them.
-    #[derive(PartialOrd, Ord)]
-    pub enum LawKind {
-        /// The Gonçalves GVF, parts summed (Eq. 4).
-        GvfSum = "gvf-sum",
-        /// The Gonçalves GVF, parts normalized then weighted (Eq. 11).
-        GvfNormalized = "gvf-normalized",
-        /// The Lyapunov field (maths §3), on circles.
-        Lyapunov = "lyapunov",
-        /// The singularity-free parametric GVF (maths §10.6), on parametric
-        /// paths.
-        GvfParametric = "gvf-parametric",
-    }
+impl crate::choice::Choice for LyapunovMode {}
+
+/// The three built-in laws, in the order tables and plots show them.
+#[derive(
+    PartialOrd,
+    Ord,
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    serde::Serialize,
+    serde::Deserialize,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
+#[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
+pub enum LawKind {
+    /// The Gonçalves GVF, parts summed (Eq. 4).
+    GvfSum,
+    /// The Gonçalves GVF, parts normalized then weighted (Eq. 11).
+    GvfNormalized,
+    /// The Lyapunov field (maths §3), on circles.
+    Lyapunov,
+    /// The singularity-free parametric GVF (maths §10.6), on parametric
+    /// paths.
+    GvfParametric,
 }
+
+impl crate::choice::Choice for LawKind {}
 
 impl LawKind {
     /// The seed paper's three laws: what a circle flies when the scenario
@@ -127,23 +177,39 @@ impl crate::decl::Value for Vec<LawKind> {
     }
 }
 
-crate::decl::choice! {
-    /// What a picture (or a probe) evaluates.
-    pub enum Part {
-        /// The whole Eq. 22 field: `û(law) + Σ W·P·û(repulsion)`.
-        Total = "total",
-        /// The law's own vector.
-        Law = "law",
-        /// GVF only: the convergence part as the law adds it.
-        Convergence = "convergence",
-        /// GVF only: the circulation part as the law adds it.
-        Circulation = "circulation",
-        /// GVF only: the time-varying part as the law adds it.
-        TimeVarying = "time-varying",
-        /// The obstacles' sum `Σ W·P·û(repulsion)` alone.
-        Repulsion = "repulsion",
-    }
+/// What a picture (or a probe) evaluates.
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    serde::Serialize,
+    serde::Deserialize,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
+#[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
+pub enum Part {
+    /// The whole Eq. 22 field: `û(law) + Σ W·P·û(repulsion)`.
+    Total,
+    /// The law's own vector.
+    Law,
+    /// GVF only: the convergence part as the law adds it.
+    Convergence,
+    /// GVF only: the circulation part as the law adds it.
+    Circulation,
+    /// GVF only: the time-varying part as the law adds it.
+    TimeVarying,
+    /// The obstacles' sum `Σ W·P·û(repulsion)` alone.
+    Repulsion,
 }
+
+impl crate::choice::Choice for Part {}
 
 impl Part {
     /// Whether the part exists for `law` (the three GVF parts only for the

@@ -10,20 +10,36 @@ use glam::DVec2;
 
 use super::real::{Real, V2};
 
-crate::decl::choice! {
-    /// How the activation falls off with the distance `ρ_o` to the centre
-    /// (maths §4.2).
-    #[derive(Default)]
-    pub enum Activation {
-        /// `P = ½ (1 + tanh(π − 2π ρ_o/R))`: Eq. 20 read with the normalized
-        /// depth `1 − ρ_o/R` and without its leading factor `R`. `P(R/2) = ½`.
-        #[default]
-        Paper = "paper",
-        /// `P = ½ (1 − tanh(6 ρ_o/R − 4))`: the seed authors' `hyper` decay.
-        /// `P(2R/3) = ½`.
-        SeedCode = "seed-code",
-    }
+/// How the activation falls off with the distance `ρ_o` to the centre
+/// (maths §4.2).
+#[derive(
+    Default,
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    serde::Serialize,
+    serde::Deserialize,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
+#[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
+pub enum Activation {
+    /// `P = ½ (1 + tanh(π − 2π ρ_o/R))`: Eq. 20 read with the normalized
+    /// depth `1 − ρ_o/R` and without its leading factor `R`. `P(R/2) = ½`.
+    #[default]
+    Paper,
+    /// `P = ½ (1 − tanh(6 ρ_o/R − 4))`: the seed authors' `hyper` decay.
+    /// `P(2R/3) = ½`.
+    SeedCode,
 }
+
+impl crate::choice::Choice for Activation {}
 
 impl Activation {
     /// `P(ρ_o)` for keep-out radius `radius`.

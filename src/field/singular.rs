@@ -13,28 +13,44 @@ use glam::DVec2;
 
 use super::law::{FieldConfig, GuidanceLaw, Part, TargetState};
 
-crate::decl::choice! {
-    /// What a singular point is (maths §11.3).
-    pub enum SingularKind {
-        /// Index −1: the Jacobian's eigenvalues are real, of opposite signs.
-        Saddle = "saddle",
-        /// Real negative eigenvalues.
-        StableNode = "stable-node",
-        /// Real positive eigenvalues.
-        UnstableNode = "unstable-node",
-        /// Complex eigenvalues with a negative real part.
-        StableFocus = "stable-focus",
-        /// Complex eigenvalues with a positive real part.
-        UnstableFocus = "unstable-focus",
-        /// Purely imaginary eigenvalues (trace zero, determinant positive).
-        Centre = "centre",
-        /// A zero Jacobian determinant.
-        Degenerate = "degenerate",
-        /// The field jumps there instead of vanishing (Newton cannot reach
-        /// a zero).
-        Discontinuity = "discontinuity",
-    }
+/// What a singular point is (maths §11.3).
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    serde::Serialize,
+    serde::Deserialize,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
+#[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
+pub enum SingularKind {
+    /// Index −1: the Jacobian's eigenvalues are real, of opposite signs.
+    Saddle,
+    /// Real negative eigenvalues.
+    StableNode,
+    /// Real positive eigenvalues.
+    UnstableNode,
+    /// Complex eigenvalues with a negative real part.
+    StableFocus,
+    /// Complex eigenvalues with a positive real part.
+    UnstableFocus,
+    /// Purely imaginary eigenvalues (trace zero, determinant positive).
+    Centre,
+    /// A zero Jacobian determinant.
+    Degenerate,
+    /// The field jumps there instead of vanishing (Newton cannot reach
+    /// a zero).
+    Discontinuity,
 }
+
+impl crate::choice::Choice for SingularKind {}
 
 /// One singular point.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -18,6 +18,7 @@ pub mod paths;
 pub mod scene;
 pub mod sweep;
 
+use crate::choice::Choice as _;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};

@@ -11,6 +11,7 @@
 //! ([`super::colormap::viridis`]), palette and atomic PNG writer
 //! ([`super::offscreen::write_png`]); nothing of the GPU scene.
 
+use crate::choice::Choice as _;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 

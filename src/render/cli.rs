@@ -2,6 +2,7 @@
 //! options ([`FieldArgs`]); the command line that fills them (and its
 //! defaults) is `src/cli/field.rs`.
 
+use crate::choice::Choice as _;
 use std::path::PathBuf;
 
 use glam::DVec2;
@@ -163,7 +164,8 @@ fn check(args: &FieldArgs) -> Result<Checked, FieldError> {
     let shape = loaded.scenario.path.shape;
     if let Some(law) = law.filter(|l| !l.flies(shape)) {
         let flies: Vec<&str> = LawKind::ALL
-            .into_iter()
+            .iter()
+            .copied()
             .filter(|l| l.flies(shape))
             .map(LawKind::name)
             .collect();
@@ -394,7 +396,7 @@ pub fn activation_figure(scenario: &crate::sim::Scenario, title: Option<&str>) -
     let view = WorldView::from_extent(-0.02, 1.52, -0.03, 1.05);
     let mut scene = Scene::default();
     let colors = [[0.13, 0.37, 0.70, 1.0], [0.89, 0.10, 0.11, 1.0]];
-    for (shape, color) in Activation::ALL.into_iter().zip(colors) {
+    for (shape, color) in Activation::ALL.iter().copied().zip(colors) {
         let pts: Vec<DVec2> = (0..=300)
             .map(|i| {
                 let s = 1.5 * f64::from(i) / 300.0;

@@ -10,8 +10,22 @@ use serde::{Deserialize, Serialize};
 use super::gpu_types::LUT_LEN;
 
 /// How magnitudes map onto the colormap.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Default,
+    Serialize,
+    Deserialize,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
 #[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
 pub enum ColorScale {
     /// `t = (m − lo) / (hi − lo)`.
     Linear,
@@ -22,22 +36,6 @@ pub enum ColorScale {
 }
 
 impl ColorScale {
-    /// Both, in a fixed order.
-    pub const ALL: [Self; 2] = [Self::Linear, Self::Log];
-
-    /// `linear` or `log`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Linear => "linear",
-            Self::Log => "log",
-        }
-    }
-
-    /// Parses `linear` or `log`.
-    pub fn from_name(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|c| c.name() == s)
-    }
-
     /// The position in `[0, 1]` of magnitude `m` on a colormap spanning
     /// `range` (what the shader computes; f32 like it).
     pub fn normalize(self, m: f32, range: [f32; 2]) -> f32 {
@@ -56,6 +54,8 @@ impl ColorScale {
         }
     }
 }
+
+impl crate::choice::Choice for ColorScale {}
 
 /// viridis at 33 evenly spaced points, sRGB.
 pub const VIRIDIS: [[f32; 3]; LUT_LEN] = [

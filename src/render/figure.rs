@@ -3,6 +3,7 @@
 //! axes, colour legend). Built without a GPU; the offscreen renderer draws
 //! a figure, the app draws a frame.
 
+use crate::choice::Choice as _;
 use std::sync::Arc;
 
 use super::colormap::ColorScale;

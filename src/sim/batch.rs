@@ -23,6 +23,7 @@
 //!   Laws that carry a virtual coordinate (gvf-parametric) have no fast
 //!   path and fly the world's `f64` step in either precision.
 
+use crate::choice::Choice as _;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
@@ -46,30 +47,62 @@ pub const CHUNK_LANES: usize = 256;
 /// bytes a step): longer scenarios are refused with [`BatchError::TooLong`].
 pub const MAX_BATCH_STEPS: u64 = 1 << 22;
 
-crate::decl::choice! {
-    /// The arithmetic a batch flies in.
-    #[derive(Default)]
-    pub enum Precision {
-        /// The fast path: `f32`, rotation of the heading vector, vectorized.
-        #[default]
-        F32 = "f32",
-        /// The world's own arithmetic, bit for bit.
-        F64 = "f64",
-    }
+/// The arithmetic a batch flies in.
+#[derive(
+    Default,
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    serde::Serialize,
+    serde::Deserialize,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
+#[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
+pub enum Precision {
+    /// The fast path: `f32`, rotation of the heading vector, vectorized.
+    #[default]
+    F32,
+    /// The world's own arithmetic, bit for bit.
+    F64,
 }
 
-crate::decl::choice! {
-    /// What became of one start (maths §11.2).
-    pub enum Verdict {
-        /// Settled on the path (§7's convergence time exists) and never
-        /// entered an obstacle.
-        Converged = "converged",
-        /// Entered an obstacle's keep-out radius `R` at some step.
-        Collided = "collided",
-        /// Neither.
-        NotConverged = "not-converged",
-    }
+impl crate::choice::Choice for Precision {}
+
+/// What became of one start (maths §11.2).
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    serde::Serialize,
+    serde::Deserialize,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
+#[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
+pub enum Verdict {
+    /// Settled on the path (§7's convergence time exists) and never
+    /// entered an obstacle.
+    Converged,
+    /// Entered an obstacle's keep-out radius `R` at some step.
+    Collided,
+    /// Neither.
+    NotConverged,
 }
+
+impl crate::choice::Choice for Verdict {}
 
 /// One vehicle's start.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -4,6 +4,7 @@
 //! warnings about the path itself (a radius given and ignored, a typed φ
 //! negated).
 
+use crate::choice::Choice as _;
 use serde::Serialize;
 
 use crate::field::path::{PathGeometry, Shape, ShapeKind, TargetSign};

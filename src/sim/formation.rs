@@ -9,6 +9,7 @@
 //! ([`FormationMetrics`]). `N = 1` (or no table) is the plain flight, bit for
 //! bit.
 
+use crate::choice::Choice as _;
 use std::collections::VecDeque;
 use std::f64::consts::TAU;
 
@@ -24,28 +25,60 @@ use super::scenario::Scenario;
 /// The most vehicles one law's formation may have.
 pub const MAX_VEHICLES: u64 = 64;
 
-crate::decl::choice! {
-    /// Which vehicles hear which (maths §12).
-    pub enum Graph {
-        /// Each vehicle with its two neighbours in index order.
-        Ring = "ring",
-        /// Every vehicle with every other.
-        All = "all",
-        /// The edges listed in `[[formation.edges]]`.
-        Edges = "edges",
-    }
+/// Which vehicles hear which (maths §12).
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    serde::Serialize,
+    serde::Deserialize,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
+#[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
+pub enum Graph {
+    /// Each vehicle with its two neighbours in index order.
+    Ring,
+    /// Every vehicle with every other.
+    All,
+    /// The edges listed in `[[formation.edges]]`.
+    Edges,
 }
 
-crate::decl::choice! {
-    /// How a vehicle corrects its place (maths §12).
-    pub enum Method {
-        /// De Marina's distributed circular formation: the orbit's radius
-        /// (circles only).
-        Radius = "radius",
-        /// The airspeed (any closed path).
-        Speed = "speed",
-    }
+impl crate::choice::Choice for Graph {}
+
+/// How a vehicle corrects its place (maths §12).
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    serde::Serialize,
+    serde::Deserialize,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
+#[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
+pub enum Method {
+    /// De Marina's distributed circular formation: the orbit's radius
+    /// (circles only).
+    Radius,
+    /// The airspeed (any closed path).
+    Speed,
 }
+
+impl crate::choice::Choice for Method {}
 
 /// A yes/no key (`true` or `false` in the file).
 impl Value for bool {

@@ -3,34 +3,9 @@
 //! from `[guidance] standoff_radius`; every other shape has keys of its own
 //! here, declared once with the shapes they belong to.
 
+use crate::choice::Choice as _;
 use crate::decl::{At, Invalid, Meta, fmt_num};
 use crate::field::path::{Expression, Path, Shape, ShapeError, ShapeKind};
-
-impl crate::decl::Choice for ShapeKind {
-    const ALL: &'static [Self] = &ShapeKind::ALL;
-    fn name(self) -> &'static str {
-        ShapeKind::name(self)
-    }
-}
-
-impl serde::Serialize for ShapeKind {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(self.name())
-    }
-}
-
-impl<'de> serde::Deserialize<'de> for ShapeKind {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let name = String::deserialize(d)?;
-        ShapeKind::from_name(&name).ok_or_else(|| {
-            let names: Vec<&str> = ShapeKind::ALL.iter().map(|k| k.name()).collect();
-            serde::de::Error::custom(format!(
-                "unknown shape `{name}`, expected one of {}",
-                names.join(", ")
-            ))
-        })
-    }
-}
 
 crate::decl::section! {
     /// The path the vehicles circle, drawn in the target's frame and moving

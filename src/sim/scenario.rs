@@ -5,6 +5,7 @@
 //! in radians, converted once here. Every error names the file, the field and
 //! the value.
 
+use crate::choice::Choice as _;
 use std::path::Path;
 
 use glam::DVec2;
@@ -197,7 +198,8 @@ impl crate::decl::Section for Scenario {
                 LawKind::SEED.to_vec()
             } else {
                 LawKind::ALL
-                    .into_iter()
+                    .iter()
+                    .copied()
                     .filter(|l| l.flies(shape))
                     .collect()
             };

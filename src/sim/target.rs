@@ -6,17 +6,33 @@ use glam::DVec2;
 use crate::decl::{Meta, Rule};
 use crate::field::TargetState;
 
-crate::decl::choice! {
-    /// What the target does after its last leg.
-    #[derive(Default)]
-    pub enum AfterLastLeg {
-        /// It stops where the last leg ends.
-        #[default]
-        Stop = "stop",
-        /// It keeps the last leg's velocity.
-        Hold = "hold",
-    }
+/// What the target does after its last leg.
+#[derive(
+    Default,
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    serde::Serialize,
+    serde::Deserialize,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
+#[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
+pub enum AfterLastLeg {
+    /// It stops where the last leg ends.
+    #[default]
+    Stop,
+    /// It keeps the last leg's velocity.
+    Hold,
 }
+
+impl crate::choice::Choice for AfterLastLeg {}
 
 crate::decl::section! {
     /// One leg of the target's path: constant velocity for a while

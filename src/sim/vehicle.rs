@@ -5,17 +5,33 @@ use glam::DVec2;
 
 use crate::field::wrap_angle;
 
-crate::decl::choice! {
-    /// How the heading follows the commanded angle (maths §5.2).
-    #[derive(Default)]
-    pub enum HeadingMode {
-        /// Turn at the full rate towards the command every step (the seed's code).
-        #[default]
-        BangBang = "bang-bang",
-        /// Turn by the heading error, clamped to `±ω_max dt`.
-        RateLimited = "rate-limited",
-    }
+/// How the heading follows the commanded angle (maths §5.2).
+#[derive(
+    Default,
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    serde::Serialize,
+    serde::Deserialize,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
+#[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
+pub enum HeadingMode {
+    /// Turn at the full rate towards the command every step (the seed's code).
+    #[default]
+    BangBang,
+    /// Turn by the heading error, clamped to `±ω_max dt`.
+    RateLimited,
 }
+
+impl crate::choice::Choice for HeadingMode {}
 
 /// The vehicle's state.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -12,6 +12,7 @@
 #[cfg(feature = "app")]
 pub mod plot;
 
+use crate::choice::Choice as _;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 

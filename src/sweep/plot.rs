@@ -5,6 +5,7 @@
 //! line plot, a white veil and a dot on a heatmap cell); null metrics are
 //! drawn as gaps (line) or grey cells (heatmap).
 
+use crate::choice::Choice as _;
 use glam::DVec2;
 
 use crate::render::colormap::{ColorScale, viridis};

@@ -8,6 +8,7 @@
 //! [`REPLAY_MAX_STEPS`](super::state::REPLAY_MAX_STEPS) the flight restarts
 //! instead).
 
+use crate::choice::Choice as _;
 use eframe::egui;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
@@ -368,7 +369,8 @@ impl App {
                     let kept: Vec<_> = s.laws.iter().copied().filter(|l| l.flies(kind)).collect();
                     s.laws = if kept.is_empty() {
                         crate::field::LawKind::ALL
-                            .into_iter()
+                            .iter()
+                            .copied()
                             .filter(|l| l.flies(kind))
                             .collect()
                     } else {
@@ -393,7 +395,8 @@ impl App {
             }
             Command::SetLawFlown(law, on) => self.edit(|s| {
                 let mut laws: Vec<_> = crate::field::LawKind::ALL
-                    .into_iter()
+                    .iter()
+                    .copied()
                     .filter(|l| if *l == law { on } else { s.laws.contains(l) })
                     .collect();
                 if laws.is_empty() {

@@ -3,6 +3,7 @@
 //! laws flown, and the obstacles (the palette to drag from, the selected
 //! one's radius, weight and activation).
 
+use crate::choice::Choice as _;
 use eframe::egui;
 use egui::{Color32, RichText};
 
@@ -211,7 +212,7 @@ pub fn show(
             egui::ComboBox::from_label("part shown")
                 .selected_text(part.name())
                 .show_ui(ui, |ui| {
-                    for p in Part::ALL.into_iter().filter(|p| law.has_part(*p)) {
+                    for p in Part::ALL.iter().copied().filter(|p| law.has_part(*p)) {
                         ui.selectable_value(&mut part, p, p.name());
                     }
                 });
@@ -256,7 +257,7 @@ pub fn show(
             egui::ComboBox::from_label("shape")
                 .selected_text(now.name())
                 .show_ui(ui, |ui| {
-                    for kind in ShapeKind::ALL {
+                    for &kind in ShapeKind::ALL {
                         ui.selectable_value(&mut picked, kind, kind.name());
                     }
                 });
@@ -310,7 +311,11 @@ pub fn show(
             }
             ui.label("laws flown");
             ui.horizontal_wrapped(|ui| {
-                for law in LawKind::ALL.into_iter().filter(|l| l.flies(s.path.shape)) {
+                for law in LawKind::ALL
+                    .iter()
+                    .copied()
+                    .filter(|l| l.flies(s.path.shape))
+                {
                     let index = s.laws.iter().position(|l| *l == law);
                     let flown = index.is_some();
                     let mut on = flown;

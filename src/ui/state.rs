@@ -2,6 +2,7 @@
 //! ([`Settings`], serde) and what lives only while the app runs
 //! ([`Flying`]: the world, trails and plot history, all bounded).
 
+use crate::choice::Choice as _;
 use std::collections::VecDeque;
 use std::sync::Arc;
 

@@ -9,6 +9,7 @@
 //! happens in egui (hit-testing, the selection drawn with egui's painter),
 //! and every edit is a [`Command`].
 
+use crate::choice::Choice as _;
 use eframe::egui;
 use egui::{Color32, Pos2, Rect, Sense, Stroke, Vec2, pos2, vec2};
 use glam::DVec2;

@@ -3,6 +3,7 @@
 //! scenario and a flight with no NaN and no panic.
 
 use crate::app_support;
+use circumnav::choice::Choice as _;
 
 use circumnav::field::path::ShapeKind;
 

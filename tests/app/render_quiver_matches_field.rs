@@ -4,6 +4,7 @@
 //! 1e-3 rad of the f64 field there (where the field is not near zero), with
 //! its magnitude the vector's length.
 
+use circumnav::choice::Choice as _;
 use circumnav::field::{LawKind, Part, TargetState};
 use circumnav::render::{Quiver, QuiverGrid, QuiverStyle, WorldView};
 use glam::DVec2;
@@ -20,8 +21,8 @@ fn arrows_are_the_field() {
     };
     let view = WorldView::from_extent(-15.0, 25.0, -15.0, 25.0);
     let grid = QuiverGrid::covering(&view, 37);
-    for law in LawKind::ALL {
-        for part in Part::ALL {
+    for &law in LawKind::ALL {
+        for &part in Part::ALL {
             let spec = circumnav::field::batch::BatchSpec {
                 config: &config,
                 target,

@@ -5,6 +5,7 @@
 //! not-converged.
 
 use crate::common;
+use circumnav::choice::Choice as _;
 
 use circumnav::sim::basin::{self, BasinGrid};
 use circumnav::sim::batch::{Precision, Verdict};

@@ -12,6 +12,7 @@
 //! obstacles is `û(V)`: the same direction, the same bound.
 
 use crate::common;
+use circumnav::choice::Choice as _;
 
 use std::io::Write as _;
 
@@ -197,8 +198,8 @@ fn the_switch_changes_nothing_where_there_is_no_kernel() {
     let xd: Vec<f64> = xs.iter().map(|&x| f64::from(x)).collect();
     let yd: Vec<f64> = ys.iter().map(|&y| f64::from(y)).collect();
     let n = xs.len();
-    for law in LawKind::ALL {
-        for part in Part::ALL.into_iter().filter(|p| p.applies_to(law)) {
+    for &law in LawKind::ALL {
+        for part in Part::ALL.iter().copied().filter(|p| p.applies_to(law)) {
             let spec = BatchSpec {
                 config: &cfg,
                 target,

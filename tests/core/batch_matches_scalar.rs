@@ -8,6 +8,7 @@
 //! far tail) f32 has no such numbers.
 
 use crate::common;
+use circumnav::choice::Choice as _;
 
 use circumnav::field::batch::{BatchError, BatchSpec};
 use circumnav::field::{FieldConfig, LawKind, Part, TargetState};
@@ -33,8 +34,8 @@ fn setup() -> (FieldConfig, TargetState, Vec<f64>, Vec<f64>) {
 fn batch_f64_equals_scalar_and_parallel_equals_serial() {
     let (cfg, target, xs, ys) = setup();
     let n = xs.len();
-    for law in LawKind::ALL {
-        for part in Part::ALL.into_iter().filter(|p| p.applies_to(law)) {
+    for &law in LawKind::ALL {
+        for part in Part::ALL.iter().copied().filter(|p| p.applies_to(law)) {
             let spec = BatchSpec {
                 config: &cfg,
                 target,
@@ -71,8 +72,8 @@ fn batch_f32_points_within_a_milliradian() {
     let xs32: Vec<f32> = xs.iter().map(|&x| x as f32).collect();
     let ys32: Vec<f32> = ys.iter().map(|&y| y as f32).collect();
     let mut worst = 0.0f64;
-    for law in LawKind::ALL {
-        for part in Part::ALL.into_iter().filter(|p| p.applies_to(law)) {
+    for &law in LawKind::ALL {
+        for part in Part::ALL.iter().copied().filter(|p| p.applies_to(law)) {
             let spec = BatchSpec {
                 config: &cfg,
                 target,

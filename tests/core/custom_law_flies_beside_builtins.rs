@@ -3,6 +3,7 @@
 //! obstacles, metrics).
 
 use crate::common;
+use circumnav::choice::Choice as _;
 
 use circumnav::field::{BuiltinLaw, FieldConfig, GuidanceLaw, LawKind, LawSample, TargetState};
 use circumnav::sim::World;
@@ -68,7 +69,7 @@ fn a_custom_law_is_flown_exactly_like_a_builtin() {
     // The same vectors in, the same flight and metrics out, to the bit: the
     // world treats a custom law as it treats its own.
     let s = common::preset("seed-obstacles");
-    for kind in LawKind::ALL {
+    for &kind in LawKind::ALL {
         let laws: Vec<Box<dyn GuidanceLaw>> =
             vec![Box::new(BuiltinLaw(kind)), Box::new(Delegate(kind))];
         let mut world = World::with_laws(&s, laws);

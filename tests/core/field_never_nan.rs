@@ -3,6 +3,7 @@
 //! circle), and at random points with random parameters.
 
 use crate::common;
+use circumnav::choice::Choice as _;
 
 use circumnav::field::batch::BatchSpec;
 use circumnav::field::{
@@ -36,8 +37,8 @@ fn check(cfg: &FieldConfig, target: TargetState, points: &[DVec2]) {
     let ys: Vec<f64> = points.iter().map(|p| p.y).collect();
     let xs32: Vec<f32> = xs.iter().map(|&x| x as f32).collect();
     let ys32: Vec<f32> = ys.iter().map(|&y| y as f32).collect();
-    for law in LawKind::ALL {
-        for part in Part::ALL.into_iter().filter(|p| p.applies_to(law)) {
+    for &law in LawKind::ALL {
+        for part in Part::ALL.iter().copied().filter(|p| p.applies_to(law)) {
             let spec = BatchSpec {
                 config: cfg,
                 target,

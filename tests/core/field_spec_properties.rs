@@ -1,6 +1,7 @@
 //! The testable properties of maths §2–3, on random points and parameters.
 
 use crate::common;
+use circumnav::choice::Choice as _;
 
 use circumnav::field::gvf::{self, alpha1_time_derivative};
 use circumnav::field::lyapunov::lyapunov;
@@ -159,7 +160,7 @@ fn every_law_circulates_the_chosen_way_around_a_still_target() {
             let r = cfg.circle_radius().expect("a circle");
             let u = DVec2::from_angle(rng.uniform(0.0, std::f64::consts::TAU));
             let p = tgt.position + u * r;
-            for law in LawKind::ALL {
+            for &law in LawKind::ALL {
                 let v = BuiltinLaw(law).law_vector(&cfg, &tgt, p).vector;
                 // z of u × v: positive counter-clockwise.
                 let cross = u.perp_dot(v.normalize_or_zero());
@@ -247,7 +248,7 @@ fn the_centre_is_a_zero_of_every_gvf_part() {
         velocity: DVec2::new(0.3, -0.2),
     };
     for law in [LawKind::GvfSum, LawKind::GvfNormalized] {
-        for part in Part::ALL {
+        for &part in Part::ALL {
             assert_eq!(
                 cfg.part(law.law(), part, &moving, moving.position),
                 Some(DVec2::ZERO),

@@ -4,7 +4,6 @@
 //! gvf-sum adds `H V_circ`, gvf-normalized `H û(V_circ)`. It depends on
 //! nothing but `d`, the orbit and H.
 
-
 use circumnav::field::batch::{BatchSpec, Kernel};
 use circumnav::field::gvf::circulation;
 use circumnav::field::{FieldConfig, GuidanceParams, LawKind, Orbit, Part, TargetState};

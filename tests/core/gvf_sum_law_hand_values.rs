@@ -7,7 +7,6 @@
 //! `V_circ = (2 d_y, −2 d_x)` clockwise, negated counter-clockwise;
 //! `V_tv = ((d·ċ)/ρ²) d`.
 
-
 use circumnav::field::batch::{BatchSpec, Kernel};
 use circumnav::field::{FieldConfig, GuidanceParams, LawKind, Orbit, Part, TargetState};
 use glam::DVec2;

@@ -8,7 +8,6 @@
 //! The paper's mistyped Eq. 1 (no 1/ρ, `2ρr²`, a flipped x sign) would give
 //! other numbers at every one of these points.
 
-
 use circumnav::field::lyapunov::lyapunov;
 use circumnav::field::{
     BuiltinLaw, FieldConfig, GuidanceLaw, GuidanceParams, LawKind, Orbit, Part, TargetState,

@@ -5,6 +5,7 @@
 
 use crate::common;
 use crate::common::paths;
+use circumnav::choice::Choice as _;
 
 use circumnav::field::gvf::GvfMode;
 use circumnav::field::path::{ImplicitField, PathBatchSpec, PathLaw};
@@ -28,7 +29,7 @@ fn batch_equals_scalar_and_threads_do_not_matter() {
             (PathLaw::GvfSum, GvfMode::Sum),
             (PathLaw::GvfNormalized, GvfMode::Normalized),
         ] {
-            for part in Part::ALL {
+            for &part in Part::ALL {
                 let spec = PathBatchSpec {
                     config: &config,
                     target,

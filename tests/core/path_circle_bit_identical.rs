@@ -3,6 +3,7 @@
 //! and the distance `|d| − r`.
 
 use crate::common;
+use circumnav::choice::Choice as _;
 
 use circumnav::field::batch::BatchSpec;
 use circumnav::field::gvf::GvfMode;
@@ -89,7 +90,7 @@ fn scalar_law_and_parts_are_the_circle_code() {
                         got.to_array().map(f64::to_bits),
                         "{law} at {p}"
                     );
-                    for part in Part::ALL {
+                    for &part in Part::ALL {
                         let want = cfg.part(law.law(), part, &target, p).expect("part");
                         let got = field.part(mode, part, p).vector;
                         assert_eq!(
@@ -124,7 +125,7 @@ fn batch_is_the_circle_code_in_f32_and_f64() {
         (LawKind::GvfSum, PathLaw::GvfSum),
         (LawKind::GvfNormalized, PathLaw::GvfNormalized),
     ] {
-        for part in Part::ALL {
+        for &part in Part::ALL {
             let old = BatchSpec {
                 config: &cfg,
                 target,

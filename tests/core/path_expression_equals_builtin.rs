@@ -4,6 +4,7 @@
 
 use crate::common;
 use crate::common::paths;
+use circumnav::choice::Choice as _;
 
 use circumnav::field::gvf::GvfMode;
 use circumnav::field::path::{ImplicitField, Path, PathBatchSpec, PathLaw, Shape, TargetSign};
@@ -90,7 +91,7 @@ fn same_field_point_by_point() {
                     .map(|&q| a.part(mode, q, p).vector.length())
                     .sum();
                 let law = a.law(mode, p).vector.length();
-                for part in Part::ALL {
+                for &part in Part::ALL {
                     let va = a.part(mode, part, p).vector;
                     let vb = b.part(mode, part, p).vector;
                     // Total is the law normalized: relative to the law's length.

@@ -3,6 +3,7 @@
 //! `a < 0` or `b ≤ 0`, a frequency ratio that does not close the curve, a
 //! non-finite orientation; and the parametric gains.
 
+use circumnav::choice::Choice as _;
 use circumnav::field::path::{ParametricGains, Path, Shape, ShapeKind};
 
 #[track_caller]
@@ -145,7 +146,7 @@ fn which_laws_fly_which_shapes() {
         K::Expression,
     ];
     let parametric = [K::Circle, K::Ellipse, K::Gerono, K::Lissajous, K::Trefoil];
-    for k in K::ALL {
+    for &k in K::ALL {
         assert_eq!(k.has_implicit(), implicit.contains(&k), "{k}");
         assert_eq!(k.has_parametric(), parametric.contains(&k), "{k}");
         assert_eq!(K::from_name(k.name()), Some(k));

@@ -4,6 +4,7 @@
 //! coverage on a settled orbit.
 
 use crate::common;
+use circumnav::choice::Choice as _;
 
 use circumnav::field::LawKind;
 use circumnav::sim::{Scenario, WarningKind, World, feasibility_warnings};

@@ -9,6 +9,7 @@
 //! be flown first on any machine (seconds at the very least).
 
 use crate::common;
+use circumnav::choice::Choice as _;
 
 use std::process::Command;
 use std::time::Duration;

@@ -9,6 +9,7 @@
 //! quotes.
 
 use crate::common;
+use circumnav::choice::Choice as _;
 
 use std::sync::OnceLock;
 

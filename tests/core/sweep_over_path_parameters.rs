@@ -3,6 +3,7 @@
 //! each row is that scenario flown on its own, a key of another shape is
 //! refused naming it, and `coverage` ranks highest-first.
 
+use circumnav::choice::Choice as _;
 use circumnav::sim::World;
 use circumnav::sweep::{Shard, Sweep, run_sweep, summary};
 

@@ -15,6 +15,7 @@
 //! Each point is independent, so the parallel variant gives the same bits
 //! for any thread count.
 
+use crate::choice::Choice as _;
 use rayon::prelude::*;
 
 use super::expr::tape::{Block, LANES, Tape};

@@ -356,7 +356,7 @@ mod tests {
                     (LawKind::GvfSum, GvfMode::Sum),
                     (LawKind::GvfNormalized, GvfMode::Normalized),
                 ] {
-                    for part in Part::ALL {
+                    for &part in <Part as crate::choice::Choice>::ALL {
                         let want = prep.eval(law, part, &[], p);
                         let (got, _) = field.eval_at(mode, part, &[], p, field.phi_at(p));
                         assert_eq!(

@@ -153,8 +153,26 @@ pub enum Shape {
     Expression(Expression),
 }
 
-/// The kinds of [`Shape`], by their scenario names.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+/// The kinds of [`Shape`], by their scenario names, in the order pickers
+/// show them.
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    PartialOrd,
+    Ord,
+    serde::Serialize,
+    serde::Deserialize,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
+#[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
 pub enum ShapeKind {
     /// `circle`
     Circle,
@@ -177,39 +195,6 @@ pub enum ShapeKind {
 }
 
 impl ShapeKind {
-    /// Every kind, in the order pickers show them.
-    pub const ALL: [Self; 9] = [
-        Self::Circle,
-        Self::Ellipse,
-        Self::Superellipse,
-        Self::Cassini,
-        Self::Gerono,
-        Self::Line,
-        Self::Lissajous,
-        Self::Trefoil,
-        Self::Expression,
-    ];
-
-    /// The scenario name (`circle`, `ellipse`, ...).
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Circle => "circle",
-            Self::Ellipse => "ellipse",
-            Self::Superellipse => "superellipse",
-            Self::Cassini => "cassini",
-            Self::Gerono => "gerono",
-            Self::Line => "line",
-            Self::Lissajous => "lissajous",
-            Self::Trefoil => "trefoil",
-            Self::Expression => "expression",
-        }
-    }
-
-    /// Parses a scenario name.
-    pub fn from_name(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|k| k.name() == s)
-    }
-
     /// Whether the shape has an implicit form (flies `gvf-sum`,
     /// `gvf-normalized`; its distances are signed).
     pub fn has_implicit(self) -> bool {
@@ -242,11 +227,7 @@ impl ShapeKind {
     }
 }
 
-impl std::fmt::Display for ShapeKind {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
+impl crate::choice::Choice for ShapeKind {}
 
 /// A shape parameter out of range: `key` is the scenario's key (so the
 /// scenario layer can say `path.<key>`).
