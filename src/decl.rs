@@ -1298,7 +1298,7 @@ pub enum ReadError {
 /// A TOML value as an error message shows it.
 pub fn describe(v: &toml::Value) -> String {
     match v {
-        toml::Value::String(s) => format!("\"{s}\" (a string)"),
+        toml::Value::String(s) => format!("{} (a string)", quoted(s)),
         toml::Value::Integer(i) => i.to_string(),
         toml::Value::Float(f) => fmt_num(*f),
         toml::Value::Boolean(b) => format!("{b} (a boolean)"),
@@ -1309,6 +1309,22 @@ pub fn describe(v: &toml::Value) -> String {
             format!("[{}{more}]", inner.join(", "))
         }
         toml::Value::Table(_) => "(a table)".to_owned(),
+    }
+}
+
+/// The most characters of a text value an error message echoes.
+pub const MAX_ECHO: usize = 80;
+
+/// Text as an error message echoes it: quoted, and cut to [`MAX_ECHO`]
+/// characters with its length said when longer (a 100 kB `phi` is refused
+/// in one line, not echoed whole).
+pub fn quoted(text: &str) -> String {
+    let n = text.chars().count();
+    if n <= MAX_ECHO {
+        format!("\"{text}\"")
+    } else {
+        let head: String = text.chars().take(MAX_ECHO).collect();
+        format!("\"{head}…\" ({n} characters)")
     }
 }
 
@@ -1355,6 +1371,10 @@ pub fn read_toml<S: Section>(text: &str) -> Result<S, ReadError> {
         // value is shown already (readably), so keep what was expected.
         let message = inner.message().trim_end();
         let mut reason = match message.split_once(", expected ") {
+            // Whole-number keys are read as i64: say what the file needs.
+            Some((found, "i64" | "u64")) if found.starts_with("invalid type") => {
+                "expected a whole number".to_owned()
+            }
             Some((found, want)) if found.starts_with("invalid type") => format!("expected {want}"),
             _ => message.to_owned(),
         };

@@ -134,7 +134,7 @@ impl crate::decl::Section for PathSpec {
                 return Err(Invalid::new(
                     at.key(e.key()),
                     e.get_at(self, &[])
-                        .map_or_else(|_| format!("\"{}\"", self.phi), fmt_num),
+                        .map_or_else(|_| crate::decl::quoted(&self.phi), fmt_num),
                     format!(
                         "is not a parameter of shape `{}` (it belongs to {})",
                         self.shape.name(),
@@ -267,7 +267,7 @@ impl PathSpec {
                     return Err(missing(at, "phi", self.shape));
                 }
                 Shape::Expression(Expression::parse(&self.phi).map_err(|e| {
-                    Invalid::new(at.key("phi"), format!("\"{}\"", self.phi), e.to_string())
+                    Invalid::new(at.key("phi"), crate::decl::quoted(&self.phi), e.to_string())
                 })?)
             }
         };

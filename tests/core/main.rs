@@ -61,6 +61,7 @@ mod path_shapes_hand_values;
 mod path_validation_names_key;
 mod paths_in_scenarios;
 mod progress_bar_on_a_fake_clock;
+mod reading_errors_short_and_exact;
 mod readme_tables_match_declarations;
 mod reports_match_committed_outputs;
 mod run_ctrl_c_reports_steps_flown;

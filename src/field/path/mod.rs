@@ -342,9 +342,16 @@ impl Shape {
                 positive("fx", fx)?;
                 positive("fy", fy)?;
                 finite("phase_deg", phase_rad.to_degrees())?;
+                // Blame the frequency that is not a whole number (fy =
+                // 3.14159 beside fx = 1 is fy's fault); fx when both are not.
+                let (key, value) = if fx.fract() == 0.0 && fy.fract() != 0.0 {
+                    ("fy", fy)
+                } else {
+                    ("fx", fx)
+                };
                 ratio(fx, fy).map(|_| ()).ok_or(ShapeError {
-                    key: "fx",
-                    value: fx,
+                    key,
+                    value,
                     reason: "fx/fy must be a ratio p/q of whole numbers with q ≤ 100, so that the curve closes",
                 })
             }
