@@ -335,25 +335,7 @@ pub fn degrees_for_file(rad: f64) -> f64 {
     d0
 }
 
-/// A named choice among a few (`cw`/`ccw`, `bang-bang`/`rate-limited`, …).
-pub trait Choice: Copy + PartialEq + 'static {
-    /// Every value, in the order messages list them.
-    const ALL: &'static [Self];
-    /// The name in files.
-    fn name(self) -> &'static str;
-    /// The value named `s`.
-    fn from_name(s: &str) -> Option<Self> {
-        Self::ALL.iter().copied().find(|c| c.name() == s)
-    }
-    /// Every name, comma-separated.
-    fn names() -> String {
-        Self::ALL
-            .iter()
-            .map(|c| format!("`{}`", c.name()))
-            .collect::<Vec<_>>()
-            .join(", ")
-    }
-}
+pub use crate::choice::Choice;
 
 /// One segment of a parameter path: `obstacles[1].center[0]` is
 /// `obstacles`, `1`, `center`, `0`.
@@ -1304,75 +1286,6 @@ macro_rules! section {
 
 pub use crate::section;
 
-/// Declares a choice once: the enum, the name of each value in files (also
-/// its serde name), and [`Choice`].
-///
-/// ```ignore
-/// choice! {
-///     /// Orbit direction.
-///     pub enum Orbit {
-///         /// Clockwise.
-///         Cw = "cw",
-///         /// Counter-clockwise.
-///         Ccw = "ccw",
-///     }
-/// }
-/// ```
-#[macro_export]
-macro_rules! choice {
-    (
-        $(#[$attr:meta])*
-        pub enum $name:ident {
-            $(
-                $(#[$vattr:meta])*
-                $variant:ident = $vname:literal
-            ),* $(,)?
-        }
-    ) => {
-        $(#[$attr])*
-        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-        pub enum $name {
-            $(
-                $(#[$vattr])*
-                #[serde(rename = $vname)]
-                $variant,
-            )*
-        }
-
-        impl $name {
-            /// Every value, in the order messages list them.
-            pub const ALL: [Self; [$($vname),*].len()] = [$(Self::$variant),*];
-
-            /// The name in files.
-            pub fn name(self) -> &'static str {
-                match self {
-                    $(Self::$variant => $vname,)*
-                }
-            }
-
-            /// The value named `s`.
-            pub fn from_name(s: &str) -> Option<Self> {
-                Self::ALL.into_iter().find(|c| c.name() == s)
-            }
-        }
-
-        impl $crate::decl::Choice for $name {
-            const ALL: &'static [Self] = &Self::ALL;
-            fn name(self) -> &'static str {
-                $name::name(self)
-            }
-        }
-
-        impl std::fmt::Display for $name {
-            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-                f.write_str(self.name())
-            }
-        }
-    };
-}
-
-pub use crate::choice;
-
 /// Why a file could not be read into a section.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum ReadError {
@@ -1385,7 +1298,7 @@ pub enum ReadError {
 /// A TOML value as an error message shows it.
 pub fn describe(v: &toml::Value) -> String {
     match v {
-        toml::Value::String(s) => format!("\"{s}\" (a string)"),
+        toml::Value::String(s) => format!("{} (a string)", quoted(s)),
         toml::Value::Integer(i) => i.to_string(),
         toml::Value::Float(f) => fmt_num(*f),
         toml::Value::Boolean(b) => format!("{b} (a boolean)"),
@@ -1396,6 +1309,22 @@ pub fn describe(v: &toml::Value) -> String {
             format!("[{}{more}]", inner.join(", "))
         }
         toml::Value::Table(_) => "(a table)".to_owned(),
+    }
+}
+
+/// The most characters of a text value an error message echoes.
+pub const MAX_ECHO: usize = 80;
+
+/// Text as an error message echoes it: quoted, and cut to [`MAX_ECHO`]
+/// characters with its length said when longer (a 100 kB `phi` is refused
+/// in one line, not echoed whole).
+pub fn quoted(text: &str) -> String {
+    let n = text.chars().count();
+    if n <= MAX_ECHO {
+        format!("\"{text}\"")
+    } else {
+        let head: String = text.chars().take(MAX_ECHO).collect();
+        format!("\"{head}…\" ({n} characters)")
     }
 }
 
@@ -1442,6 +1371,10 @@ pub fn read_toml<S: Section>(text: &str) -> Result<S, ReadError> {
         // value is shown already (readably), so keep what was expected.
         let message = inner.message().trim_end();
         let mut reason = match message.split_once(", expected ") {
+            // Whole-number keys are read as i64: say what the file needs.
+            Some((found, "i64" | "u64")) if found.starts_with("invalid type") => {
+                "expected a whole number".to_owned()
+            }
             Some((found, want)) if found.starts_with("invalid type") => format!("expected {want}"),
             _ => message.to_owned(),
         };

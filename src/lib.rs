@@ -43,6 +43,7 @@
 //! commands (`run`, `sweep`, `merge`, `presets`, `basin`, `singular`)
 //! without any of them.
 
+pub mod choice;
 pub mod cli;
 pub mod decl;
 pub mod field;

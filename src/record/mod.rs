@@ -29,6 +29,7 @@ mod logging;
 pub mod sweep_series;
 mod viewer;
 
+use crate::choice::Choice as _;
 pub use viewer::{on_path, rerun_env_off, viewer_listening};
 
 use std::path::PathBuf;

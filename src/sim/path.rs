@@ -3,34 +3,9 @@
 //! from `[guidance] standoff_radius`; every other shape has keys of its own
 //! here, declared once with the shapes they belong to.
 
+use crate::choice::Choice as _;
 use crate::decl::{At, Invalid, Meta, fmt_num};
 use crate::field::path::{Expression, Path, Shape, ShapeError, ShapeKind};
-
-impl crate::decl::Choice for ShapeKind {
-    const ALL: &'static [Self] = &ShapeKind::ALL;
-    fn name(self) -> &'static str {
-        ShapeKind::name(self)
-    }
-}
-
-impl serde::Serialize for ShapeKind {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(self.name())
-    }
-}
-
-impl<'de> serde::Deserialize<'de> for ShapeKind {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let name = String::deserialize(d)?;
-        ShapeKind::from_name(&name).ok_or_else(|| {
-            let names: Vec<&str> = ShapeKind::ALL.iter().map(|k| k.name()).collect();
-            serde::de::Error::custom(format!(
-                "unknown shape `{name}`, expected one of {}",
-                names.join(", ")
-            ))
-        })
-    }
-}
 
 crate::decl::section! {
     /// The path the vehicles circle, drawn in the target's frame and moving
@@ -159,7 +134,7 @@ impl crate::decl::Section for PathSpec {
                 return Err(Invalid::new(
                     at.key(e.key()),
                     e.get_at(self, &[])
-                        .map_or_else(|_| format!("\"{}\"", self.phi), fmt_num),
+                        .map_or_else(|_| crate::decl::quoted(&self.phi), fmt_num),
                     format!(
                         "is not a parameter of shape `{}` (it belongs to {})",
                         self.shape.name(),
@@ -292,7 +267,7 @@ impl PathSpec {
                     return Err(missing(at, "phi", self.shape));
                 }
                 Shape::Expression(Expression::parse(&self.phi).map_err(|e| {
-                    Invalid::new(at.key("phi"), format!("\"{}\"", self.phi), e.to_string())
+                    Invalid::new(at.key("phi"), crate::decl::quoted(&self.phi), e.to_string())
                 })?)
             }
         };

@@ -73,6 +73,7 @@ mod path_validation_names_key;
 mod paths_in_scenarios;
 mod picture_colour_belongs_to_the_law;
 mod progress_bar_on_a_fake_clock;
+mod reading_errors_short_and_exact;
 mod readme_tables_match_declarations;
 mod repeated_law_is_refused;
 mod reports_match_committed_outputs;

@@ -3,6 +3,7 @@
 
 pub mod command;
 
+use crate::choice::Choice as _;
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;

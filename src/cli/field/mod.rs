@@ -5,6 +5,7 @@
 #[cfg(feature = "app")]
 pub mod command;
 
+use crate::choice::Choice as _;
 use std::path::PathBuf;
 
 use crate::field::{LawKind, Part};
