@@ -2,6 +2,8 @@
 //! recording, and report each law's metrics (table or JSON, CSV series).
 
 use std::path::PathBuf;
+
+use crate::choice::Choice as _;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 

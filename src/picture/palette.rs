@@ -177,6 +177,7 @@ pub fn to_u8(c: Rgba) -> [u8; 4] {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::choice::Choice as _;
 
     #[test]
     fn flights_of_one_law_share_its_hue_and_differ() {
@@ -199,7 +200,8 @@ mod tests {
     #[test]
     fn every_law_its_own_colour() {
         let mut all: Vec<[u8; 4]> = LawKind::ALL
-            .into_iter()
+            .iter()
+            .copied()
             .map(|k| to_u8(law_color(k)))
             .collect();
         all.push(to_u8(LawHue::Custom(0).color()));

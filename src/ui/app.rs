@@ -8,7 +8,6 @@
 //! [`REPLAY_MAX_STEPS`](super::state::REPLAY_MAX_STEPS) the flight restarts
 //! instead).
 
-use crate::choice::Choice as _;
 use eframe::egui;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};

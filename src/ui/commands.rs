@@ -12,6 +12,8 @@
 
 use glam::DVec2;
 
+use crate::choice::Choice as _;
+
 use crate::field::path::ShapeKind;
 use crate::field::{LawKind, Obstacle, Part};
 use crate::presets;
@@ -130,7 +132,8 @@ impl App {
                     let kept: Vec<_> = s.laws.iter().copied().filter(|l| l.flies(kind)).collect();
                     s.laws = if kept.is_empty() {
                         crate::field::LawKind::ALL
-                            .into_iter()
+                            .iter()
+                            .copied()
                             .filter(|l| l.flies(kind))
                             .collect()
                     } else {
@@ -155,7 +158,8 @@ impl App {
             }
             Command::SetLawFlown(law, on) => self.edit(|s| {
                 let mut laws: Vec<_> = crate::field::LawKind::ALL
-                    .into_iter()
+                    .iter()
+                    .copied()
                     .filter(|l| if *l == law { on } else { s.laws.contains(l) })
                     .collect();
                 if laws.is_empty() {

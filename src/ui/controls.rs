@@ -312,7 +312,11 @@ pub fn show(
             }
             ui.label("laws flown");
             ui.horizontal_wrapped(|ui| {
-                for law in LawKind::ALL.iter().copied().filter(|l| l.flies(s.path.shape)) {
+                for law in LawKind::ALL
+                    .iter()
+                    .copied()
+                    .filter(|l| l.flies(s.path.shape))
+                {
                     let flown = s.laws.contains(&law);
                     let mut on = flown;
                     let only = flown && s.laws.len() == 1;

@@ -8,6 +8,7 @@
 
 use crate::render_support;
 use crate::rerun_common;
+use circumnav::choice::Choice as _;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -187,7 +188,8 @@ fn batch_and_quiver_show_a_custom_laws_field() {
     assert_eq!(scene.items_of(Role::Trail(id)).count(), 1);
     assert!(scene.legend.contains(&(NAME.to_owned(), want)));
     let others: Vec<_> = LawKind::ALL
-        .into_iter()
+        .iter()
+        .copied()
         .map(|law| palette::to_u8(palette::law_color(law)))
         .collect();
     assert!(!others.contains(&palette::to_u8(want)), "{others:?}");

@@ -11,6 +11,7 @@
 
 use crate::render_support;
 use crate::rerun_common;
+use circumnav::choice::Choice as _;
 
 use circumnav::field::LawKind;
 use circumnav::picture::Figure;
@@ -33,7 +34,7 @@ fn close(a: [u8; 4], b: [u8; 4], tol: u8) -> bool {
 
 #[test]
 fn the_palette_tells_the_flights_apart() {
-    let mut c: Vec<[u8; 4]> = LawKind::ALL.into_iter().map(law_u8).collect();
+    let mut c: Vec<[u8; 4]> = LawKind::ALL.iter().copied().map(law_u8).collect();
     c.push(palette::to_u8(palette::LawHue::Custom(0).color()));
     for (i, a) in c.iter().enumerate() {
         for b in &c[i + 1..] {
@@ -180,7 +181,8 @@ fn check_recorded_law_colours(scenario: &str, laws: &[&str]) {
     };
     for law in laws {
         let kind = circumnav::field::LawKind::ALL
-            .into_iter()
+            .iter()
+            .copied()
             .find(|k| k.name() == *law)
             .expect("a built-in law");
         let want = vec![law_u8(kind)];
@@ -242,7 +244,8 @@ fn recorded_colours_are_the_palette() {
     let u8s = |c: &[Rgba]| c.iter().map(|c| palette::to_u8(*c)).collect::<Vec<_>>();
     for law in rerun_common::LAWS {
         let kind = LawKind::ALL
-            .into_iter()
+            .iter()
+            .copied()
             .find(|k| k.name() == law)
             .expect("a built-in law");
         let want = vec![law_u8(kind)];

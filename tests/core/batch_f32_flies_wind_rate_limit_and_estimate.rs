@@ -28,7 +28,7 @@ use crate::common;
 use std::io::Write as _;
 
 use circumnav::field::LawKind;
-use circumnav::sim::batch::{BatchSetup, FlyOptions, FlightOutcome, Precision, Start, Verdict};
+use circumnav::sim::batch::{BatchSetup, FlightOutcome, FlyOptions, Precision, Start, Verdict};
 use circumnav::sim::{EstimateConfig, HeadingMode, Scenario, Wind};
 use glam::DVec2;
 

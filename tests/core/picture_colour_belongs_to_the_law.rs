@@ -5,6 +5,7 @@
 //! the first on `figure8`, and orange on both — and a researcher's own law
 //! a custom colour that no built-in law wears, wherever it stands.
 
+use circumnav::choice::Choice as _;
 use std::collections::BTreeMap;
 
 use circumnav::field::{BuiltinLaw, GuidanceLaw, LawKind};
@@ -64,7 +65,8 @@ fn a_built_in_law_has_one_colour_in_every_preset() {
         let world = World::new(&common::preset(name));
         for (law, colour) in scene_colours(world) {
             let kind = LawKind::ALL
-                .into_iter()
+                .iter()
+                .copied()
                 .find(|k| k.name() == law)
                 .expect("presets fly built-in laws");
             assert_eq!(colour, palette::law_color(kind), "{name}: {law}");
@@ -137,7 +139,8 @@ fn a_custom_law_gets_its_own_colour_wherever_it_stands() {
     assert_eq!(c["mine"], LawHue::Custom(0).color());
     assert_eq!(c["yours"], LawHue::Custom(1).color());
     let builtins: Vec<[u8; 4]> = LawKind::ALL
-        .into_iter()
+        .iter()
+        .copied()
         .map(|k| palette::to_u8(palette::law_color(k)))
         .collect();
     for name in ["mine", "yours"] {

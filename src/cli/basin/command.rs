@@ -3,6 +3,8 @@
 //! [`crate::picture::basin_map`] (on the CPU: no feature needed).
 
 use std::path::PathBuf;
+
+use crate::choice::Choice as _;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 use crate::field::singular::{self, SearchGrid, SingularPoint};
