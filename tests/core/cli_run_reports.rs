@@ -64,7 +64,7 @@ fn json_has_the_stable_shape() {
             "steady_turn_rate_total_variation_per_s",
             "steady_saturated_fraction",
             "peak_abs_error",
-            "path_length",
+            "distance_flown",
         ] {
             assert!(l[key].is_f64(), "{}: {key} = {}", l["law"], l[key]);
         }
