@@ -3,6 +3,7 @@
 
 use std::path::PathBuf;
 
+#[cfg(feature = "record")]
 use crate::choice::Choice as _;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;

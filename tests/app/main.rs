@@ -45,6 +45,7 @@ mod field_cli_no_adapter_names_packages;
 mod field_cli_writes_png;
 #[cfg(feature = "record")]
 mod field_csv_grid_and_parametric_by_hand;
+#[cfg(feature = "record")]
 mod flight_colours_match_the_palette_in_png_and_recording;
 mod fuzz_cli_basin_singular_field_exit_0_or_2;
 mod headless_commands_keep_stderr_quiet;

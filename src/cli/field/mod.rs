@@ -5,6 +5,7 @@
 #[cfg(feature = "app")]
 pub mod command;
 
+#[cfg(feature = "app")]
 use crate::choice::Choice as _;
 use std::path::PathBuf;
 
