@@ -43,7 +43,6 @@ mod field_cli_csv;
 mod field_cli_draws_the_first_law_by_default;
 mod field_cli_no_adapter_names_packages;
 mod field_cli_writes_png;
-#[cfg(feature = "record")]
 mod field_csv_grid_and_parametric_by_hand;
 #[cfg(feature = "record")]
 mod flight_colours_match_the_palette_in_png_and_recording;
