@@ -8,7 +8,7 @@ use crate::choice::Choice as _;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
-use crate::decl::{Invalid, Meta, Rule};
+use crate::decl::Invalid;
 
 use super::path::{ImplicitField, ParametricField, ParametricGains, Path, PathGeometry, ShapeKind};
 
@@ -149,18 +149,8 @@ impl LawKind {
 }
 
 /// The scenario's `laws`: names of built-in laws.
-impl crate::decl::Value for Vec<LawKind> {
-    type File = Vec<LawKind>;
-    fn from_file(v: Vec<LawKind>, _: &Meta, _: &str) -> Result<Self, Invalid> {
-        Ok(v)
-    }
-    fn from_default(d: crate::decl::Default) -> Option<Self> {
-        matches!(d, crate::decl::Default::Derived(_)).then(Vec::new)
-    }
-    fn write(&self, _: &Meta) -> Option<Vec<LawKind>> {
-        Some(self.clone())
-    }
-    fn check(&self, _: &Meta, at: &str) -> Result<(), Invalid> {
+impl crate::decl::Node for Vec<LawKind> {
+    fn check(&self, _: &crate::decl::Decl, at: &str) -> Result<(), Invalid> {
         for (i, law) in self.iter().enumerate() {
             if self[..i].contains(law) {
                 return Err(Invalid::new(
@@ -172,8 +162,8 @@ impl crate::decl::Value for Vec<LawKind> {
         }
         Ok(())
     }
-    fn kind() -> String {
-        format!("list of {}", <LawKind as crate::decl::Value>::kind())
+    fn kind(&self) -> String {
+        format!("list of {}", crate::decl::choice_kind::<LawKind>())
     }
 }
 
@@ -223,39 +213,49 @@ impl Part {
     }
 }
 
-crate::decl::section! {
-    /// The guidance parameters shared by the laws (`[guidance]`).
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct GuidanceParams, file GuidanceFile {
-        /// Standoff (orbit) radius r of a circle path (other shapes ignore it).
-        standoff_radius "standoff_radius": Option<f64> = Meta::new()
-            .unit("length")
-            .derived("required for a circle")
-            .rule(Rule::Positive)
-            .slider("standoff radius r", 0.2, 50.0, true),
-        /// Convergence gain G.
-        g "g": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("G", 0.0, 10.0, false),
-        /// Circulation gain H.
-        h "h": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("H", 0.0, 10.0, false),
-        /// Time-varying gain L.
-        l "l": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("L", 0.0, 10.0, false),
-        /// Δz, the vehicle's height above the guidance plane (maths §2.1, §2.6).
-        plane_offset "plane_offset": f64 = Meta::new()
-            .unit("length")
-            .or(1.0)
-            .rule(Rule::NonNegative)
-            .slider("plane offset Δz", 0.0, 5.0, false),
-        /// Orbit direction, for every law.
-        orbit "orbit": Orbit = Meta::new().or_name("cw"),
-        /// The Lyapunov law's moving-target mode (maths §3.3).
-        lyapunov_mode "lyapunov_mode": LyapunovMode = Meta::new().or_name("add"),
-        /// gvf-parametric's gain k1 (maths §10.6).
-        k1 "k1": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("k1", 0.0, 10.0, false),
-        /// gvf-parametric's gain k2.
-        k2 "k2": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("k2", 0.0, 10.0, false),
-        /// gvf-parametric's parameter scale β: F(η) = f(βη).
-        beta "beta": f64 = Meta::new().or(1.0).rule(Rule::Positive),
-    }
+/// The guidance parameters shared by the laws (`[guidance]`; every key but
+/// a circle's `standoff_radius` has a default).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, crate::decl::Fields)]
+#[serde(deny_unknown_fields, default)]
+pub struct GuidanceParams {
+    /// Standoff (orbit) radius r of a circle path (other shapes ignore it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[field(
+        unit("length"),
+        rule(Positive),
+        absent("required for a circle"),
+        slider("standoff radius r", 0.2, 50.0, true)
+    )]
+    pub standoff_radius: Option<f64>,
+    /// Convergence gain G.
+    #[field(rule(NonNegative), slider("G", 0.0, 10.0, false))]
+    pub g: f64,
+    /// Circulation gain H.
+    #[field(rule(NonNegative), slider("H", 0.0, 10.0, false))]
+    pub h: f64,
+    /// Time-varying gain L.
+    #[field(rule(NonNegative), slider("L", 0.0, 10.0, false))]
+    pub l: f64,
+    /// Δz, the vehicle's height above the guidance plane (maths §2.1, §2.6).
+    #[field(
+        unit("length"),
+        rule(NonNegative),
+        slider("plane offset Δz", 0.0, 5.0, false)
+    )]
+    pub plane_offset: f64,
+    /// Orbit direction, for every law.
+    pub orbit: Orbit,
+    /// The Lyapunov law's moving-target mode (maths §3.3).
+    pub lyapunov_mode: LyapunovMode,
+    /// gvf-parametric's gain k1 (maths §10.6).
+    #[field(rule(NonNegative), slider("k1", 0.0, 10.0, false))]
+    pub k1: f64,
+    /// gvf-parametric's gain k2.
+    #[field(rule(NonNegative), slider("k2", 0.0, 10.0, false))]
+    pub k2: f64,
+    /// gvf-parametric's parameter scale β: F(η) = f(βη).
+    #[field(rule(Positive))]
+    pub beta: f64,
 }
 
 impl GuidanceParams {
@@ -268,8 +268,6 @@ impl GuidanceParams {
         }
     }
 }
-
-impl crate::decl::Section for GuidanceParams {}
 
 impl Default for GuidanceParams {
     fn default() -> Self {

@@ -5,7 +5,6 @@
 //! activation `P(ρ_o)` that falls from 1 at the centre to 0 beyond the
 //! keep-out radius `R`. There is no cut-off and no guarantee of clearance.
 
-use crate::decl::{Meta, Rule};
 use glam::DVec2;
 
 use super::real::{Real, V2};
@@ -72,34 +71,45 @@ pub(crate) fn activation<T: Real>(shape: Activation, rho_o: T, radius: T) -> T {
     T::ONE / (T::ONE + exponent.exp())
 }
 
-crate::decl::section! {
-    /// One circular obstacle (`[[obstacles]]`).
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct Obstacle, file ObstacleFile {
-        /// Centre o in world coordinates.
-        center "center": DVec2 = Meta::new().unit("length"),
-        /// Keep-out radius R (drawn, and used by the clearance metric).
-        radius "radius": f64 = Meta::new()
-            .unit("length")
-            .rule(Rule::Positive)
-            .slider("obstacle radius R", 0.1, 100.0, true),
-        /// Weight W of the repulsion in Eq. 22.
-        weight "weight": f64 = Meta::new()
-            .or(1.0)
-            .rule(Rule::NonNegative)
-            .slider("obstacle weight W", 0.0, 200.0, false),
-        /// Radius r_o of the tiny inverted circle, less than R; the field flips inside it.
-        inner_radius "inner_radius": f64 = Meta::new()
-            .unit("length")
-            .or(Obstacle::DEFAULT_INNER_RADIUS)
-            .rule(Rule::Positive),
-        /// Activation shape (maths §4.2).
-        activation "activation": Activation = Meta::new().or_name("paper"),
-    }
+/// One circular obstacle (`[[obstacles]]`).
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Default,
+    serde::Serialize,
+    serde::Deserialize,
+    crate::decl::Fields,
+)]
+#[serde(deny_unknown_fields)]
+#[fields(rules = Obstacle::check_rules)]
+pub struct Obstacle {
+    /// Centre o in world coordinates.
+    #[field(unit("length"))]
+    pub center: DVec2,
+    /// Keep-out radius R (drawn, and used by the clearance metric).
+    #[field(
+        unit("length"),
+        rule(Positive),
+        slider("obstacle radius R", 0.1, 100.0, true)
+    )]
+    pub radius: f64,
+    /// Weight W of the repulsion in Eq. 22.
+    #[serde(default = "crate::decl::one")]
+    #[field(rule(NonNegative), slider("obstacle weight W", 0.0, 200.0, false))]
+    pub weight: f64,
+    /// Radius r_o of the tiny inverted circle, less than R; the field flips inside it.
+    #[serde(default = "Obstacle::default_inner_radius")]
+    #[field(unit("length"), rule(Positive))]
+    pub inner_radius: f64,
+    /// Activation shape (maths §4.2).
+    #[serde(default)]
+    pub activation: Activation,
 }
 
-impl crate::decl::Section for Obstacle {
-    fn check_more(&self, at: &crate::decl::At) -> Result<(), crate::decl::Invalid> {
+impl Obstacle {
+    fn check_rules(&self, at: &crate::decl::At) -> Result<(), crate::decl::Invalid> {
         if self.inner_radius >= self.radius {
             return Err(crate::decl::Invalid::new(
                 at.key("inner_radius"),
@@ -111,6 +121,10 @@ impl crate::decl::Section for Obstacle {
             ));
         }
         Ok(())
+    }
+
+    fn default_inner_radius() -> f64 {
+        Self::DEFAULT_INNER_RADIUS
     }
 }
 

@@ -105,10 +105,10 @@ impl FieldOptions {
     /// law must fly its path and have the part).
     pub fn validate(&self, scenario: &Scenario) -> Result<(), RecordError> {
         let law = self.law_for(scenario);
-        if !law.flies(scenario.path.shape) {
+        if !law.flies(scenario.path.kind()) {
             return Err(RecordError::FieldLaw {
                 law,
-                shape: scenario.path.shape.name(),
+                shape: scenario.path.kind().name(),
             });
         }
         if !self.part.applies_to(law) {

@@ -114,7 +114,7 @@ impl BasinGrid {
     /// size (6r for a circle; 20 R_min for a line) centred on the target's
     /// start.
     pub fn default_extent(scenario: &Scenario) -> [f64; 4] {
-        let side = match (scenario.path.shape, scenario.guidance.standoff_radius) {
+        let side = match (scenario.path.kind(), scenario.guidance.standoff_radius) {
             (ShapeKind::Circle, Some(r)) => 6.0 * r,
             _ => scenario
                 .geometry()

@@ -216,7 +216,7 @@ pub struct BatchSetup {
 impl BatchSetup {
     /// The setup of `law` in `scenario` (a validated one).
     pub fn new(scenario: &Scenario, law: LawKind) -> Result<Self, BatchError> {
-        let shape = scenario.path.shape;
+        let shape = scenario.path.kind();
         if !law.flies(shape) {
             return Err(BatchError::LawDoesNotFly {
                 law,

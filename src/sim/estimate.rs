@@ -7,27 +7,35 @@
 
 use glam::DVec2;
 
-use crate::decl::{Meta, Rule};
 use crate::field::TargetState;
 
 use super::target::TargetTrack;
 
-crate::decl::section! {
-    /// A delayed, noisy view of the target (`[estimate]`).
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct EstimateConfig, file EstimateFile {
-        /// Standard deviation of the position error, per axis.
-        position_noise "position_noise": f64 = Meta::new().unit("length").or(0.0).rule(Rule::NonNegative),
-        /// Standard deviation of the velocity error, per axis.
-        velocity_noise "velocity_noise": f64 = Meta::new().unit("length/s").or(0.0).rule(Rule::NonNegative),
-        /// The estimate is of the target as it was this long ago.
-        delay_s "delay_s": f64 = Meta::new().unit("s").or(0.0).rule(Rule::NonNegative),
-        /// Seed of the noise.
-        seed "seed": u64 = Meta::new().or_whole(0),
-    }
+/// A delayed, noisy view of the target (`[estimate]`).
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Default,
+    serde::Serialize,
+    serde::Deserialize,
+    crate::decl::Fields,
+)]
+#[serde(deny_unknown_fields, default)]
+pub struct EstimateConfig {
+    /// Standard deviation of the position error, per axis.
+    #[field(unit("length"), rule(NonNegative))]
+    pub position_noise: f64,
+    /// Standard deviation of the velocity error, per axis.
+    #[field(unit("length/s"), rule(NonNegative))]
+    pub velocity_noise: f64,
+    /// The estimate is of the target as it was this long ago.
+    #[field(unit("s"), rule(NonNegative))]
+    pub delay_s: f64,
+    /// Seed of the noise.
+    pub seed: u64,
 }
-
-impl crate::decl::Section for EstimateConfig {}
 
 /// A small, fast, seedable generator (SplitMix64).
 #[derive(Clone, Debug)]

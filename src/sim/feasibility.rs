@@ -139,13 +139,13 @@ fn path_warnings(s: &Scenario, geometry: &PathGeometry) -> Vec<Warning> {
     let mut out = Vec::new();
     if let (Some(r), false) = (
         s.guidance.standoff_radius,
-        s.path.shape == ShapeKind::Circle,
+        s.path.kind() == ShapeKind::Circle,
     ) {
         out.push(Warning {
             code: WarningKind::StandoffRadiusIgnored,
             message: format!(
                 "[guidance] standoff_radius = {r} is ignored: the path is a {}, not a circle",
-                s.path.shape.name()
+                s.path.kind().name()
             ),
         });
     }

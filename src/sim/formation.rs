@@ -15,7 +15,7 @@ use std::f64::consts::TAU;
 
 use glam::DVec2;
 
-use crate::decl::{At, Default as Fallback, Info, Invalid, Meta, Rule, Seg, Value, fmt_num};
+use crate::decl::{At, Decl, Fields, Invalid, Node, Rule, fmt_num};
 use crate::field::path::PathGeometry;
 use crate::field::{Orbit, wrap_angle};
 
@@ -80,48 +80,10 @@ pub enum Method {
 
 impl crate::choice::Choice for Method {}
 
-/// A yes/no key (`true` or `false` in the file).
-impl Value for bool {
-    type File = bool;
-    fn from_file(v: bool, _: &Meta, _: &str) -> Result<Self, Invalid> {
-        Ok(v)
-    }
-    fn from_default(d: Fallback) -> Option<Self> {
-        match d {
-            Fallback::Name(n) => n.parse().ok(),
-            _ => None,
-        }
-    }
-    fn write(&self, _: &Meta) -> Option<bool> {
-        Some(*self)
-    }
-    fn kind() -> String {
-        "`true` or `false`".to_owned()
-    }
-}
-
-/// An optional pair `[lo, hi]` (absent: derived).
-impl Value for Option<DVec2> {
-    type File = Vec<f64>;
-    fn from_file(v: Vec<f64>, meta: &Meta, at: &str) -> Result<Self, Invalid> {
-        DVec2::from_file(v, meta, at).map(Some)
-    }
-    fn from_default(d: Fallback) -> Option<Self> {
-        matches!(d, Fallback::Derived(_)).then_some(None)
-    }
-    fn write(&self, meta: &Meta) -> Option<Vec<f64>> {
-        self.and_then(|p| p.write(meta))
-    }
-    fn check(&self, meta: &Meta, at: &str) -> Result<(), Invalid> {
-        self.map_or(Ok(()), |p| p.check(meta, at))
-    }
-    fn kind() -> String {
-        "`[lo, hi]`".to_owned()
-    }
-}
-
-/// One vehicle's start: position and heading (radians).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// One vehicle's start: position and heading (radians; `[x, y, heading_deg]`
+/// in the file).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(from = "[f64; 3]", into = "[f64; 3]")]
 pub struct Pose {
     /// Start position.
     pub position: DVec2,
@@ -129,45 +91,28 @@ pub struct Pose {
     pub heading_rad: f64,
 }
 
+impl From<[f64; 3]> for Pose {
+    fn from([x, y, h]: [f64; 3]) -> Self {
+        Self {
+            position: DVec2::new(x, y),
+            heading_rad: h.to_radians(),
+        }
+    }
+}
+
+impl From<Pose> for [f64; 3] {
+    fn from(p: Pose) -> Self {
+        [
+            p.position.x,
+            p.position.y,
+            crate::decl::degrees_for_file(p.heading_rad),
+        ]
+    }
+}
+
 /// The explicit starts, `[[x, y, heading_deg], …]`.
-impl Value for Vec<Pose> {
-    type File = Vec<Vec<f64>>;
-    fn from_file(v: Vec<Vec<f64>>, _: &Meta, at: &str) -> Result<Self, Invalid> {
-        v.iter()
-            .enumerate()
-            .map(|(i, p)| match p[..] {
-                [x, y, h] => Ok(Pose {
-                    position: DVec2::new(x, y),
-                    heading_rad: h.to_radians(),
-                }),
-                _ => Err(Invalid::new(
-                    format!("{at}[{i}]"),
-                    format!(
-                        "[{}]",
-                        p.iter().map(|x| fmt_num(*x)).collect::<Vec<_>>().join(", ")
-                    ),
-                    "expected [x, y, heading_deg], three numbers",
-                )),
-            })
-            .collect()
-    }
-    fn from_default(d: Fallback) -> Option<Self> {
-        matches!(d, Fallback::Derived(_)).then(Vec::new)
-    }
-    fn write(&self, _: &Meta) -> Option<Vec<Vec<f64>>> {
-        (!self.is_empty()).then(|| {
-            self.iter()
-                .map(|p| {
-                    vec![
-                        p.position.x,
-                        p.position.y,
-                        crate::decl::degrees_for_file(p.heading_rad),
-                    ]
-                })
-                .collect()
-        })
-    }
-    fn check(&self, _: &Meta, at: &str) -> Result<(), Invalid> {
+impl Node for Vec<Pose> {
+    fn check(&self, _: &Decl, at: &str) -> Result<(), Invalid> {
         for (i, p) in self.iter().enumerate() {
             for (j, v) in [p.position.x, p.position.y, p.heading_rad]
                 .into_iter()
@@ -180,61 +125,50 @@ impl Value for Vec<Pose> {
         }
         Ok(())
     }
-    fn get_at(&self, _: &Meta, _: &[Seg<'_>]) -> Result<f64, String> {
-        Err("is a list of starts, not a number".to_owned())
-    }
-    fn info(_: &Meta, _: &[Seg<'_>]) -> Result<Info, String> {
-        Err("is a list of starts, not a number".to_owned())
-    }
-    fn kind() -> String {
+    fn kind(&self) -> String {
         "list of `[x, y, heading_deg]`".to_owned()
     }
 }
 
-crate::decl::section! {
-    /// One explicit edge of the communication graph (`[[formation.edges]]`):
-    /// vehicles `from` and `to` hear each other, and `from` should lead `to`
-    /// by `lead_deg` along the motion (so `to` leads `from` by −`lead_deg`).
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct Edge, file EdgeFile {
-        /// The leading vehicle's index.
-        from "from": u64 = Meta::new().rule(Rule::Whole(0.0, 63.0)),
-        /// The other vehicle's index.
-        to "to": u64 = Meta::new().rule(Rule::Whole(0.0, 63.0)),
-        /// The desired lead σ of `from` over `to`, along the motion.
-        lead_rad "lead_deg": f64 = Meta::new()
-            .degrees()
-            .rule(Rule::Between(-360.0, 360.0)),
-    }
+/// One explicit edge of the communication graph (`[[formation.edges]]`):
+/// vehicles `from` and `to` hear each other, and `from` should lead `to`
+/// by `lead_deg` along the motion (so `to` leads `from` by −`lead_deg`).
+#[derive(Clone, Copy, Debug, PartialEq, Default, serde::Serialize, serde::Deserialize, Fields)]
+#[serde(deny_unknown_fields)]
+pub struct Edge {
+    /// The leading vehicle's index.
+    #[field(rule(Whole(0.0, 63.0)))]
+    pub from: u64,
+    /// The other vehicle's index.
+    #[field(rule(Whole(0.0, 63.0)))]
+    pub to: u64,
+    /// The desired lead σ of `from` over `to`, along the motion.
+    #[serde(rename = "lead_deg", with = "crate::decl::degrees")]
+    #[field(degrees, rule(Between(-360.0, 360.0)))]
+    pub lead_rad: f64,
 }
 
-impl crate::decl::Section for Edge {}
-
-crate::decl::section! {
-    /// The formation's radio (`[formation.radio]`): each vehicle broadcasts
-    /// its phase with its send time; each message to each neighbour may be
-    /// lost, arrives late, and goes stale.
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct RadioSpec, file RadioFile {
-        /// Time between two broadcasts of a vehicle (Paparazzi: 0.2 s).
-        period_s "period_s": f64 = Meta::new().unit("s").or(0.2).rule(Rule::Positive),
-        /// Probability that one message to one neighbour is lost.
-        loss "loss": f64 = Meta::new()
-            .or(0.0)
-            .rule(Rule::Within(0.0, 1.0)),
-        /// How long after its send time a message arrives.
-        delay_s "delay_s": f64 = Meta::new()
-            .unit("s")
-            .or(0.0)
-            .rule(Rule::NonNegative),
-        /// News older than this (from its send time) is dropped (Paparazzi: 1.5 s).
-        timeout_s "timeout_s": f64 = Meta::new().unit("s").or(1.5).rule(Rule::Positive),
-        /// Seed of the losses (the same losses for every law).
-        seed "seed": u64 = Meta::new().or_whole(0),
-    }
+/// The formation's radio (`[formation.radio]`): each vehicle broadcasts
+/// its phase with its send time; each message to each neighbour may be
+/// lost, arrives late, and goes stale.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize, Fields)]
+#[serde(deny_unknown_fields, default)]
+pub struct RadioSpec {
+    /// Time between two broadcasts of a vehicle (Paparazzi: 0.2 s).
+    #[field(unit("s"), rule(Positive))]
+    pub period_s: f64,
+    /// Probability that one message to one neighbour is lost.
+    #[field(rule(Within(0.0, 1.0)))]
+    pub loss: f64,
+    /// How long after its send time a message arrives.
+    #[field(unit("s"), rule(NonNegative))]
+    pub delay_s: f64,
+    /// News older than this (from its send time) is dropped (Paparazzi: 1.5 s).
+    #[field(unit("s"), rule(Positive))]
+    pub timeout_s: f64,
+    /// Seed of the losses (the same losses for every law).
+    pub seed: u64,
 }
-
-impl crate::decl::Section for RadioSpec {}
 
 impl std::default::Default for RadioSpec {
     fn default() -> Self {
@@ -248,51 +182,58 @@ impl std::default::Default for RadioSpec {
     }
 }
 
-crate::decl::section! {
-    /// Several vehicles per law on one orbit, spaced in phase (`[formation]`,
-    /// maths §12).
-    #[derive(Clone, Debug, PartialEq)]
-    pub struct FormationSpec, file FormationFile {
-        /// How many vehicles fly each law (1: the plain flight).
-        vehicles "vehicles": u64 = Meta::new()
-            .or_whole(1)
-            .rule(Rule::Whole(1.0, MAX_VEHICLES as f64)),
-        /// Which vehicles hear which.
-        graph "graph": Graph = Meta::new().or_name("ring"),
-        /// The graph's edges, for `graph = "edges"`.
-        edges "edges": Vec<Edge> = Meta::new().derived("none (required for graph = \"edges\")"),
-        /// How a vehicle corrects its place.
-        method "method": Method = Meta::new().or_name("radius"),
-        /// k of the radius method: the orbit widens by k per radian of lead.
-        gain "gain": Option<f64> = Meta::new()
-            .unit("length")
-            .derived("r/8 (the DCF flight's k = 10 m/rad at R = 80 m, scaled)")
-            .rule(Rule::NonNegative),
-        /// k_v of the speed method: the airspeed drops by this share of v per radian of lead.
-        speed_gain "speed_gain": f64 = Meta::new().or(0.5).rule(Rule::NonNegative),
-        /// `[lo, hi]` of the radius method's r_i.
-        radius_limits "radius_limits": Option<DVec2> = Meta::new()
-            .unit("length")
-            .derived("[max(1.05 R_min, 0.5 r), 1.5 r]")
-            .rule(Rule::Positive),
-        /// `[lo, hi]` of the speed method's v_i.
-        speed_limits "speed_limits": Option<DVec2> = Meta::new()
-            .unit("length/s")
-            .derived("[0.8 v, 1.2 v]")
-            .rule(Rule::Positive),
-        /// Whether news is moved on by its age at the nominal phase rate (false: Paparazzi's).
-        extrapolate "extrapolate": bool = Meta::new().or_name("true"),
-        /// `formation_time_s` waits for every phase error within this.
-        phase_tolerance_rad "phase_tolerance_deg": f64 = Meta::new()
-            .degrees()
-            .or(5.0 * std::f64::consts::PI / 180.0)
-            .rule(Rule::Between(0.0, 180.0)),
-        /// Each vehicle's start, `[x, y, heading_deg]`.
-        starts "starts": Vec<Pose> = Meta::new()
-            .derived("the vehicle's start rotated about the target's start by ς 2π i/N"),
-        /// The radio.
-        radio "radio": RadioSpec = Meta::new().derived("the defaults below"),
-    }
+/// Several vehicles per law on one orbit, spaced in phase (`[formation]`,
+/// maths §12).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize, Fields)]
+#[serde(deny_unknown_fields, default)]
+#[fields(rules = FormationSpec::check_rules)]
+pub struct FormationSpec {
+    /// How many vehicles fly each law (1: the plain flight).
+    #[field(rule(Whole(1.0, MAX_VEHICLES as f64)))]
+    pub vehicles: u64,
+    /// Which vehicles hear which.
+    pub graph: Graph,
+    /// The graph's edges, for `graph = "edges"`.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[field(absent("none (required for graph = \"edges\")"))]
+    pub edges: Vec<Edge>,
+    /// How a vehicle corrects its place.
+    pub method: Method,
+    /// k of the radius method: the orbit widens by k per radian of lead.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[field(
+        unit("length"),
+        rule(NonNegative),
+        absent("r/8 (the DCF flight's k = 10 m/rad at R = 80 m, scaled)")
+    )]
+    pub gain: Option<f64>,
+    /// k_v of the speed method: the airspeed drops by this share of v per radian of lead.
+    #[field(rule(NonNegative))]
+    pub speed_gain: f64,
+    /// `[lo, hi]` of the radius method's r_i.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[field(
+        unit("length"),
+        rule(Positive),
+        absent("[max(1.05 R_min, 0.5 r), 1.5 r]")
+    )]
+    pub radius_limits: Option<DVec2>,
+    /// `[lo, hi]` of the speed method's v_i.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[field(unit("length/s"), rule(Positive), absent("[0.8 v, 1.2 v]"))]
+    pub speed_limits: Option<DVec2>,
+    /// Whether news is moved on by its age at the nominal phase rate (false: Paparazzi's).
+    pub extrapolate: bool,
+    /// `formation_time_s` waits for every phase error within this.
+    #[serde(rename = "phase_tolerance_deg", with = "crate::decl::degrees")]
+    #[field(degrees, rule(Between(0.0, 180.0)))]
+    pub phase_tolerance_rad: f64,
+    /// Each vehicle's start, `[x, y, heading_deg]`.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[field(absent("the vehicle's start rotated about the target's start by ς 2π i/N"))]
+    pub starts: Vec<Pose>,
+    /// The radio.
+    pub radio: RadioSpec,
 }
 
 impl std::default::Default for FormationSpec {
@@ -314,8 +255,8 @@ impl std::default::Default for FormationSpec {
     }
 }
 
-impl crate::decl::Section for FormationSpec {
-    fn check_more(&self, at: &At) -> Result<(), Invalid> {
+impl FormationSpec {
+    fn check_rules(&self, at: &At) -> Result<(), Invalid> {
         let n = self.vehicles;
         for (i, e) in self.edges.iter().enumerate() {
             let item = at.item("edges", i);
@@ -386,7 +327,7 @@ impl FormationSpec {
         if self.vehicles < 2 {
             return Ok(());
         }
-        let shape = s.path.shape;
+        let shape = s.path.kind();
         if shape == crate::field::path::ShapeKind::Line {
             return Err(Invalid::new(
                 at.key("vehicles"),

@@ -7,9 +7,16 @@
 
 use std::fmt;
 
-use crate::decl::{Info, Meta, Rule, Section, Seg, parse_path};
+use crate::decl::{Meta, Rule, Seg, parse_path};
 
 use super::Scenario;
+
+/// The facts about one addressable number (a sweep path, a slider).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Info {
+    /// Its field's declaration.
+    pub meta: Meta,
+}
 
 /// A parameter that is not a field of the file but follows from some.
 pub struct Derived {
@@ -79,7 +86,7 @@ impl Param {
             });
         }
         let segs = parse_path(path).ok_or_else(|| unknown(""))?;
-        Scenario::info_path(&segs).map_err(|why| unknown(&format!(": {why}")))?;
+        crate::decl::info_path::<Scenario>(&segs).map_err(|why| unknown(&format!(": {why}")))?;
         Ok(Self {
             path: path.to_owned(),
             derived: None,
@@ -102,7 +109,9 @@ impl Param {
             Some(i) => Info {
                 meta: DERIVED[i].meta,
             },
-            None => Scenario::info_path(&self.segs()).unwrap_or(Info { meta: Meta::new() }),
+            None => Info {
+                meta: crate::decl::info_path::<Scenario>(&self.segs()).unwrap_or_default(),
+            },
         }
     }
 
@@ -116,8 +125,7 @@ impl Param {
     pub fn get(&self, s: &Scenario) -> Result<f64, String> {
         match self.derived {
             Some(i) => Ok((DERIVED[i].get)(s)),
-            None => s
-                .get_path(&self.segs())
+            None => crate::decl::get_path(s, &self.segs())
                 .map_err(|why| format!("`{self}` {why} in this scenario")),
         }
     }
@@ -130,8 +138,7 @@ impl Param {
                 (DERIVED[i].set)(s, v);
                 Ok(())
             }
-            None => s
-                .set_path(&self.segs(), v)
+            None => crate::decl::set_path(s, &self.segs(), v)
                 .map_err(|why| format!("`{self}` {why} in this scenario")),
         }
     }
@@ -145,8 +152,7 @@ impl fmt::Display for Param {
 
 /// Every parameter path (lists as `[i]`), for messages and the README.
 pub fn all_params() -> Vec<String> {
-    let mut out = Vec::new();
-    Scenario::all_paths("", &mut out);
+    let mut out = crate::decl::all_paths::<Scenario>(true);
     out.extend(DERIVED.iter().map(|d| d.path.to_owned()));
     out
 }
@@ -171,20 +177,16 @@ pub fn sliders() -> Vec<Param> {
 /// its current name and every name it can take.
 pub fn choice(s: &Scenario, path: &str) -> Result<(&'static str, Vec<&'static str>), String> {
     let segs = parse_path(path).ok_or_else(|| format!("`{path}` is not a path"))?;
-    s.choice_path(&segs)
-        .map_err(|why| format!("`{path}` {why}"))
+    crate::decl::choice_path(s, &segs).map_err(|why| format!("`{path}` {why}"))
 }
 
 /// Sets the choice at `path` by name (nothing validated here).
 pub fn set_choice(s: &mut Scenario, path: &str, name: &str) -> Result<(), String> {
     let segs = parse_path(path).ok_or_else(|| format!("`{path}` is not a path"))?;
-    s.set_choice_path(&segs, name)
-        .map_err(|why| format!("`{path}` {why}"))
+    crate::decl::set_choice_path(s, &segs, name).map_err(|why| format!("`{path}` {why}"))
 }
 
 /// Every choice path (lists as `[i]`).
 pub fn choice_paths() -> Vec<String> {
-    let mut out = Vec::new();
-    Scenario::all_choice_paths("", &mut out);
-    out
+    crate::decl::all_paths::<Scenario>(false)
 }

@@ -10,7 +10,9 @@ use std::path::Path;
 
 use glam::DVec2;
 
-use crate::decl::{At, Invalid, Meta, Rule, fmt_num};
+use serde::{Deserialize, Serialize};
+
+use crate::decl::{At, Fields, Invalid, fmt_num};
 use std::sync::Arc;
 
 use crate::field::path::{Path as PathCurve, PathGeometry, ShapeKind};
@@ -82,30 +84,36 @@ impl ScenarioError {
     }
 }
 
-crate::decl::section! {
-    /// The vehicle: a Dubins airplane (maths §5; `[vehicle]`).
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct VehicleConfig, file VehicleFile {
-        /// Airspeed v.
-        speed "speed": f64 = Meta::new()
-            .unit("length/s")
-            .rule(Rule::Positive)
-            .slider("vehicle speed v", 0.1, 20.0, true),
-        /// Turn-rate limit ω_max.
-        turn_rate_max_rad_s "turn_rate_max_deg_s": f64 = Meta::new()
-            .degrees_per_s()
-            .rule(Rule::Positive)
-            .slider("turn-rate limit (°/s)", 1.0, 90.0, true),
-        /// Start position.
-        start "start": DVec2 = Meta::new().unit("length"),
-        /// Start heading, counter-clockwise from +x (east).
-        start_heading_rad "heading_deg": f64 = Meta::new().degrees().or(0.0),
-        /// How the heading follows the command (the seed's is `bang-bang`).
-        heading_mode "heading_mode": HeadingMode = Meta::new().or_name("bang-bang"),
-    }
+/// The vehicle: a Dubins airplane (maths §5; `[vehicle]`).
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize, Fields)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleConfig {
+    /// Airspeed v.
+    #[field(
+        unit("length/s"),
+        rule(Positive),
+        slider("vehicle speed v", 0.1, 20.0, true)
+    )]
+    pub speed: f64,
+    /// Turn-rate limit ω_max.
+    #[serde(rename = "turn_rate_max_deg_s", with = "crate::decl::degrees")]
+    #[field(
+        degrees_per_s,
+        rule(Positive),
+        slider("turn-rate limit (°/s)", 1.0, 90.0, true)
+    )]
+    pub turn_rate_max_rad_s: f64,
+    /// Start position.
+    #[field(unit("length"))]
+    pub start: DVec2,
+    /// Start heading, counter-clockwise from +x (east).
+    #[serde(rename = "heading_deg", with = "crate::decl::degrees", default)]
+    #[field(degrees)]
+    pub start_heading_rad: f64,
+    /// How the heading follows the command (the seed's is `bang-bang`).
+    #[serde(default)]
+    pub heading_mode: HeadingMode,
 }
-
-impl crate::decl::Section for VehicleConfig {}
 
 impl VehicleConfig {
     /// `R_min = v / ω_max`.
@@ -114,25 +122,23 @@ impl VehicleConfig {
     }
 }
 
-crate::decl::section! {
-    /// Constant wind (`[wind]`).
-    #[derive(Clone, Copy, Debug, PartialEq, Default)]
-    pub struct Wind, file WindFile {
-        /// Wind speed.
-        speed "speed": f64 = Meta::new()
-            .unit("length/s")
-            .or(0.0)
-            .rule(Rule::NonNegative)
-            .slider("wind speed", 0.0, 10.0, false),
-        /// The direction the air moves towards, counter-clockwise from +x.
-        direction_rad "direction_deg": f64 = Meta::new()
-            .degrees()
-            .or(0.0)
-            .slider("wind direction (°)", -180.0, 180.0, false),
-    }
+/// Constant wind (`[wind]`).
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize, Fields)]
+#[serde(deny_unknown_fields)]
+pub struct Wind {
+    /// Wind speed.
+    #[serde(default)]
+    #[field(
+        unit("length/s"),
+        rule(NonNegative),
+        slider("wind speed", 0.0, 10.0, false)
+    )]
+    pub speed: f64,
+    /// The direction the air moves towards, counter-clockwise from +x.
+    #[serde(rename = "direction_deg", with = "crate::decl::degrees", default)]
+    #[field(degrees, slider("wind direction (°)", -180.0, 180.0, false))]
+    pub direction_rad: f64,
 }
-
-impl crate::decl::Section for Wind {}
 
 impl Wind {
     /// The wind vector `w`.
@@ -141,73 +147,68 @@ impl Wind {
     }
 }
 
-crate::decl::section! {
-    /// A complete scenario (radians inside, degrees in the file).
-    #[derive(Clone, Debug, PartialEq)]
-    pub struct Scenario, file ScenarioFile {
-        /// Short name, shown in reports.
-        name "name": String = Meta::new().derived("the file's stem"),
-        /// One line on what it shows.
-        description "description": String = Meta::new().or_name(""),
-        /// Fixed time step dt.
-        dt_s "dt_s": f64 = Meta::new().unit("s").rule(Rule::Positive),
-        /// Duration T; the run has N = round(T/dt) steps (at most 1e8).
-        duration_s "duration_s": f64 = Meta::new().unit("s").rule(Rule::Positive),
-        /// Which built-in laws fly, side by side, no repeats.
-        laws "laws": Vec<LawKind> = Meta::new()
-            .derived("a circle: the seed's three; another path: every law that flies it"),
-        /// Tracking band ε of the metrics.
-        epsilon "epsilon": Option<f64> = Meta::new()
-            .unit("length")
-            .derived("0.1 r on a circle; 0.05 × the path's size on another closed or bounded path; 0.1 R_min on a line")
-            .rule(Rule::Positive),
-        /// `peak_abs_error` counts the samples with t_k ≥ this.
-        peak_after_s "peak_after_s": f64 = Meta::new().unit("s").or(0.0).rule(Rule::NonNegative),
-        /// The laws' parameters.
-        guidance "guidance": GuidanceParams = Meta::new(),
-        /// The path the vehicles circle (absent: the circle of radius `standoff_radius`).
-        path "path": PathSpec = Meta::new().derived("a circle"),
-        /// The vehicle.
-        vehicle "vehicle": VehicleConfig = Meta::new(),
-        /// The wind.
-        wind "wind": Wind = Meta::new().derived("none"),
-        /// The target's path (unknown to the guidance).
-        target "target": TargetPath = Meta::new(),
-        /// Obstacles the vehicles must keep out of (maths §4), each with its repulsion.
-        obstacles "obstacles": Vec<Obstacle> = Meta::new().derived("none"),
-        /// A delayed, noisy target estimate for the guidance (absent: the truth).
-        estimate "estimate": Option<EstimateConfig> = Meta::new().derived("the truth"),
-        /// Several vehicles per law, spaced in phase over a radio (absent: one vehicle per law).
-        formation "formation": Option<FormationSpec> = Meta::new().derived("one vehicle per law"),
-    }
+/// A complete scenario (radians inside, degrees in the file).
+#[derive(Clone, Debug, PartialEq, Default, Serialize, Deserialize, Fields)]
+#[serde(deny_unknown_fields)]
+#[fields(rules = Scenario::check_rules)]
+pub struct Scenario {
+    /// Short name, shown in reports.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    #[field(absent("the file's stem"))]
+    pub name: String,
+    /// One line on what it shows.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub description: String,
+    /// Fixed time step dt.
+    #[field(unit("s"), rule(Positive))]
+    pub dt_s: f64,
+    /// Duration T; the run has N = round(T/dt) steps (at most 1e8).
+    #[field(unit("s"), rule(Positive))]
+    pub duration_s: f64,
+    /// Which built-in laws fly, side by side, no repeats.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[field(absent("a circle: the seed's three; another path: every law that flies it"))]
+    pub laws: Vec<LawKind>,
+    /// Tracking band ε of the metrics.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[field(
+        unit("length"),
+        rule(Positive),
+        absent(
+            "0.1 r on a circle; 0.05 × the path's size on another closed or bounded path; 0.1 R_min on a line"
+        )
+    )]
+    pub epsilon: Option<f64>,
+    /// `peak_abs_error` counts the samples with t_k ≥ this.
+    #[serde(default)]
+    #[field(unit("s"), rule(NonNegative))]
+    pub peak_after_s: f64,
+    /// The laws' parameters.
+    #[serde(default)]
+    pub guidance: GuidanceParams,
+    /// The path the vehicles circle (absent: the circle of radius `standoff_radius`).
+    #[serde(default)]
+    pub path: PathSpec,
+    /// The vehicle.
+    pub vehicle: VehicleConfig,
+    /// The wind.
+    #[serde(default)]
+    pub wind: Wind,
+    /// The target's path (unknown to the guidance).
+    pub target: TargetPath,
+    /// Obstacles the vehicles must keep out of (maths §4), each with its repulsion.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub obstacles: Vec<Obstacle>,
+    /// A delayed, noisy target estimate for the guidance (absent: the truth).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub estimate: Option<EstimateConfig>,
+    /// Several vehicles per law, spaced in phase over a radio (absent: one vehicle per law).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub formation: Option<FormationSpec>,
 }
 
-impl crate::decl::Section for Scenario {
-    fn from_file(file: ScenarioFile, at: &At) -> Result<Self, Invalid> {
-        if file.laws.as_ref().is_some_and(Vec::is_empty) {
-            return Err(Invalid::new(
-                at.key("laws"),
-                "[]",
-                "must name at least one law",
-            ));
-        }
-        let mut s = <Self as crate::decl::SectionFields>::read_fields(file, at)?;
-        if s.laws.is_empty() {
-            let shape = s.path.shape;
-            s.laws = if shape == ShapeKind::Circle {
-                LawKind::SEED.to_vec()
-            } else {
-                LawKind::ALL
-                    .iter()
-                    .copied()
-                    .filter(|l| l.flies(shape))
-                    .collect()
-            };
-        }
-        Ok(s)
-    }
-
-    fn check_more(&self, at: &At) -> Result<(), Invalid> {
+impl Scenario {
+    fn check_rules(&self, at: &At) -> Result<(), Invalid> {
         let steps = self.duration_s / self.dt_s;
         let bad = |why: String| {
             Err(Invalid::new(
@@ -226,7 +227,7 @@ impl crate::decl::Section for Scenario {
             .path
             .build(self.guidance.standoff_radius, &at.sub("path"))?;
         super::sanity::check_zero_set(&path, &at.sub("path"))?;
-        let shape = self.path.shape;
+        let shape = self.path.kind();
         for (i, law) in self.laws.iter().enumerate() {
             if !law.flies(shape) {
                 let flies = match law {
@@ -280,7 +281,7 @@ impl Scenario {
     /// `R_min` for a line. (Builds the geometry for a path other than a
     /// circle; a world has it at hand: [`crate::sim::World::geometry`].)
     pub fn path_scale(&self) -> f64 {
-        match (self.path.shape, self.guidance.standoff_radius) {
+        match (self.path.kind(), self.guidance.standoff_radius) {
             (ShapeKind::Circle, Some(r)) => r,
             _ => self
                 .geometry()
@@ -305,7 +306,11 @@ impl Scenario {
     /// `ε` (see [`Scenario::epsilon_on`]; builds the geometry for a path
     /// other than a circle).
     pub fn epsilon(&self) -> f64 {
-        match (self.epsilon, self.path.shape, self.guidance.standoff_radius) {
+        match (
+            self.epsilon,
+            self.path.kind(),
+            self.guidance.standoff_radius,
+        ) {
             (Some(e), _, _) => e,
             (None, ShapeKind::Circle, Some(r)) => 0.1 * r,
             _ => self.epsilon_on(&self.geometry()),
@@ -317,7 +322,7 @@ impl Scenario {
         let geometry = self.geometry();
         FieldConfig {
             guidance: self.guidance,
-            path: (self.path.shape != ShapeKind::Circle).then(|| geometry.path().clone()),
+            path: (self.path.kind() != ShapeKind::Circle).then(|| geometry.path().clone()),
             geometry: Some(geometry),
             vehicle_speed: self.vehicle.speed,
             wind: self.wind.vector(),
@@ -346,7 +351,8 @@ impl Scenario {
         file: &str,
         default_name: &str,
     ) -> Result<Self, ScenarioError> {
-        let mut scenario: Scenario = crate::decl::read_toml(text).map_err(|e| match e {
+        let read = crate::decl::read_toml(text, Self::prepare, PathSpec::file_error);
+        let mut scenario: Scenario = read.map_err(|e| match e {
             crate::decl::ReadError::Syntax(message) => ScenarioError::Syntax {
                 file: file.to_owned(),
                 message,
@@ -356,19 +362,52 @@ impl Scenario {
         if scenario.name.is_empty() {
             scenario.name = default_name.to_owned();
         }
+        scenario.fill_laws();
         scenario.validate(file)?;
         Ok(scenario)
     }
 
+    /// The file's table before serde reads it: `laws = []` refused (absent
+    /// means the default laws), `[path]`'s shape keys put under their tag.
+    pub fn prepare(table: &mut toml::Table) -> Result<(), Invalid> {
+        if table
+            .get("laws")
+            .and_then(toml::Value::as_array)
+            .is_some_and(Vec::is_empty)
+        {
+            return Err(Invalid::new("laws", "[]", "must name at least one law"));
+        }
+        if let Some(toml::Value::Table(path)) = table.get_mut("path") {
+            PathSpec::untag(path);
+        }
+        Ok(())
+    }
+
+    /// No `laws`: on a circle the seed's three, on another path every law
+    /// that flies it.
+    pub fn fill_laws(&mut self) {
+        if self.laws.is_empty() {
+            let shape = self.path.kind();
+            self.laws = if shape == ShapeKind::Circle {
+                LawKind::SEED.to_vec()
+            } else {
+                LawKind::ALL
+                    .iter()
+                    .copied()
+                    .filter(|l| l.flies(shape))
+                    .collect()
+            };
+        }
+    }
+
     /// Checks every value's range; `file` names the source in the error.
     pub fn validate(&self, file: &str) -> Result<(), ScenarioError> {
-        crate::decl::Section::check(self, &At::default())
-            .map_err(|e| ScenarioError::invalid(file, e))
+        crate::decl::check(self, &At::default()).map_err(|e| ScenarioError::invalid(file, e))
     }
 
     /// The scenario as TOML, in the file format (degrees at the edge). Reading
     /// it back gives the same scenario, bit for bit.
     pub fn to_toml_string(&self) -> String {
-        crate::decl::write_toml(self)
+        toml::to_string(self).unwrap_or_default()
     }
 }

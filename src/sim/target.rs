@@ -3,7 +3,6 @@
 
 use glam::DVec2;
 
-use crate::decl::{Meta, Rule};
 use crate::field::TargetState;
 
 /// What the target does after its last leg.
@@ -34,21 +33,31 @@ pub enum AfterLastLeg {
 
 impl crate::choice::Choice for AfterLastLeg {}
 
-crate::decl::section! {
-    /// One leg of the target's path: constant velocity for a while
-    /// (`[[target.legs]]`).
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct Leg, file LegFile {
-        /// Heading, counter-clockwise from +x.
-        heading_rad "heading_deg": f64 = Meta::new().degrees().or(0.0),
-        /// Speed (0 for a still target).
-        speed "speed": f64 = Meta::new().unit("length/s").rule(Rule::NonNegative),
-        /// How long the leg lasts.
-        duration_s "duration_s": f64 = Meta::new().unit("s").rule(Rule::Positive),
-    }
+/// One leg of the target's path: constant velocity for a while
+/// (`[[target.legs]]`).
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Default,
+    serde::Serialize,
+    serde::Deserialize,
+    crate::decl::Fields,
+)]
+#[serde(deny_unknown_fields)]
+pub struct Leg {
+    /// Heading, counter-clockwise from +x.
+    #[serde(rename = "heading_deg", with = "crate::decl::degrees", default)]
+    #[field(degrees)]
+    pub heading_rad: f64,
+    /// Speed (0 for a still target).
+    #[field(unit("length/s"), rule(NonNegative))]
+    pub speed: f64,
+    /// How long the leg lasts.
+    #[field(unit("s"), rule(Positive))]
+    pub duration_s: f64,
 }
-
-impl crate::decl::Section for Leg {}
 
 impl Leg {
     /// The leg's velocity.
@@ -57,21 +66,26 @@ impl Leg {
     }
 }
 
-crate::decl::section! {
-    /// The target's whole path, unknown to the guidance (`[target]`).
-    #[derive(Clone, Debug, PartialEq)]
-    pub struct TargetPath, file TargetFile {
-        /// Position at t = 0.
-        start "start": DVec2 = Meta::new().unit("length").or_point(0.0, 0.0),
-        /// What the target does after its last leg.
-        after_last_leg "after_last_leg": AfterLastLeg = Meta::new().or_name("stop"),
-        /// The legs, flown in order from t = 0 (a still target is one leg of speed 0).
-        legs "legs": Vec<Leg> = Meta::new(),
-    }
+/// The target's whole path, unknown to the guidance (`[target]`).
+#[derive(
+    Clone, Debug, PartialEq, Default, serde::Serialize, serde::Deserialize, crate::decl::Fields,
+)]
+#[serde(deny_unknown_fields)]
+#[fields(rules = TargetPath::check_rules)]
+pub struct TargetPath {
+    /// Position at t = 0.
+    #[serde(default)]
+    #[field(unit("length"))]
+    pub start: DVec2,
+    /// What the target does after its last leg.
+    #[serde(default)]
+    pub after_last_leg: AfterLastLeg,
+    /// The legs, flown in order from t = 0 (a still target is one leg of speed 0).
+    pub legs: Vec<Leg>,
 }
 
-impl crate::decl::Section for TargetPath {
-    fn check_more(&self, at: &crate::decl::At) -> Result<(), crate::decl::Invalid> {
+impl TargetPath {
+    fn check_rules(&self, at: &crate::decl::At) -> Result<(), crate::decl::Invalid> {
         if self.legs.is_empty() {
             return Err(crate::decl::Invalid::new(
                 at.key("legs"),

@@ -165,7 +165,7 @@ impl App {
         } else {
             source.clone()
         };
-        let scenario_phi = scenario.path.phi.clone();
+        let scenario_phi = scenario.path.phi().to_owned();
         let mut settings = settings;
         if let Some(x) = options.sim_speed {
             settings.view.sim_speed = x;

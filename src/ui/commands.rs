@@ -140,18 +140,17 @@ impl App {
                         kept
                     };
                 });
-                self.phi_text = self.scenario.path.phi.clone();
+                self.phi_text = self.scenario.path.phi().to_owned();
                 self.phi_error = None;
             }
             Command::SetPhi(text) => {
                 self.phi_text = text.clone();
                 let mut candidate = self.scenario.clone();
-                candidate.path.phi = text;
+                candidate.path.set_phi(&text);
                 match candidate.validate("the expression box") {
                     Ok(()) => {
                         self.phi_error = None;
-                        let phi = candidate.path.phi;
-                        self.edit(|s| s.path.phi = phi);
+                        self.edit(|s| s.path.set_phi(&text));
                     }
                     Err(e) => self.phi_error = Some(e.to_string()),
                 }
@@ -311,7 +310,7 @@ impl App {
     fn load(&mut self, s: Scenario, source: String) {
         self.message = Some((false, format!("loaded {}", s.name)));
         self.base_legs = s.target.legs.clone();
-        self.phi_text = s.path.phi.clone();
+        self.phi_text = s.path.phi().to_owned();
         self.phi_error = None;
         self.scenario = s;
         self.source = source;

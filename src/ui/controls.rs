@@ -253,7 +253,7 @@ pub fn show(
         let guidance = |p: &str| p.starts_with("guidance.");
         let on_path = |p: &str| p.starts_with("path.");
         section(ui, "Path", |ui| {
-            let now = s.path.shape;
+            let now = s.path.kind();
             let mut picked = now;
             egui::ComboBox::from_label("shape")
                 .selected_text(now.name())
@@ -315,7 +315,7 @@ pub fn show(
                 for law in LawKind::ALL
                     .iter()
                     .copied()
-                    .filter(|l| l.flies(s.path.shape))
+                    .filter(|l| l.flies(s.path.kind()))
                 {
                     let flown = s.laws.contains(&law);
                     let mut on = flown;

@@ -19,7 +19,7 @@ fn picker_sliders_and_expression_box() {
     app_support::pause(&mut h);
     // The picker is in the panel, a circle now.
     assert!(h.query_by_label("shape").is_some(), "no shape picker");
-    assert_eq!(h.state().scenario().path.shape, ShapeKind::Circle);
+    assert_eq!(h.state().scenario().path.kind(), ShapeKind::Circle);
     assert!(
         h.query_by_role_and_label(accesskit::Role::Slider, "path a")
             .is_none()
@@ -36,8 +36,16 @@ fn picker_sliders_and_expression_box() {
     h.state_mut().apply(Command::SetShape(ShapeKind::Ellipse));
     h.run_steps(3);
     let s = h.state().scenario().clone();
-    assert_eq!(s.path.shape, ShapeKind::Ellipse);
-    assert_eq!((s.path.a, s.path.b), (Some(1.5 * r), Some(r)));
+    assert_eq!(s.path.kind(), ShapeKind::Ellipse);
+    let key = |s: &circumnav::sim::Scenario, k: &str| {
+        circumnav::sim::params::Param::parse(k)
+            .and_then(|p| p.get(s))
+            .ok()
+    };
+    assert_eq!(
+        (key(&s, "path.a"), key(&s, "path.b")),
+        (Some(1.5 * r), Some(r))
+    );
     assert_eq!(
         s.guidance.standoff_radius, None,
         "no ignored-radius warning"
@@ -59,7 +67,7 @@ fn picker_sliders_and_expression_box() {
     h.get_by_role_and_label(accesskit::Role::Slider, "path a")
         .set_value_accesskit(20.0);
     h.run_steps(3);
-    assert_eq!(h.state().scenario().path.a, Some(20.0));
+    assert_eq!(key(h.state().scenario(), "path.a"), Some(20.0));
     assert!(on_ellipse(&h, 20.0));
     assert!(
         h.query_by_role_and_label(accesskit::Role::Slider, "path n")
@@ -70,7 +78,7 @@ fn picker_sliders_and_expression_box() {
     h.state_mut()
         .apply(Command::SetShape(ShapeKind::Expression));
     h.run_steps(3);
-    let phi = h.state().scenario().path.phi.clone();
+    let phi = h.state().scenario().path.phi().to_owned();
     assert!(phi.starts_with("x^2 + y^2 - "), "{phi}");
     let boxes_with = |h: &egui_kittest::Harness<'static, circumnav::ui::App>, v: &str| {
         h.get_all_by_role(accesskit::Role::TextInput)
@@ -83,7 +91,7 @@ fn picker_sliders_and_expression_box() {
     h.state_mut()
         .apply(Command::SetPhi("x^2/900 + y^2/100 - 1".to_owned()));
     h.run_steps(3);
-    assert_eq!(h.state().scenario().path.phi, "x^2/900 + y^2/100 - 1");
+    assert_eq!(h.state().scenario().path.phi(), "x^2/900 + y^2/100 - 1");
     assert!(
         h.state()
             .world()
@@ -113,7 +121,7 @@ fn picker_sliders_and_expression_box() {
         1,
         "the box keeps what was typed"
     );
-    assert_eq!(h.state().scenario().path.phi, "x^2/900 + y^2/100 - 1");
+    assert_eq!(h.state().scenario().path.phi(), "x^2/900 + y^2/100 - 1");
     let shown = h.query_by_label_contains("column");
     assert!(shown.is_some(), "no error with its column in the panel");
     assert!(

@@ -3,9 +3,6 @@
 //! scenario and a flight with no NaN and no panic.
 
 use crate::app_support;
-use circumnav::choice::Choice as _;
-
-use circumnav::field::path::ShapeKind;
 
 use circumnav::sim::params::sliders;
 use circumnav::ui::{Command, Param};
@@ -35,14 +32,17 @@ fn each_slider_at_each_end() {
             panic!("{p} has no slider")
         };
         // A shape's own parameter: on that shape (the first it belongs to).
-        let shape = p.info().meta.only_for.first().map(|name| {
-            ShapeKind::from_name(name).unwrap_or_else(|| panic!("{p}: no shape {name}"))
+        let name = p.to_string();
+        let shape = name.strip_prefix("path.").and_then(|key| {
+            circumnav::sim::path::PathSpec::shapes_with(key)
+                .first()
+                .copied()
         });
         for end in [r.lo, r.hi] {
             h.state_mut().apply(Command::Reset);
             if let Some(kind) = shape {
                 h.state_mut().apply(Command::SetShape(kind));
-                assert_eq!(h.state().scenario().path.shape, kind, "{p}");
+                assert_eq!(h.state().scenario().path.kind(), kind, "{p}");
             }
             h.state_mut().apply(Command::SetParam(p.clone(), end));
             let s = h.state().scenario().clone();

@@ -316,7 +316,7 @@ fn the_docs_example_scenarios_load_and_fly() {
         let path = dir.join(format!("{name}.toml"));
         let s = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
         assert!(feasibility_warnings(&s).is_empty(), "{name}");
-        shapes.push(s.path.shape.name());
+        shapes.push(s.path.kind().name());
         let mut w = World::new(&s);
         w.run_to_end();
         let eps = s.epsilon();

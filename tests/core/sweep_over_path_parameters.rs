@@ -32,7 +32,10 @@ fn shape_parameters_sweep_and_each_row_is_its_own_run() {
     assert_eq!(results.len(), 4);
     for r in &results {
         let s = sweep.scenario(r.index).unwrap_or_else(|e| panic!("{e}"));
-        assert_eq!(s.path.a, Some(r.values[0]));
+        assert_eq!(
+            circumnav::sim::params::Param::parse("path.a").and_then(|p| p.get(&s)),
+            Ok(r.values[0])
+        );
         // Degrees at the file's edge, radians inside.
         assert_eq!(s.path.orientation_rad, r.values[1].to_radians());
         let mut w = World::new(&s);

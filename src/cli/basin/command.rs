@@ -166,10 +166,10 @@ pub fn run_basin(
                 "--law {law} is given twice: each law flies once"
             )));
         }
-        if !law.flies(s.path.shape) {
+        if !law.flies(s.path.kind()) {
             return Err(BasinCommandError::Input(format!(
                 "--law {law}: does not fly the scenario's path (a {})",
-                s.path.shape.name()
+                s.path.kind().name()
             )));
         }
     }
@@ -252,11 +252,11 @@ pub fn run_basin(
 /// extent, at the target's state at t = 0.
 pub fn run_singular(args: &SingularArgs) -> Result<Vec<SingularPoint>, BasinCommandError> {
     let s = load(&args.scenario, None)?;
-    if !args.law.flies(s.path.shape) {
+    if !args.law.flies(s.path.kind()) {
         return Err(BasinCommandError::Input(format!(
             "--law {}: does not fly the scenario's path (a {})",
             args.law,
-            s.path.shape.name()
+            s.path.kind().name()
         )));
     }
     if !matches!(args.part, Part::Law | Part::Total) {

@@ -175,7 +175,7 @@ fn check(args: &FieldArgs) -> Result<CheckedField, FieldError> {
             .unwrap_or(LawKind::GvfNormalized);
         (Some(law), Some(part_for(law)?))
     };
-    let shape = loaded.scenario.path.shape;
+    let shape = loaded.scenario.path.kind();
     if let Some(law) = law.filter(|l| !l.flies(shape)) {
         let flies: Vec<&str> = LawKind::ALL
             .iter()
