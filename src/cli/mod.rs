@@ -140,9 +140,19 @@ impl Failure {
         self.code
     }
 
-    /// Says why on stderr and gives the exit code.
+    /// Says why on stderr and gives the exit code: the error and each
+    /// cause its own message does not already say (a sweep's base scenario
+    /// error is said once, not twice).
     pub fn report(&self) -> ExitCode {
-        eprintln!("error: {:#}", self.error);
+        let mut message = self.error.to_string();
+        for cause in self.error.chain().skip(1) {
+            let cause = cause.to_string();
+            if !message.contains(&cause) {
+                message.push_str(": ");
+                message.push_str(&cause);
+            }
+        }
+        eprintln!("error: {message}");
         ExitCode::from(self.code)
     }
 }

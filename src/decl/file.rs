@@ -6,15 +6,6 @@ use serde::de::DeserializeOwned;
 
 use super::{Decl, Fields, Invalid, Node, Seg, describe, parse_path};
 
-/// Why a file could not be read into a section.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum ReadError {
-    /// Not TOML: the parser's message, with line and column.
-    Syntax(String),
-    /// A field is missing, unknown, of the wrong type or out of range.
-    Invalid(Invalid),
-}
-
 /// A TOML document with the places of its keys and values, for messages.
 pub struct Source<'t> {
     text: &'t str,
@@ -113,64 +104,60 @@ pub fn read_table<S: DeserializeOwned + Fields + Default>(
     prefix: &str,
     rename: impl Fn(&str, &str) -> (String, Option<String>),
 ) -> Result<S, Invalid> {
-    serde_path_to_error::deserialize(toml::Value::Table(table)).map_err(|e| {
-        let serde_path = e.path().to_string();
-        let serde_path = if serde_path == "." {
-            String::new()
-        } else {
-            serde_path
-        };
-        let message = e.into_inner().message().trim_end().to_owned();
-        let message = message.as_str();
-        // Keys named in the message: `unknown field `x``, `missing field `x``.
-        let named = |what: &str| {
-            message
-                .strip_prefix(what)
-                .and_then(|r| r.strip_prefix('`'))
-                .and_then(|r| r.split('`').next())
-                .map(str::to_owned)
-        };
-        let (unknown, missing) = (named("unknown field "), named("missing field "));
-        let mut path = serde_path.clone();
-        if let Some(k) = unknown.as_ref().or(missing.as_ref())
-            && path.rsplit('.').next() != Some(k.as_str())
-        {
-            path = super::At(path).key(k);
-        }
-        let (path, renamed_reason) = rename(&path, message);
-        let value = lookup(shown, &path).map_or_else(|| "(missing)".to_owned(), describe);
-        let mut reason =
-            renamed_reason.unwrap_or_else(|| match message.split_once(", expected ") {
-                _ if missing.is_some() => format!("required: {}", doc_at::<S>(&path)),
-                // Whole-number keys: say what the file needs.
-                Some((found, "i64" | "u64")) if found.starts_with("invalid type") => {
-                    "expected a whole number".to_owned()
-                }
-                Some((found, want)) if found.starts_with("invalid type") => {
-                    format!("expected {want}")
-                }
-                _ => message.to_owned(),
-            });
-        let full = super::At(prefix.to_owned()).key(&path);
-        if let Some((line, col)) = source.line_col(&full) {
-            reason.push_str(&format!(" (line {line}, column {col})"));
-        }
-        Invalid::new(full, value, reason)
-    })
+    serde_path_to_error::deserialize(toml::Value::Table(table))
+        .map_err(|e| serde_error(e, shown, source, prefix, rename, doc_at::<S>))
 }
 
-/// Reads TOML text into a section of type `S`; `prepare` may rewrite the
-/// parsed table first, and `rename` maps error paths back (see
-/// [`read_table`]). Rules are not checked here ([`super::check`]).
-pub fn read_toml<S: DeserializeOwned + Fields + Default>(
-    text: &str,
-    prepare: impl FnOnce(&mut toml::Table) -> Result<(), Invalid>,
+/// A serde error as an [`Invalid`]: the key path relative to `prefix` (an
+/// unknown or missing key included), the value found in `shown`, what was
+/// expected (`doc` gives a missing key's doc line) and the line in `source`.
+pub fn serde_error(
+    e: serde_path_to_error::Error<toml::de::Error>,
+    shown: &toml::Table,
+    source: &Source<'_>,
+    prefix: &str,
     rename: impl Fn(&str, &str) -> (String, Option<String>),
-) -> Result<S, ReadError> {
-    let mut table: toml::Table = text
-        .parse()
-        .map_err(|e: toml::de::Error| ReadError::Syntax(e.to_string().trim_end().to_owned()))?;
-    let shown = table.clone();
-    prepare(&mut table).map_err(ReadError::Invalid)?;
-    read_table(table, &shown, &Source::new(text), "", rename).map_err(ReadError::Invalid)
+    doc: impl Fn(&str) -> String,
+) -> Invalid {
+    let serde_path = e.path().to_string();
+    let serde_path = if serde_path == "." {
+        String::new()
+    } else {
+        serde_path
+    };
+    let message = e.into_inner().message().trim_end().to_owned();
+    let message = message.as_str();
+    // Keys named in the message: `unknown field `x``, `missing field `x``.
+    let named = |what: &str| {
+        message
+            .strip_prefix(what)
+            .and_then(|r| r.strip_prefix('`'))
+            .and_then(|r| r.split('`').next())
+            .map(str::to_owned)
+    };
+    let (unknown, missing) = (named("unknown field "), named("missing field "));
+    let mut path = serde_path;
+    if let Some(k) = unknown.as_ref().or(missing.as_ref())
+        && path.rsplit('.').next() != Some(k.as_str())
+    {
+        path = super::At(path).key(k);
+    }
+    let (path, renamed_reason) = rename(&path, message);
+    let value = lookup(shown, &path).map_or_else(|| "(missing)".to_owned(), describe);
+    let mut reason = renamed_reason.unwrap_or_else(|| match message.split_once(", expected ") {
+        _ if missing.is_some() => match doc(&path) {
+            d if d.is_empty() => "required".to_owned(),
+            d => format!("required: {d}"),
+        },
+        // Whole-number keys: say what the file needs.
+        Some((found, "i64" | "u64")) if found.starts_with("invalid type") => {
+            "expected a whole number".to_owned()
+        }
+        Some((found, want)) if found.starts_with("invalid type") => format!("expected {want}"),
+        _ => message.to_owned(),
+    });
+    if let Some((line, col)) = source.line_col(&super::At(prefix.to_owned()).key(&path)) {
+        reason.push_str(&format!(" (line {line}, column {col})"));
+    }
+    Invalid::new(path, value, reason)
 }

@@ -351,14 +351,36 @@ impl Scenario {
         file: &str,
         default_name: &str,
     ) -> Result<Self, ScenarioError> {
-        let read = crate::decl::read_toml(text, Self::prepare, PathSpec::file_error);
-        let mut scenario: Scenario = read.map_err(|e| match e {
-            crate::decl::ReadError::Syntax(message) => ScenarioError::Syntax {
-                file: file.to_owned(),
-                message,
-            },
-            crate::decl::ReadError::Invalid(e) => ScenarioError::invalid(file, e),
-        })?;
+        let table: toml::Table =
+            text.parse()
+                .map_err(|e: toml::de::Error| ScenarioError::Syntax {
+                    file: file.to_owned(),
+                    message: e.to_string().trim_end().to_owned(),
+                })?;
+        Self::from_table(
+            table,
+            &crate::decl::Source::new(text),
+            "",
+            file,
+            default_name,
+        )
+    }
+
+    /// A scenario from its parsed table (`source` is the text it sits in,
+    /// at `prefix`: a sweep file's `[base]`), named `default_name` when it
+    /// has no `name`.
+    pub fn from_table(
+        mut table: toml::Table,
+        source: &crate::decl::Source<'_>,
+        prefix: &str,
+        file: &str,
+        default_name: &str,
+    ) -> Result<Self, ScenarioError> {
+        let shown = table.clone();
+        Self::prepare(&mut table).map_err(|e| ScenarioError::invalid(file, e))?;
+        let mut scenario: Scenario =
+            crate::decl::read_table(table, &shown, source, prefix, PathSpec::file_error)
+                .map_err(|e| ScenarioError::invalid(file, e))?;
         if scenario.name.is_empty() {
             scenario.name = default_name.to_owned();
         }

@@ -294,29 +294,11 @@ fn num(v: &toml::Value) -> Option<f64> {
     }
 }
 
-fn check_keys(file: &str, at: &str, t: &toml::Table, allowed: &[&str]) -> Result<(), SweepError> {
-    let mut keys: Vec<&String> = t.keys().collect();
-    keys.sort();
-    for k in keys {
-        if !allowed.contains(&k.as_str()) {
-            return Err(invalid(
-                file,
-                if at.is_empty() {
-                    k.clone()
-                } else {
-                    format!("{at}.{k}")
-                },
-                format!("unknown field (expected one of: {})", allowed.join(", ")),
-            ));
-        }
-    }
-    Ok(())
-}
-
 /// Values of an axis: a list, or `{start, stop, count, scale}` with both ends
 /// included (a `seed` axis may give `{start, count}`: consecutive integers).
 fn axis_values(
     file: &str,
+    text: &str,
     at: &str,
     v: &toml::Value,
     param: &Swept,
@@ -337,22 +319,8 @@ fn axis_values(
             })
             .collect::<Result<Vec<f64>, _>>()?,
         toml::Value::Table(t) => {
-            check_keys(file, &field, t, &["start", "stop", "count", "scale"])?;
-            let get = |k: &str| -> Result<Option<f64>, SweepError> {
-                t.get(k)
-                    .map(|x| {
-                        num(x).ok_or_else(|| {
-                            invalid(
-                                file,
-                                format!("{field}.{k}"),
-                                format!("expected a number, found {}", describe(x)),
-                            )
-                        })
-                    })
-                    .transpose()
-            };
-            let count =
-                get("count")?.ok_or_else(|| invalid(file, format!("{field}.count"), "required"))?;
+            let r: RangeFile = typed(file, text, &field, t.clone())?;
+            let (count, start) = (r.count, r.start);
             if !(count >= 1.0 && count.fract() == 0.0 && count <= 1e6) {
                 return Err(invalid(
                     file,
@@ -361,24 +329,12 @@ fn axis_values(
                 ));
             }
             let count = count as usize;
-            let start =
-                get("start")?.ok_or_else(|| invalid(file, format!("{field}.start"), "required"))?;
-            let scale = match t.get("scale") {
-                None => "linear",
-                Some(toml::Value::String(s)) if s == "linear" || s == "log" => s.as_str(),
-                Some(x) => {
-                    return Err(invalid(
-                        file,
-                        format!("{field}.scale"),
-                        format!("{}: expected \"linear\" or \"log\"", describe(x)),
-                    ));
-                }
-            };
-            match get("stop")? {
+            let log = r.scale == Scale::Log;
+            match r.stop {
                 None if *param == Swept::Seed => (0..count).map(|i| start + i as f64).collect(),
                 None => return Err(invalid(file, format!("{field}.stop"), "required")),
                 Some(stop) => {
-                    if scale == "log" && !(start > 0.0 && stop > 0.0) {
+                    if log && !(start > 0.0 && stop > 0.0) {
                         return Err(invalid(
                             file,
                             field.clone(),
@@ -399,7 +355,7 @@ fn axis_values(
                                 start
                             } else if i == count - 1 {
                                 stop
-                            } else if scale == "log" {
+                            } else if log {
                                 (start.ln() + f * (stop.ln() - start.ln())).exp()
                             } else {
                                 start + f * (stop - start)
@@ -448,6 +404,146 @@ fn axis_values(
     Ok(values)
 }
 
+/// A sweep file as serde reads it (unknown keys refused; the values and
+/// ranges are checked by [`Sweep::from_toml_str`]).
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SweepFile {
+    name: Option<String>,
+    #[serde(default)]
+    description: String,
+    base: BaseFile,
+    laws: Option<Vec<LawKind>>,
+    metric: Option<String>,
+    axes: Vec<AxisFile>,
+    #[serde(default)]
+    links: Vec<LinkFile>,
+    random_target: Option<RandomTargetFile>,
+}
+
+/// `base`: a preset's name, a scenario file, or the scenario inline.
+#[derive(serde::Deserialize)]
+#[serde(
+    untagged,
+    expecting = "a preset name, a scenario path, or an inline [base] table"
+)]
+enum BaseFile {
+    Named(String),
+    Inline(toml::Table),
+}
+
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct AxisFile {
+    param: String,
+    values: toml::Value,
+}
+
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LinkFile {
+    param: String,
+    from: String,
+    #[serde(default = "crate::decl::one")]
+    scale: f64,
+    #[serde(default)]
+    offset: f64,
+}
+
+/// A number, or a range `[lo, hi]`.
+#[derive(Clone, Copy, serde::Deserialize)]
+#[serde(untagged, expecting = "a number or [lo, hi]")]
+enum Span {
+    One(f64),
+    Two(f64, f64),
+}
+
+impl Span {
+    fn range(self) -> [f64; 2] {
+        match self {
+            Self::One(x) => [x, x],
+            Self::Two(lo, hi) => [lo, hi],
+        }
+    }
+}
+
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RandomTargetFile {
+    #[serde(default = "RandomTargetFile::default_legs")]
+    legs: u64,
+    #[serde(default = "RandomTargetFile::default_speed")]
+    speed: Span,
+    #[serde(default = "RandomTargetFile::default_heading")]
+    heading_deg: Span,
+    #[serde(default = "RandomTargetFile::default_duration")]
+    duration_s: Span,
+    #[serde(default)]
+    after_last_leg: AfterLastLeg,
+}
+
+impl RandomTargetFile {
+    fn default_legs() -> u64 {
+        4
+    }
+    fn default_speed() -> Span {
+        Span::One(0.2)
+    }
+    fn default_heading() -> Span {
+        Span::Two(-180.0, 180.0)
+    }
+    fn default_duration() -> Span {
+        Span::Two(20.0, 80.0)
+    }
+}
+
+/// `{start, stop, count, scale}`: `count` values from `start` to `stop`.
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RangeFile {
+    start: f64,
+    stop: Option<f64>,
+    count: f64,
+    #[serde(default)]
+    scale: Scale,
+}
+
+/// How a range's values are spaced.
+#[derive(Clone, Copy, Default, PartialEq, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+enum Scale {
+    #[default]
+    Linear,
+    Log,
+}
+
+/// Reads a part of the sweep file by serde, its errors placed in `text`
+/// (`at` is its key path there).
+fn typed<T: serde::de::DeserializeOwned>(
+    file: &str,
+    text: &str,
+    at: &str,
+    table: toml::Table,
+) -> Result<T, SweepError> {
+    serde_path_to_error::deserialize(toml::Value::Table(table.clone())).map_err(|e| {
+        let source = crate::decl::Source::new(text);
+        let e = crate::decl::serde_error(
+            e,
+            &table,
+            &source,
+            at,
+            |p, _| (p.to_owned(), None),
+            |_| String::new(),
+        );
+        let message = if e.reason.starts_with("unknown field") || e.value == "(missing)" {
+            e.reason
+        } else {
+            format!("{}: {}", e.value, e.reason)
+        };
+        invalid(file, crate::decl::At(at.to_owned()).key(&e.field), message)
+    })
+}
+
 impl Sweep {
     /// Parses sweep TOML; `dir` resolves a relative `base` path.
     pub fn from_toml_str(
@@ -463,102 +559,33 @@ impl Sweep {
                 format!("not valid TOML: {}", e.to_string().trim_end()),
             )
         })?;
-        check_keys(
-            file,
-            "",
-            &root,
-            &[
-                "name",
-                "description",
-                "base",
-                "laws",
-                "metric",
-                "axes",
-                "links",
-                "random_target",
-            ],
-        )?;
-        let string = |k: &str| -> Result<Option<String>, SweepError> {
-            match root.get(k) {
-                None => Ok(None),
-                Some(toml::Value::String(s)) => Ok(Some(s.clone())),
-                Some(v) => Err(invalid(
-                    file,
-                    k,
-                    format!("expected a string, found {}", describe(v)),
-                )),
-            }
+        let f: SweepFile = typed(file, text, "", root)?;
+        let source = crate::decl::Source::new(text);
+        let name = f.name.unwrap_or_else(|| default_name.to_owned());
+        let description = f.description;
+        let base_err = |source| SweepError::Base {
+            file: file.to_owned(),
+            source: Box::new(source),
         };
-        let name = string("name")?.unwrap_or_else(|| default_name.to_owned());
-        let description = string("description")?.unwrap_or_default();
-        let mut base = match root.get("base") {
-            None => {
-                return Err(invalid(
-                    file,
-                    "base",
-                    "required: a preset name, a scenario path, or an inline [base] table",
-                ));
-            }
-            Some(toml::Value::String(s)) => {
-                let candidate = dir.map(|d| d.join(s)).filter(|p| p.exists());
+        let mut base = match f.base {
+            BaseFile::Named(s) => {
+                let candidate = dir.map(|d| d.join(&s)).filter(|p| p.exists());
                 let arg = candidate
                     .as_deref()
                     .map(|p| p.display().to_string())
-                    .unwrap_or_else(|| s.clone());
-                presets::load_scenario(&arg)
-                    .map_err(|source| SweepError::Base {
-                        file: file.to_owned(),
-                        source: Box::new(source),
-                    })?
-                    .scenario
+                    .unwrap_or(s);
+                presets::load_scenario(&arg).map_err(base_err)?.scenario
             }
-            Some(toml::Value::Table(t)) => {
-                let text = toml::to_string(t).unwrap_or_default();
-                Scenario::from_toml_str(&text, &format!("{file} [base]"), &name).map_err(
-                    |source| SweepError::Base {
-                        file: file.to_owned(),
-                        source: Box::new(source),
-                    },
-                )?
-            }
-            Some(v) => {
-                return Err(invalid(
-                    file,
-                    "base",
-                    format!("expected a string or a table, found {}", describe(v)),
-                ));
+            BaseFile::Inline(t) => {
+                Scenario::from_table(t, &source, "base", &format!("{file} [base]"), &name)
+                    .map_err(base_err)?
             }
         };
-        if let Some(v) = root.get("laws") {
-            let toml::Value::Array(a) = v else {
-                return Err(invalid(
-                    file,
-                    "laws",
-                    format!("expected a list of law names, found {}", describe(v)),
-                ));
-            };
-            base.laws = a
-                .iter()
-                .enumerate()
-                .map(|(i, x)| {
-                    x.as_str().and_then(LawKind::from_name).ok_or_else(|| {
-                        invalid(
-                            file,
-                            format!("laws[{i}]"),
-                            format!(
-                                "{}: expected one of gvf-sum, gvf-normalized, lyapunov",
-                                describe(x)
-                            ),
-                        )
-                    })
-                })
-                .collect::<Result<_, _>>()?;
-            base.validate(file).map_err(|source| SweepError::Base {
-                file: file.to_owned(),
-                source: Box::new(source),
-            })?;
+        if let Some(laws) = f.laws {
+            base.laws = laws;
+            base.validate(file).map_err(base_err)?;
         }
-        let metric = string("metric")?.unwrap_or_else(|| "steady_rms_error".to_owned());
+        let metric = f.metric.unwrap_or_else(|| "steady_rms_error".to_owned());
         if !is_metric(&metric) {
             return Err(invalid(
                 file,
@@ -569,51 +596,23 @@ impl Sweep {
                 ),
             ));
         }
-
-        let axes_v = match root.get("axes") {
-            Some(toml::Value::Array(a)) => a,
-            Some(v) => {
-                return Err(invalid(
-                    file,
-                    "axes",
-                    format!("expected [[axes]] tables, found {}", describe(v)),
-                ));
-            }
-            None => return Err(invalid(file, "axes", "required: one or two [[axes]]")),
-        };
-        if axes_v.is_empty() || axes_v.len() > 2 {
+        if f.axes.is_empty() || f.axes.len() > 2 {
             return Err(invalid(
                 file,
                 "axes",
-                format!("has {} axes: a sweep has one or two", axes_v.len()),
+                format!("has {} axes: a sweep has one or two", f.axes.len()),
             ));
         }
         let mut axes = Vec::new();
-        for (i, a) in axes_v.iter().enumerate() {
+        for (i, a) in f.axes.iter().enumerate() {
             let at = format!("axes[{i}]");
-            let toml::Value::Table(t) = a else {
-                return Err(invalid(file, at, "expected a table"));
-            };
-            check_keys(file, &at, t, &["param", "values"])?;
-            let pname = t.get("param").and_then(|v| v.as_str()).ok_or_else(|| {
-                invalid(
-                    file,
-                    format!("{at}.param"),
-                    "required: the parameter's path",
-                )
-            })?;
-            let param = Swept::parse(pname).map_err(|m| invalid(file, format!("{at}.param"), m))?;
+            let param =
+                Swept::parse(&a.param).map_err(|m| invalid(file, format!("{at}.param"), m))?;
             if let Swept::Param(p) = &param {
                 p.check(&base)
                     .map_err(|m| invalid(file, format!("{at}.param"), m))?;
             }
-            let values = axis_values(
-                file,
-                &at,
-                t.get("values")
-                    .ok_or_else(|| invalid(file, format!("{at}.values"), "required"))?,
-                &param,
-            )?;
+            let values = axis_values(file, text, &at, &a.values, &param)?;
             axes.push(Axis { param, values });
         }
         let points: f64 = axes.iter().map(|a| a.values.len() as f64).product();
@@ -633,131 +632,72 @@ impl Sweep {
         }
 
         let mut links = Vec::new();
-        if let Some(v) = root.get("links") {
-            let toml::Value::Array(a) = v else {
-                return Err(invalid(file, "links", "expected [[links]] tables"));
+        for (i, l) in f.links.iter().enumerate() {
+            let at = format!("links[{i}]");
+            let p = |k: &str, s: &str| -> Result<Param, SweepError> {
+                let p = Param::parse(s).map_err(|m| invalid(file, format!("{at}.{k}"), m))?;
+                p.check(&base)
+                    .map_err(|m| invalid(file, format!("{at}.{k}"), m))?;
+                Ok(p)
             };
-            for (i, l) in a.iter().enumerate() {
-                let at = format!("links[{i}]");
-                let toml::Value::Table(t) = l else {
-                    return Err(invalid(file, at, "expected a table"));
-                };
-                check_keys(file, &at, t, &["param", "from", "scale", "offset"])?;
-                let p = |k: &str| -> Result<Param, SweepError> {
-                    let s = t.get(k).and_then(|v| v.as_str()).ok_or_else(|| {
-                        invalid(file, format!("{at}.{k}"), "required: a parameter path")
-                    })?;
-                    let p = Param::parse(s).map_err(|m| invalid(file, format!("{at}.{k}"), m))?;
-                    p.check(&base)
-                        .map_err(|m| invalid(file, format!("{at}.{k}"), m))?;
-                    Ok(p)
-                };
-                let f = |k: &str, d: f64| -> Result<f64, SweepError> {
-                    t.get(k).map_or(Ok(d), |v| {
-                        num(v).filter(|x| x.is_finite()).ok_or_else(|| {
-                            invalid(
-                                file,
-                                format!("{at}.{k}"),
-                                format!("{}: expected a finite number", describe(v)),
-                            )
-                        })
-                    })
-                };
-                links.push(Link {
-                    param: p("param")?,
-                    from: p("from")?,
-                    scale: f("scale", 1.0)?,
-                    offset: f("offset", 0.0)?,
-                });
+            for (k, v) in [("scale", l.scale), ("offset", l.offset)] {
+                if !v.is_finite() {
+                    return Err(invalid(
+                        file,
+                        format!("{at}.{k}"),
+                        format!("{}: expected a finite number", fmt_num(v)),
+                    ));
+                }
             }
+            links.push(Link {
+                param: p("param", &l.param)?,
+                from: p("from", &l.from)?,
+                scale: l.scale,
+                offset: l.offset,
+            });
         }
 
-        let random_target = match root.get("random_target") {
+        let random_target = match f.random_target {
             None => None,
-            Some(toml::Value::Table(t)) => {
+            Some(t) => {
                 let at = "random_target";
-                check_keys(
-                    file,
-                    at,
-                    t,
-                    &[
-                        "legs",
-                        "speed",
-                        "heading_deg",
-                        "duration_s",
-                        "after_last_leg",
-                    ],
-                )?;
-                let range = |k: &str, d: [f64; 2]| -> Result<[f64; 2], SweepError> {
-                    match t.get(k) {
-                        None => Ok(d),
-                        Some(v) => {
-                            if let Some(x) = num(v) {
-                                return Ok([x, x]);
-                            }
-                            match v
-                                .as_array()
-                                .map(|a| a.iter().filter_map(num).collect::<Vec<_>>())
-                            {
-                                Some(r)
-                                    if r.len() == 2
-                                        && r[0] <= r[1]
-                                        && r.iter().all(|x| x.is_finite()) =>
-                                {
-                                    Ok([r[0], r[1]])
-                                }
-                                _ => Err(invalid(
-                                    file,
-                                    format!("{at}.{k}"),
-                                    format!(
-                                        "{}: expected a number or [lo, hi] with lo ≤ hi",
-                                        describe(v)
-                                    ),
-                                )),
-                            }
-                        }
-                    }
-                };
-                let legs = match t.get("legs") {
-                    None => 4,
-                    Some(toml::Value::Integer(n)) if (1..=1000).contains(n) => *n as usize,
-                    Some(v) => {
+                if !(1..=1000).contains(&t.legs) {
+                    return Err(invalid(
+                        file,
+                        format!("{at}.legs"),
+                        format!("{}: expected a whole number from 1 to 1000", t.legs),
+                    ));
+                }
+                for (k, span) in [
+                    ("speed", t.speed),
+                    ("heading_deg", t.heading_deg),
+                    ("duration_s", t.duration_s),
+                ] {
+                    let [lo, hi] = span.range();
+                    if !(lo <= hi && lo.is_finite() && hi.is_finite()) {
                         return Err(invalid(
                             file,
-                            format!("{at}.legs"),
-                            format!("{}: expected a whole number from 1 to 1000", describe(v)),
+                            format!("{at}.{k}"),
+                            format!(
+                                "[{}, {}]: expected a number or [lo, hi] with lo ≤ hi",
+                                fmt_num(lo),
+                                fmt_num(hi)
+                            ),
                         ));
                     }
-                };
-                let heading = range("heading_deg", [-180.0, 180.0])?;
-                let after_last_leg = match t.get("after_last_leg").and_then(|v| v.as_str()) {
-                    None => AfterLastLeg::Stop,
-                    Some(s) => AfterLastLeg::from_name(s).ok_or_else(|| {
-                        invalid(
-                            file,
-                            format!("{at}.after_last_leg"),
-                            format!("\"{s}\": expected stop or hold"),
-                        )
-                    })?,
-                };
+                }
+                let heading = t.heading_deg.range();
                 let rt = RandomTarget {
-                    legs,
-                    speed: range("speed", [0.2, 0.2])?,
+                    legs: t.legs as usize,
+                    speed: t.speed.range(),
                     heading_rad: [heading[0].to_radians(), heading[1].to_radians()],
-                    duration_s: range("duration_s", [20.0, 80.0])?,
-                    after_last_leg,
+                    duration_s: t.duration_s.range(),
+                    after_last_leg: t.after_last_leg,
                 };
                 if rt.speed[0] < 0.0 || rt.duration_s[0] <= 0.0 {
                     return Err(invalid(file, at, "speeds must be ≥ 0 and durations > 0"));
                 }
                 Some(rt)
-            }
-            Some(v) => {
-                return Err(invalid(
-                    file,
-                    "random_target",
-                    format!("expected a table, found {}", describe(v)),
-                ));
             }
         };
         if axes.iter().any(|a| a.param == Swept::Seed)

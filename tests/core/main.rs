@@ -93,4 +93,5 @@ mod sweep_csv_independent_of_threads_and_shards;
 mod sweep_monte_carlo_reproducible;
 mod sweep_over_path_parameters;
 mod sweep_rows_equal_single_runs;
+mod typed_files_read_by_derive;
 mod world_commands_with_the_previous_target_and_samples_with_the_new;
