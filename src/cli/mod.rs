@@ -189,17 +189,51 @@ fn without(feature: &str, what: &str) -> Failure {
 /// Eq. 22. The law is the scenario's first unless told otherwise.
 const PICTURE_PART: &str = "total";
 
-/// A clap value parser for a named choice ([`Choice`]): `what` names it in
-/// the error, which lists the names (`unknown law "pid": expected one of
-/// gvf-sum, gvf-normalized, lyapunov`).
-fn choice<C: Choice + Send + Sync>(
+/// A clap value parser for a named choice ([`Choice`]): the help lists
+/// its names (`[possible values: …]`, from the derive), and the error names
+/// `what` and every name (`unknown law "pid": expected one of gvf-sum, …`).
+#[derive(Clone)]
+struct ChoiceParser<C> {
     what: &'static str,
-) -> impl Fn(&str) -> Result<C, String> + Clone + Send + Sync + 'static {
-    move |s| {
-        C::from_name(s).ok_or_else(|| {
-            let names: Vec<&str> = C::ALL.iter().map(|c| c.name()).collect();
-            format!("unknown {what} {s:?}: expected one of {}", names.join(", "))
+    choice: std::marker::PhantomData<fn() -> C>,
+}
+
+fn choice<C: Choice + Send + Sync>(what: &'static str) -> ChoiceParser<C> {
+    ChoiceParser {
+        what,
+        choice: std::marker::PhantomData,
+    }
+}
+
+impl<C: Choice + Send + Sync> ChoiceParser<C> {
+    fn parse(&self, s: &str) -> Result<C, String> {
+        C::parse_named(self.what, s).map_err(|e| e.to_string())
+    }
+}
+
+impl<C: Choice + Send + Sync + Clone> clap::builder::TypedValueParser for ChoiceParser<C> {
+    type Value = C;
+
+    fn parse_ref(
+        &self,
+        cmd: &clap::Command,
+        _: Option<&clap::Arg>,
+        value: &std::ffi::OsStr,
+    ) -> Result<C, clap::Error> {
+        self.parse(&value.to_string_lossy()).map_err(|message| {
+            clap::Error::raw(clap::error::ErrorKind::InvalidValue, format!("{message}\n"))
+                .with_cmd(cmd)
         })
+    }
+
+    fn possible_values(
+        &self,
+    ) -> Option<Box<dyn Iterator<Item = clap::builder::PossibleValue> + '_>> {
+        Some(Box::new(
+            C::ALL
+                .iter()
+                .map(|c| clap::builder::PossibleValue::new(c.name())),
+        ))
     }
 }
 
@@ -224,6 +258,7 @@ mod tests {
     #[test]
     fn choice_names_every_value() {
         let law = choice::<crate::field::LawKind>("law");
+        let law = |s| law.parse(s);
         assert_eq!(law("lyapunov"), Ok(crate::field::LawKind::Lyapunov));
         assert_eq!(
             law("pid"),

@@ -33,8 +33,7 @@ pub(super) struct RunArgs {
     /// Override the scenario's duration, in seconds.
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     duration: Option<f64>,
-    /// Fly only this law (repeatable; overrides the scenario's `laws`):
-    /// gvf-sum, gvf-normalized or lyapunov.
+    /// Fly only this law (repeatable; overrides the scenario's `laws`).
     #[arg(long = "law", value_name = "NAME", value_parser = choice::<LawKind>("law"))]
     laws: Vec<LawKind>,
     /// Threads flying the laws side by side (default: one per core, at most
@@ -65,8 +64,7 @@ struct RecordFlags {
     /// scenario's first law).
     #[arg(long, value_name = "LAW", value_parser = choice::<LawKind>("law"))]
     field_law: Option<LawKind>,
-    /// The part of the field the quiver shows (total, law, convergence,
-    /// circulation, time-varying, repulsion).
+    /// The part of the field the quiver shows.
     #[arg(long, value_name = "PART", default_value = super::PICTURE_PART,
           value_parser = choice::<Part>("part"))]
     field_part: Part,

@@ -20,6 +20,7 @@ mod batch_f32_both_gvf_sum_kernels_match_f64;
 mod batch_f32_flies_wind_rate_limit_and_estimate;
 mod batch_f64_equals_world;
 mod batch_matches_scalar;
+mod choices_listed_in_help_and_errors;
 mod cli_run_reports;
 mod convergence_window_is_one_orbit_from_the_scenario;
 mod core_build_names_the_missing_feature;

@@ -33,9 +33,10 @@ pub(super) struct BasinFlags {
     /// Override the scenario's duration, in seconds.
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     duration: Option<f64>,
-    /// f32 (the fast path, default) or f64 (the world's own arithmetic).
-    #[arg(long, value_name = "P", default_value = "f32")]
-    precision: String,
+    /// The arithmetic: f32 is the fast path, f64 the world's own.
+    #[arg(long, value_name = "P", default_value = "f32",
+          value_parser = choice::<crate::sim::batch::Precision>("precision"))]
+    precision: crate::sim::batch::Precision,
     /// The picture: share converging and median time per cell, per law.
     #[arg(long, value_name = "FILE")]
     png: Option<PathBuf>,
@@ -52,9 +53,11 @@ pub(super) struct SingularFlags {
     /// The law.
     #[arg(long, value_name = "NAME", value_parser = choice::<LawKind>("law"))]
     law: LawKind,
-    /// law (the law's own vector) or total (Eq. 22, with obstacles).
-    #[arg(long, value_name = "PART", default_value = "total")]
-    part: String,
+    /// The field searched: the law's own vector, or the total of Eq. 22
+    /// (with obstacles); the other parts are not searched.
+    #[arg(long, value_name = "PART", default_value = "total",
+          value_parser = choice::<Part>("part"))]
+    part: Part,
     /// World extent x0,x1,y0,y1 (default: the basin's square).
     #[arg(long, value_name = "x0,x1,y0,y1", allow_hyphen_values = true)]
     extent: Option<String>,
@@ -72,12 +75,7 @@ fn command_failure(e: command::BasinCommandError) -> Failure {
 
 /// Flies the basin; Ctrl-C (`interrupt`) stops it with nothing written.
 pub(super) fn basin(args: BasinFlags, interrupt: Arc<AtomicBool>) -> Result<(), Failure> {
-    let precision = crate::sim::batch::Precision::from_name(&args.precision).ok_or_else(|| {
-        Failure::input(anyhow::anyhow!(
-            "--precision {:?}: must be f32 or f64",
-            args.precision
-        ))
-    })?;
+    let precision = args.precision;
     let a = command::BasinArgs {
         scenario: args.scenario,
         laws: args.laws,
@@ -104,14 +102,14 @@ pub(super) fn basin(args: BasinFlags, interrupt: Arc<AtomicBool>) -> Result<(), 
 
 /// Lists the singular points.
 pub(super) fn singular(args: SingularFlags) -> Result<(), Failure> {
-    let part = Part::from_name(&args.part)
-        .filter(|p| matches!(p, Part::Law | Part::Total))
-        .ok_or_else(|| {
-            Failure::input(anyhow::anyhow!(
-                "--part {:?}: must be law or total",
-                args.part
-            ))
-        })?;
+    let searched = [Part::Law, Part::Total];
+    let part = args.part;
+    if !searched.contains(&part) {
+        return Err(Failure::input(anyhow::anyhow!(
+            "--part {part}: the search takes {}",
+            searched.map(Part::name).join(" or ")
+        )));
+    }
     let a = command::SingularArgs {
         scenario: args.scenario,
         law: args.law,

@@ -6,7 +6,6 @@
 pub mod command;
 
 #[cfg(feature = "app")]
-use crate::choice::Choice as _;
 use std::path::PathBuf;
 
 use crate::field::{LawKind, Part};
@@ -24,9 +23,8 @@ pub(super) struct FieldFlags {
     /// Which law (default: the scenario's first).
     #[arg(long, value_name = "LAW", value_parser = choice::<LawKind>("law"))]
     law: Option<LawKind>,
-    /// Which part: total (Eq. 22, with obstacles), law, convergence,
-    /// circulation, time-varying (these three for the GVF laws only) or
-    /// repulsion.
+    /// Which part: the total of Eq. 22 (with obstacles), the law's own
+    /// vector, one of its three GVF parts (GVF laws only), or the repulsion.
     #[arg(long, value_name = "PART", default_value = super::PICTURE_PART,
           value_parser = choice::<Part>("part"))]
     part: Part,
@@ -45,9 +43,10 @@ pub(super) struct FieldFlags {
     #[arg(long, value_name = "x0,x1,y0,y1", allow_hyphen_values = true,
           value_parser = parse_extent)]
     extent: Option<[f64; 4]>,
-    /// Colour scale of the magnitude: linear or log.
-    #[arg(long, value_name = "SCALE", default_value = "log")]
-    color_scale: String,
+    /// Colour scale of the magnitude.
+    #[arg(long, value_name = "SCALE", default_value = "log",
+          value_parser = choice::<crate::picture::ColorScale>("colour scale"))]
+    color_scale: crate::picture::ColorScale,
     /// Fly the scenario to this time (seconds) first; the field is drawn
     /// for the target's state then.
     #[arg(long, value_name = "T", default_value_t = 0.0)]
@@ -98,13 +97,7 @@ impl FieldFlags {
     /// The renderer's options.
     #[cfg(feature = "app")]
     fn into_args(self) -> Result<command::FieldArgs, Failure> {
-        use crate::picture::ColorScale;
-        let color_scale = ColorScale::from_name(&self.color_scale).ok_or_else(|| {
-            Failure::input(anyhow::anyhow!(
-                "unknown colour scale {:?}: expected linear or log",
-                self.color_scale
-            ))
-        })?;
+        let color_scale = self.color_scale;
         Ok(command::FieldArgs {
             scenario: self.scenario,
             law: self.law,
