@@ -14,11 +14,17 @@
 //!                                                   ←  record (rerun, feature `record`)
 //! ```
 //!
-//! - Declared once: a scenario parameter in [`sim::params`] (key path,
-//!   unit, default, range, doc; the TOML reader and writer, the validation,
-//!   the sweep's paths and the app's sliders come from it, with the
-//!   machinery in [`decl`]); a metric in [`sim::metrics`] (JSON, CSV, the
-//!   tables, the recording's series).
+//! - Declared once: a scenario parameter is a field of a plain struct of
+//!   its section ([`sim::Scenario`] and the sections it holds: `[vehicle]`
+//!   in [`sim::VehicleConfig`], `[guidance]` in [`field::GuidanceParams`],
+//!   `[path]` in [`sim::path::PathSpec`], …), read and written by serde's
+//!   derives, with its unit, range, slider and doc line beside it in
+//!   `#[field(...)]`; `#[derive(Fields)]` hands those to the walk in
+//!   [`decl`], from which the range checks, the sweep's parameter paths
+//!   ([`sim::params`]), the app's sliders and the README's table come. A
+//!   choice (a law, a shape, a mode) is an enum whose names come from one
+//!   derive ([`choice`]). A metric is declared in [`sim::metrics`] (JSON,
+//!   CSV, the tables, the recording's series).
 //! - Data flows one way: a [`sim::Scenario`] (TOML, [`presets`]) builds a
 //!   [`sim::World`]; [`sim::World::step`] flies every law's vehicle with
 //!   the fields of [`field`] and feeds the metrics; from the world come the

@@ -5,7 +5,6 @@
 #[cfg(feature = "app")]
 pub mod command;
 
-#[cfg(feature = "app")]
 use std::path::PathBuf;
 
 use crate::field::{LawKind, Part};
