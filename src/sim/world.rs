@@ -13,7 +13,7 @@ use crate::field::path::PathGeometry;
 use crate::field::{BuiltinLaw, FieldConfig, GuidanceLaw, TargetState};
 
 use super::estimate::Estimator;
-use super::formation::{Command, Coordinator, FormationAccumulator, FormationMetrics, Plan};
+use super::formation::{Coordinator, Correction, FormationAccumulator, FormationMetrics, Plan};
 use super::metrics::{LawMetrics, MetricsAccumulator, MetricsSetup, OnPath, StepSample};
 use super::scenario::{Scenario, VehicleConfig};
 use super::target::TargetTrack;
@@ -74,7 +74,7 @@ pub struct Flight {
 struct OwnConstants {
     config: FieldConfig,
     speed: f64,
-    command: Command,
+    command: Correction,
 }
 
 impl Flight {
@@ -101,7 +101,7 @@ impl Flight {
     /// In a formation, what the vehicle flew in its last step: its
     /// correction and the radius or speed that follows (`None`: no
     /// formation).
-    pub fn formation_command(&self) -> Option<Command> {
+    pub fn formation_command(&self) -> Option<Correction> {
         self.own.as_ref().map(|o| o.command)
     }
 
@@ -506,7 +506,7 @@ impl World {
                         Box::new(OwnConstants {
                             config: config.clone(),
                             speed: v.speed,
-                            command: Command {
+                            command: Correction {
                                 correction: 0.0,
                                 radius: p.radius,
                                 speed: p.speed,
@@ -629,7 +629,7 @@ impl World {
     }
 
     /// The formation's edges `(i, j, σ_ij)`, each once (empty without one).
-    pub fn formation_edges(&self) -> &[super::formation::Link] {
+    pub fn formation_edges(&self) -> &[super::formation::PhaseLink] {
         self.formations.as_ref().map_or(&[], |f| &f.plan.edges)
     }
 
@@ -957,7 +957,7 @@ fn measure(
     law.accumulator.push(plan, &law.phases, &law.positions);
     if let Some(rows) = &mut law.series {
         for (f, &phase) in group.iter().zip(law.phases.iter()) {
-            let c = f.formation_command().unwrap_or(Command {
+            let c = f.formation_command().unwrap_or(Correction {
                 correction: 0.0,
                 radius: plan.radius,
                 speed: plan.speed,

@@ -401,7 +401,7 @@ impl Sweep {
                     ));
                 }
             }
-            links.push(Link {
+            links.push(LinkedParam {
                 param: p("param", &l.param)?,
                 from: p("from", &l.from)?,
                 scale: l.scale,

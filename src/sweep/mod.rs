@@ -129,7 +129,7 @@ pub struct Axis {
 
 /// `param = offset + scale · from`, applied after the axes.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Link {
+pub struct LinkedParam {
     /// The parameter set.
     pub param: Param,
     /// The parameter read.
@@ -186,7 +186,7 @@ pub struct Sweep {
     /// One or two axes.
     pub axes: Vec<Axis>,
     /// Derived parameters.
-    pub links: Vec<Link>,
+    pub links: Vec<LinkedParam>,
     /// For a `seed` axis.
     pub random_target: Option<RandomTarget>,
     /// The metric the summary ranks by (lower is better, or higher where its declaration says `best: highest`, as for `coverage`).
