@@ -10,7 +10,7 @@
 //! written in degrees by `#[serde(with = "crate::decl::degrees")]`, declared
 //! `#[field(degrees)]`.
 
-pub use circumnav_derive::Fields;
+pub use circumnav_derive::{Fields, Metrics};
 
 pub use crate::choice::Choice;
 

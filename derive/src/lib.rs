@@ -72,7 +72,13 @@ fn serde_of(attrs: &[syn::Attribute]) -> syn::Result<Serde> {
     Ok(out)
 }
 
+/// The doc comment's lines joined, without the final full stop.
 fn doc_of(attrs: &[syn::Attribute]) -> String {
+    doc_text(attrs).trim_end_matches('.').to_owned()
+}
+
+/// The doc comment's lines joined.
+fn doc_text(attrs: &[syn::Attribute]) -> String {
     let lines: Vec<String> = attrs
         .iter()
         .filter(|a| a.path().is_ident("doc"))
@@ -88,8 +94,7 @@ fn doc_of(attrs: &[syn::Attribute]) -> String {
         })
         .map(|l| l.trim().to_owned())
         .collect();
-    let doc = lines.join(" ");
-    doc.trim().trim_end_matches('.').to_owned()
+    lines.join(" ").trim().to_owned()
 }
 
 fn expand(input: &DeriveInput) -> syn::Result<proc_macro2::TokenStream> {
@@ -205,4 +210,66 @@ fn expand(input: &DeriveInput) -> syn::Result<proc_macro2::TokenStream> {
             }
         }
     })
+}
+
+/// Implements `crate::decl::Metrics` for a report: each field with a
+/// `#[metric(...)]` (an `Option<f64>`; `None` is null) is a metric, its key
+/// the field's name, its doc line the doc comment, and the builder calls
+/// in the attribute (`label("…")`, `unit("…")`, `precision(n)`,
+/// `null_when("…")`, `sweeps`, `higher_is_better`) applied to
+/// `Metric::new`. Other fields pass through (the JSON comes from serde).
+#[proc_macro_derive(Metrics, attributes(metric))]
+pub fn derive_metrics(input: TokenStream) -> TokenStream {
+    let input = parse_macro_input!(input as DeriveInput);
+    expand_metrics(&input)
+        .unwrap_or_else(|e| e.to_compile_error())
+        .into()
+}
+
+fn expand_metrics(input: &DeriveInput) -> syn::Result<proc_macro2::TokenStream> {
+    let name = &input.ident;
+    let Data::Struct(syn::DataStruct {
+        fields: Fields::Named(fields),
+        ..
+    }) = &input.data
+    else {
+        return Err(syn::Error::new_spanned(
+            name,
+            "Metrics needs a struct with named fields",
+        ));
+    };
+    let mut metrics = Vec::new();
+    for f in &fields.named {
+        let Some(attr) = f.attrs.iter().find(|a| a.path().is_ident("metric")) else {
+            continue;
+        };
+        let ident = f.ident.as_ref().expect("named");
+        let key = ident.to_string();
+        let doc = doc_text(&f.attrs);
+        let calls = attr.parse_args_with(Punctuated::<Expr, syn::Token![,]>::parse_terminated)?;
+        let builder = calls.iter().map(builder_call);
+        metrics.push(quote! {
+            crate::decl::Metric::new(#key, #doc, |m: &#name| m.#ident) #(#builder)*
+        });
+    }
+    Ok(quote! {
+        impl crate::decl::Metrics for #name {
+            const METRICS: &'static [crate::decl::Metric<Self>] = &[#(#metrics),*];
+        }
+    })
+}
+
+/// `name` as `.name()`, `name(args)` as `.name(args)`.
+fn builder_call(c: &Expr) -> proc_macro2::TokenStream {
+    match c {
+        Expr::Path(p) => quote!(.#p()),
+        Expr::Call(call) => {
+            let func = &call.func;
+            let args = &call.args;
+            quote!(.#func(#args))
+        }
+        other => {
+            syn::Error::new_spanned(other, "expected `name` or `name(args)`").to_compile_error()
+        }
+    }
 }

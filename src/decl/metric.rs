@@ -23,22 +23,53 @@ pub struct Metric<M> {
     pub get: fn(&M) -> Option<f64>,
 }
 
-/// Reads a metric's optional `best: highest` (`best: lowest`, or nothing, is
-/// the default).
-#[doc(hidden)]
-pub const fn higher_is_better(best: &[&str]) -> bool {
-    match best {
-        [] => false,
-        [b] => match b.as_bytes() {
-            b"highest" => true,
-            b"lowest" => false,
-            _ => panic!("`best:` is `highest` or `lowest`"),
-        },
-        _ => panic!("one `best:` per metric"),
-    }
-}
-
 impl<M> Metric<M> {
+    /// The metric `key` (its field) with its doc line, read by `get`; the
+    /// rest is set by the builder calls `#[metric(...)]` lists.
+    pub const fn new(key: &'static str, doc: &'static str, get: fn(&M) -> Option<f64>) -> Self {
+        Self {
+            key,
+            label: key,
+            unit: "1",
+            precision: 3,
+            null_when: "",
+            doc,
+            in_sweeps: false,
+            higher_is_better: false,
+            get,
+        }
+    }
+    /// Labelled so in tables and plots.
+    pub const fn label(mut self, label: &'static str) -> Self {
+        self.label = label;
+        self
+    }
+    /// In this unit.
+    pub const fn unit(mut self, unit: &'static str) -> Self {
+        self.unit = unit;
+        self
+    }
+    /// Shown with this many decimals.
+    pub const fn precision(mut self, decimals: usize) -> Self {
+        self.precision = decimals;
+        self
+    }
+    /// Null when this happens.
+    pub const fn null_when(mut self, when: &'static str) -> Self {
+        self.null_when = when;
+        self
+    }
+    /// Listed by sweeps.
+    pub const fn sweeps(mut self) -> Self {
+        self.in_sweeps = true;
+        self
+    }
+    /// A larger value is better.
+    pub const fn higher_is_better(mut self) -> Self {
+        self.higher_is_better = true;
+        self
+    }
+
     /// The value as tables show it: fixed decimals, "—" for null.
     pub fn show(&self, m: &M) -> String {
         (self.get)(m).map_or_else(
@@ -57,81 +88,3 @@ pub trait Metrics: Sized + 'static {
         Self::METRICS.iter().find(|m| m.key == key)
     }
 }
-
-/// Declares a report's metrics once: the struct (fields before and after the
-/// metrics pass through as written), its [`Metrics`] table, and its JSON
-/// form (fields and metrics in declaration order, null as `null`).
-///
-/// Each metric is written
-/// `key: "label", "unit", precision, "null when", sweeps: bool` (and
-/// `; best: highest` where a larger value is better) after its doc comment.
-#[macro_export]
-macro_rules! metrics {
-    (
-        $(#[$attr:meta])*
-        pub struct $name:ident {
-            $(
-                $(#[doc = $hdoc:literal])*
-                $head:ident : $hty:ty,
-            )*
-            ---
-            $(
-                $(#[doc = $doc:literal])*
-                $key:ident : $label:literal, $unit:literal, $prec:literal, $null:literal, sweeps: $sweeps:literal
-                $(; best: $best:ident)?
-            ),+ $(,)?
-            ---
-            $(
-                $(#[doc = $tdoc:literal])*
-                $tail:ident : $tty:ty,
-            )*
-        }
-    ) => {
-        $(#[$attr])*
-        pub struct $name {
-            $(
-                $(#[doc = $hdoc])*
-                pub $head: $hty,
-            )*
-            $(
-                $(#[doc = $doc])*
-                pub $key: Option<f64>,
-            )+
-            $(
-                $(#[doc = $tdoc])*
-                pub $tail: $tty,
-            )*
-        }
-
-        impl $crate::decl::Metrics for $name {
-            const METRICS: &'static [$crate::decl::Metric<Self>] = &[
-                $(
-                    $crate::decl::Metric {
-                        key: stringify!($key),
-                        label: $label,
-                        unit: $unit,
-                        precision: $prec,
-                        null_when: $null,
-                        doc: concat!($($doc),*).trim_ascii(),
-                        in_sweeps: $sweeps,
-                        higher_is_better: $crate::decl::higher_is_better(&[$(stringify!($best)),*]),
-                        get: |m| m.$key,
-                    },
-                )+
-            ];
-        }
-
-        impl serde::Serialize for $name {
-            fn serialize<Ser: serde::Serializer>(&self, ser: Ser) -> Result<Ser::Ok, Ser::Error> {
-                use serde::ser::SerializeMap as _;
-                let mut map = ser.serialize_map(None)?;
-                $( map.serialize_entry(stringify!($head), &self.$head)?; )*
-                $( map.serialize_entry(stringify!($key), &self.$key)?; )+
-                $( map.serialize_entry(stringify!($tail), &self.$tail)?; )*
-                map.end()
-            }
-        }
-    };
-}
-
-pub use crate::metrics;

@@ -136,70 +136,149 @@ impl Chatter {
     }
 }
 
-crate::decl::metrics! {
-    /// Closest approach to one obstacle (maths §7.6).
-    #[derive(Clone, Debug, PartialEq)]
-    pub struct ObstacleClearance {
-        /// The obstacle's index in the scenario.
-        index: usize,
-        ---
-        /// The least distance ρ_o from a sample to the obstacle's centre.
-        min_distance: "min distance", "length", 3, "", sweeps: true,
-        /// The least distance as a fraction of the keep-out radius R.
-        min_distance_over_radius: "min distance / R", "1", 3, "", sweeps: true,
-        /// The time spent with ρ_o < R.
-        time_inside_s: "time inside (s)", "s", 1, "", sweeps: true,
-        ---
-    }
+/// Closest approach to one obstacle (maths §7.6).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, crate::decl::Metrics)]
+pub struct ObstacleClearance {
+    /// The obstacle's index in the scenario.
+    pub index: usize,
+    /// The least distance ρ_o from a sample to the obstacle's centre.
+    #[metric(label("min distance"), unit("length"), precision(3), sweeps)]
+    pub min_distance: Option<f64>,
+    /// The least distance as a fraction of the keep-out radius R.
+    #[metric(label("min distance / R"), unit("1"), precision(3), sweeps)]
+    pub min_distance_over_radius: Option<f64>,
+    /// The time spent with ρ_o < R.
+    #[metric(label("time inside (s)"), unit("s"), precision(1), sweeps)]
+    pub time_inside_s: Option<f64>,
 }
 
-crate::decl::metrics! {
-    /// The metrics of maths §7 for one flight (the JSON shape of `circumnav run`).
-    #[derive(Clone, Debug, PartialEq)]
-    pub struct LawMetrics {
-        /// The law's name.
-        law: String,
-        /// Number of samples N.
-        samples: u64,
-        ---
-        /// The least t_k with |e_k| ≤ ε.
-        first_entry_time_s: "first entry (s)", "s", 1, "the vehicle never entered the band", sweeps: true,
-        /// Settled convergence: t_j for the least j with |e_i| ≤ ε for one orbit from j.
-        convergence_time_s: "convergence (s)", "s", 1, "it never stayed in the band for one orbit", sweeps: true,
-        /// RMS of e_k from the convergence on.
-        rms_error_after_convergence: "rms error after conv.", "length", 4, "it never converged", sweeps: true,
-        /// The largest |e_k| from the convergence on.
-        max_error_after_convergence: "max error after conv.", "length", 4, "it never converged", sweeps: true,
-        /// The first time of the steady window (the target's stop, else the last quarter).
-        steady_window_start_s: "steady window from (s)", "s", 1, "", sweeps: false,
-        /// RMS of e_k over the steady window.
-        steady_rms_error: "steady rms error", "length", 4, "the steady window has not started", sweeps: true,
-        /// The largest |e_k| over the steady window.
-        steady_max_error: "steady max error", "length", 4, "the steady window has not started", sweeps: true,
-        /// Total variation of the turn rate per second: Σ|θ̇_k − θ̇_{k−1}| / T.
-        turn_rate_total_variation_per_s: "turn-rate TV (rad/s²)", "rad/s²", 4, "", sweeps: true,
-        /// Sign changes of the turn rate per second.
-        turn_rate_sign_flips_per_s: "sign flips (1/s)", "1/s", 3, "", sweeps: true,
-        /// The share of steps at the turn-rate limit.
-        saturated_fraction: "saturated fraction", "1", 3, "", sweeps: true,
-        /// Sign flips per second over the steady window.
-        steady_turn_rate_sign_flips_per_s: "steady sign flips (1/s)", "1/s", 3, "the steady window has not started", sweeps: true,
-        /// Total variation per second over the steady window.
-        steady_turn_rate_total_variation_per_s: "steady TV (rad/s²)", "rad/s²", 4, "the steady window has not started", sweeps: true,
-        /// The saturated share over the steady window.
-        steady_saturated_fraction: "steady saturated frac.", "1", 3, "the steady window has not started", sweeps: true,
-        /// The largest |e_k| over t_k ≥ `peak_after_s`.
-        peak_abs_error: "peak |error|", "length", 4, "", sweeps: true,
-        /// Ground distance flown (not the path's length).
-        distance_flown: "distance flown", "length", 2, "", sweeps: true,
-        /// Lyapunov `exact` mode: the share of steps that fell back to `add`.
-        exact_fallback_fraction: "exact fallback frac.", "1", 3, "the law is not Lyapunov in `exact` mode", sweeps: true,
-        /// The share of the path (360 bins of equal arclength) passed within ε during the steady window (maths §10.8).
-        coverage: "coverage", "1", 3, "the path is a line, or the steady window has not started", sweeps: true; best: highest,
-        ---
-        /// Clearance of each obstacle.
-        obstacles: Vec<ObstacleClearance>,
-    }
+/// The metrics of maths §7 for one flight (the JSON shape of `circumnav run`).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, crate::decl::Metrics)]
+pub struct LawMetrics {
+    /// The law's name.
+    pub law: String,
+    /// Number of samples N.
+    pub samples: u64,
+    /// The least t_k with |e_k| ≤ ε.
+    #[metric(
+        label("first entry (s)"),
+        unit("s"),
+        precision(1),
+        null_when("the vehicle never entered the band"),
+        sweeps
+    )]
+    pub first_entry_time_s: Option<f64>,
+    /// Settled convergence: t_j for the least j with |e_i| ≤ ε for one orbit from j.
+    #[metric(
+        label("convergence (s)"),
+        unit("s"),
+        precision(1),
+        null_when("it never stayed in the band for one orbit"),
+        sweeps
+    )]
+    pub convergence_time_s: Option<f64>,
+    /// RMS of e_k from the convergence on.
+    #[metric(
+        label("rms error after conv."),
+        unit("length"),
+        precision(4),
+        null_when("it never converged"),
+        sweeps
+    )]
+    pub rms_error_after_convergence: Option<f64>,
+    /// The largest |e_k| from the convergence on.
+    #[metric(
+        label("max error after conv."),
+        unit("length"),
+        precision(4),
+        null_when("it never converged"),
+        sweeps
+    )]
+    pub max_error_after_convergence: Option<f64>,
+    /// The first time of the steady window (the target's stop, else the last quarter).
+    #[metric(label("steady window from (s)"), unit("s"), precision(1))]
+    pub steady_window_start_s: Option<f64>,
+    /// RMS of e_k over the steady window.
+    #[metric(
+        label("steady rms error"),
+        unit("length"),
+        precision(4),
+        null_when("the steady window has not started"),
+        sweeps
+    )]
+    pub steady_rms_error: Option<f64>,
+    /// The largest |e_k| over the steady window.
+    #[metric(
+        label("steady max error"),
+        unit("length"),
+        precision(4),
+        null_when("the steady window has not started"),
+        sweeps
+    )]
+    pub steady_max_error: Option<f64>,
+    /// Total variation of the turn rate per second: Σ|θ̇_k − θ̇_{k−1}| / T.
+    #[metric(label("turn-rate TV (rad/s²)"), unit("rad/s²"), precision(4), sweeps)]
+    pub turn_rate_total_variation_per_s: Option<f64>,
+    /// Sign changes of the turn rate per second.
+    #[metric(label("sign flips (1/s)"), unit("1/s"), precision(3), sweeps)]
+    pub turn_rate_sign_flips_per_s: Option<f64>,
+    /// The share of steps at the turn-rate limit.
+    #[metric(label("saturated fraction"), unit("1"), precision(3), sweeps)]
+    pub saturated_fraction: Option<f64>,
+    /// Sign flips per second over the steady window.
+    #[metric(
+        label("steady sign flips (1/s)"),
+        unit("1/s"),
+        precision(3),
+        null_when("the steady window has not started"),
+        sweeps
+    )]
+    pub steady_turn_rate_sign_flips_per_s: Option<f64>,
+    /// Total variation per second over the steady window.
+    #[metric(
+        label("steady TV (rad/s²)"),
+        unit("rad/s²"),
+        precision(4),
+        null_when("the steady window has not started"),
+        sweeps
+    )]
+    pub steady_turn_rate_total_variation_per_s: Option<f64>,
+    /// The saturated share over the steady window.
+    #[metric(
+        label("steady saturated frac."),
+        unit("1"),
+        precision(3),
+        null_when("the steady window has not started"),
+        sweeps
+    )]
+    pub steady_saturated_fraction: Option<f64>,
+    /// The largest |e_k| over t_k ≥ `peak_after_s`.
+    #[metric(label("peak |error|"), unit("length"), precision(4), sweeps)]
+    pub peak_abs_error: Option<f64>,
+    /// Ground distance flown (not the path's length).
+    #[metric(label("distance flown"), unit("length"), precision(2), sweeps)]
+    pub distance_flown: Option<f64>,
+    /// Lyapunov `exact` mode: the share of steps that fell back to `add`.
+    #[metric(
+        label("exact fallback frac."),
+        unit("1"),
+        precision(3),
+        null_when("the law is not Lyapunov in `exact` mode"),
+        sweeps
+    )]
+    pub exact_fallback_fraction: Option<f64>,
+    /// The share of the path (360 bins of equal arclength) passed within ε during the steady window (maths §10.8).
+    #[metric(
+        label("coverage"),
+        unit("1"),
+        precision(3),
+        null_when("the path is a line, or the steady window has not started"),
+        sweeps,
+        higher_is_better
+    )]
+    pub coverage: Option<f64>,
+    /// Clearance of each obstacle.
+    pub obstacles: Vec<ObstacleClearance>,
 }
 
 /// The online accumulator for one vehicle.

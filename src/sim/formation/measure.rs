@@ -9,27 +9,51 @@ use crate::sim::metrics::LawMetrics;
 
 use super::*;
 
-crate::decl::metrics! {
-    /// A formation's metrics (maths §12; JSON `laws[i].formation`).
-    #[derive(Clone, Debug, PartialEq)]
-    pub struct FormationMetrics {
-        /// The number of vehicles.
-        vehicles_count: u64,
-        ---
-        /// The first t from which every true |e_ij| stays within the tolerance for one orbit.
-        formation_time_s: "formation time (s)", "s", 1, "the spacing never held within the tolerance for one orbit", sweeps: true,
-        /// RMS of every edge's true e_ij over the steady window, degrees.
-        steady_phase_rms_deg: "steady phase rms (°)", "deg", 2, "the steady window has not started", sweeps: true,
-        /// The largest true |e_ij| over the steady window, degrees.
-        steady_phase_max_deg: "steady phase max (°)", "deg", 2, "the steady window has not started", sweeps: true,
-        /// The least distance between two vehicles of the formation over the run.
-        min_separation: "min separation", "length", 3, "no step flown", sweeps: true,
-        ---
-        /// Whether the vehicles' cyclic order at the end matches the graph's.
-        order_ok: bool,
-        /// Each vehicle's metrics of maths §7 (e from the path).
-        vehicles: Vec<LawMetrics>,
-    }
+/// A formation's metrics (maths §12; JSON `laws[i].formation`).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, crate::decl::Metrics)]
+pub struct FormationMetrics {
+    /// The number of vehicles.
+    pub vehicles_count: u64,
+    /// The first t from which every true |e_ij| stays within the tolerance for one orbit.
+    #[metric(
+        label("formation time (s)"),
+        unit("s"),
+        precision(1),
+        null_when("the spacing never held within the tolerance for one orbit"),
+        sweeps
+    )]
+    pub formation_time_s: Option<f64>,
+    /// RMS of every edge's true e_ij over the steady window, degrees.
+    #[metric(
+        label("steady phase rms (°)"),
+        unit("deg"),
+        precision(2),
+        null_when("the steady window has not started"),
+        sweeps
+    )]
+    pub steady_phase_rms_deg: Option<f64>,
+    /// The largest true |e_ij| over the steady window, degrees.
+    #[metric(
+        label("steady phase max (°)"),
+        unit("deg"),
+        precision(2),
+        null_when("the steady window has not started"),
+        sweeps
+    )]
+    pub steady_phase_max_deg: Option<f64>,
+    /// The least distance between two vehicles of the formation over the run.
+    #[metric(
+        label("min separation"),
+        unit("length"),
+        precision(3),
+        null_when("no step flown"),
+        sweeps
+    )]
+    pub min_separation: Option<f64>,
+    /// Whether the vehicles' cyclic order at the end matches the graph's.
+    pub order_ok: bool,
+    /// Each vehicle's metrics of maths §7 (e from the path).
+    pub vehicles: Vec<LawMetrics>,
 }
 
 /// The formation's measurements, accumulated one step at a time with the
