@@ -230,13 +230,12 @@ impl Scenario {
         let shape = self.path.kind();
         for (i, law) in self.laws.iter().enumerate() {
             if !law.flies(shape) {
-                let flies = match law {
-                    LawKind::Lyapunov => "circles only",
-                    LawKind::GvfParametric => {
-                        "parametric paths only (circle, ellipse, gerono, lissajous, trefoil)"
-                    }
-                    _ => "implicit paths only (every shape but lissajous and trefoil)",
-                };
+                let flies: Vec<&str> = ShapeKind::ALL
+                    .iter()
+                    .filter(|&&k| law.flies(k))
+                    .map(|k| k.name())
+                    .collect();
+                let flies = format!("paths of shape {} only", flies.join(", "));
                 return Err(Invalid::new(
                     at.key(&format!("laws[{i}]")),
                     format!("\"{law}\""),
