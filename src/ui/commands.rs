@@ -33,6 +33,9 @@ pub enum Command {
     SetChoice(String, String),
     /// Fly (or stop flying) a law.
     SetLawFlown(LawKind, bool),
+    /// Fly a formation of three vehicles per law (the speed method off a
+    /// circle, the radius method with k = r/8 on one), or none.
+    SetFormation(bool),
     /// Turn the path into another shape ([`PathSpec::reshaped`]: about as
     /// large as now), flying the laws of the old that fly the new (or all
     /// that do).
@@ -106,6 +109,11 @@ impl App {
                     return;
                 }
                 let v = v.clamp(slider.lo, slider.hi);
+                // A whole number's slider moves by whole steps.
+                let v = match p.info().meta.rule {
+                    crate::decl::Rule::Whole(..) => v.round(),
+                    _ => v,
+                };
                 // The target speed scales the legs as loaded, so passing
                 // through 0 loses nothing of their shape.
                 let base = (p.to_string() == "target.speed").then(|| self.base_legs.clone());
@@ -118,6 +126,23 @@ impl App {
                     }
                 });
             }
+            Command::SetFormation(on) => self.edit(|s| {
+                use crate::sim::formation::{FormationSpec, Method};
+                let circle = s
+                    .guidance
+                    .standoff_radius
+                    .filter(|_| s.path.kind() == crate::field::path::ShapeKind::Circle);
+                s.formation = on.then(|| FormationSpec {
+                    vehicles: 3,
+                    method: if circle.is_some() {
+                        Method::Radius
+                    } else {
+                        Method::Speed
+                    },
+                    gain: circle.map(|r| r / 8.0),
+                    ..FormationSpec::default()
+                });
+            }),
             Command::SetChoice(path, name) => self.edit(|s| {
                 if let Err(e) = crate::sim::params::set_choice(s, &path, &name) {
                     debug_assert!(false, "choice {path}: {e}");

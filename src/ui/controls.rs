@@ -252,6 +252,7 @@ pub fn show(
         let choices = params::choice_paths();
         let guidance = |p: &str| p.starts_with("guidance.");
         let on_path = |p: &str| p.starts_with("path.");
+        let in_formation = |p: &str| p.starts_with("formation.");
         section(ui, "Path", |ui| {
             let now = s.path.kind();
             let mut picked = now;
@@ -297,16 +298,41 @@ pub fn show(
             }
         });
 
-        section(ui, "Vehicle, target, wind", |ui| {
-            for p in sliders
-                .iter()
-                .filter(|p| !guidance(&p.to_string()) && !on_path(&p.to_string()))
-            {
+        section(ui, "Formation", |ui| {
+            let flying = s.formation.is_some();
+            let mut on = flying;
+            ui.checkbox(&mut on, "fly a formation (N vehicles per law)");
+            if on != flying {
+                cmds.push(Command::SetFormation(on));
+            }
+            for p in sliders.iter().filter(|p| in_formation(&p.to_string())) {
                 param_slider(ui, s, p.clone(), cmds);
             }
             for path in choices
                 .iter()
-                .filter(|p| !guidance(p) && !on_path(p) && !p.contains("[i]"))
+                .filter(|p| in_formation(p) && !p.contains("[i]"))
+            {
+                choice_radios(ui, s, path, cmds);
+            }
+            if let Some(f) = s.formation.as_ref().filter(|f| !f.edges.is_empty()) {
+                // Explicit edges are the file's to change.
+                let edges: Vec<String> = f
+                    .edges
+                    .iter()
+                    .map(|e| format!("{}→{} {:.0}°", e.from, e.to, e.lead_rad.to_degrees()))
+                    .collect();
+                ui.label(format!("edges (from the file): {}", edges.join(", ")));
+            }
+        });
+
+        section(ui, "Vehicle, target, wind", |ui| {
+            let elsewhere = |p: &str| guidance(p) || on_path(p) || in_formation(p);
+            for p in sliders.iter().filter(|p| !elsewhere(&p.to_string())) {
+                param_slider(ui, s, p.clone(), cmds);
+            }
+            for path in choices
+                .iter()
+                .filter(|p| !elsewhere(p) && !p.contains("[i]"))
             {
                 choice_radios(ui, s, path, cmds);
             }
@@ -346,14 +372,15 @@ fn param_slider(ui: &mut egui::Ui, s: &Scenario, p: Param, cmds: &mut Vec<Comman
     let (Some(slider), Ok(mut v)) = (p.info().meta.slider, p.get(s)) else {
         return;
     };
-    let r = ui
-        .add(
-            egui::Slider::new(&mut v, slider.lo..=slider.hi)
-                .logarithmic(slider.log)
-                .clamping(egui::SliderClamping::Always)
-                .text(slider.label),
-        )
-        .on_hover_text(p.info().meta.doc);
+    let whole = matches!(p.info().meta.rule, crate::decl::Rule::Whole(..));
+    let mut widget = egui::Slider::new(&mut v, slider.lo..=slider.hi)
+        .logarithmic(slider.log)
+        .clamping(egui::SliderClamping::Always)
+        .text(slider.label);
+    if whole {
+        widget = widget.integer();
+    }
+    let r = ui.add(widget).on_hover_text(p.info().meta.doc);
     if r.changed() {
         cmds.push(Command::SetParam(p, v));
     }

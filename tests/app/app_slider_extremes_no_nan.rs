@@ -40,6 +40,9 @@ fn each_slider_at_each_end() {
         });
         for end in [r.lo, r.hi] {
             h.state_mut().apply(Command::Reset);
+            if name.starts_with("formation.") {
+                h.state_mut().apply(Command::SetFormation(true));
+            }
             if let Some(kind) = shape {
                 h.state_mut().apply(Command::SetShape(kind));
                 assert_eq!(h.state().scenario().path.kind(), kind, "{p}");

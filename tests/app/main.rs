@@ -20,6 +20,7 @@ mod app_cli_bad_scenario_exit_2;
 mod app_end_of_duration_pauses;
 mod app_exit_after_stops_at_sim_time;
 mod app_follow_target_keeps_view;
+mod app_formation_section;
 mod app_g_slider_changes_field;
 mod app_invalid_scenario_file_keeps_old;
 mod app_obstacle_add_by_palette_and_double_click;

@@ -160,16 +160,24 @@ pub struct Edge {
 #[serde(deny_unknown_fields, default)]
 pub struct RadioSpec {
     /// Time between two broadcasts of a vehicle (Paparazzi: 0.2 s).
-    #[field(unit("s"), rule(Positive))]
+    #[field(unit("s"), rule(Positive), slider("radio period (s)", 0.02, 5.0, true))]
     pub period_s: f64,
     /// Probability that one message to one neighbour is lost.
-    #[field(rule(Within(0.0, 1.0)))]
+    #[field(rule(Within(0.0, 1.0)), slider("radio loss", 0.0, 1.0, false))]
     pub loss: f64,
     /// How long after its send time a message arrives.
-    #[field(unit("s"), rule(NonNegative))]
+    #[field(
+        unit("s"),
+        rule(NonNegative),
+        slider("radio delay (s)", 0.0, 1.0, false)
+    )]
     pub delay_s: f64,
     /// News older than this (from its send time) is dropped (Paparazzi: 1.5 s).
-    #[field(unit("s"), rule(Positive))]
+    #[field(
+        unit("s"),
+        rule(Positive),
+        slider("radio timeout (s)", 0.05, 20.0, true)
+    )]
     pub timeout_s: f64,
     /// Seed of the losses (the same losses for every law).
     pub seed: u64,
@@ -194,7 +202,10 @@ impl std::default::Default for RadioSpec {
 #[fields(rules = FormationSpec::check_rules)]
 pub struct FormationSpec {
     /// How many vehicles fly each law (1: the plain flight).
-    #[field(rule(Whole(1.0, MAX_VEHICLES as f64)))]
+    #[field(
+        rule(Whole(1.0, MAX_VEHICLES as f64)),
+        slider("formation vehicles N", 1.0, MAX_VEHICLES as f64, false)
+    )]
     pub vehicles: u64,
     /// Which vehicles hear which.
     pub graph: Graph,
@@ -209,11 +220,12 @@ pub struct FormationSpec {
     #[field(
         unit("length"),
         rule(NonNegative),
-        absent("r/8 (the DCF flight's k = 10 m/rad at R = 80 m, scaled)")
+        absent("r/8 (the DCF flight's k = 10 m/rad at R = 80 m, scaled)"),
+        slider("formation gain k", 0.0, 20.0, false)
     )]
     pub gain: Option<f64>,
     /// k_v of the speed method: the airspeed drops by this share of v per radian of lead.
-    #[field(rule(NonNegative))]
+    #[field(rule(NonNegative), slider("formation speed gain k_v", 0.0, 2.0, false))]
     pub speed_gain: f64,
     /// `[lo, hi]` of the radius method's r_i.
     #[serde(skip_serializing_if = "Option::is_none")]
