@@ -32,6 +32,17 @@ pub(super) struct AppFlags {
     /// print the resident-memory drift.
     #[arg(long, value_name = "S")]
     bench_rss: Option<f64>,
+    /// Switch the basin overlay on at start, mapping LAW (default: the
+    /// first law flown). With --screenshot the picture waits for its
+    /// finest level.
+    #[arg(long, value_name = "LAW", num_args = 0..=1, default_missing_value = "")]
+    basin: Option<String>,
+    /// With --basin: headings per cell (1 to 32).
+    #[arg(long, value_name = "K")]
+    basin_headings: Option<u32>,
+    /// With --basin: the finest level's cells a side (16, 32, 64 or 128).
+    #[arg(long, value_name = "N")]
+    basin_grid: Option<u32>,
 }
 
 impl AppFlags {
@@ -50,6 +61,11 @@ impl AppFlags {
                 no_persist: self.no_persist,
                 bench_frames: self.bench_frames,
                 bench_rss: self.bench_rss,
+                overlays: crate::ui::Overlays {
+                    basin: self.basin,
+                    basin_headings: self.basin_headings,
+                    basin_grid: self.basin_grid,
+                },
             };
             run_app(args).map_err(|e| {
                 let flag = match &e {
@@ -60,6 +76,7 @@ impl AppFlags {
                         "--screenshot needs --exit-after S".to_owned()
                     }
                     AppError::Speed(x) => format!("--speed {x}"),
+                    AppError::Overlay(_) => return Failure::input(e),
                 };
                 Failure::input(anyhow::Error::new(e).context(flag))
             })

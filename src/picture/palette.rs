@@ -81,6 +81,69 @@ pub const UI_WARNING_TEXT: Rgba = [1.0, 210.0 / 255.0, 200.0 / 255.0, 1.0];
 /// The plot's mark of the scenario's duration.
 pub const UI_DURATION: Rgba = [160.0 / 255.0, 160.0 / 255.0, 160.0 / 255.0, 1.0];
 
+// The app's basin overlay (maths §11.2), translucent so the quiver and
+// the flights stay readable over it; a ramp of its own (pale sand to
+// green) so it is not read as the quiver's viridis.
+/// A basin cell where no heading converges: the share ramp's low end.
+pub const BASIN_SHARE_LOW: Rgba = [0.97, 0.92, 0.72, 0.60];
+/// A basin cell where every heading converges: the ramp's high end.
+pub const BASIN_SHARE_HIGH: Rgba = [0.10, 0.55, 0.30, 0.60];
+/// A basin cell where none converges and some collide.
+pub const BASIN_COLLIDED: Rgba = [0.35, 0.10, 0.45, 0.60];
+/// A basin cell where none converges and none collides (never settled).
+pub const BASIN_UNSETTLED: Rgba = [0.50, 0.50, 0.50, 0.60];
+
+/// The basin overlay's colour of a cell whose converged share is `share`
+/// (in `[0, 1]`), between [`BASIN_SHARE_LOW`] and [`BASIN_SHARE_HIGH`].
+pub fn basin_share_color(share: f64) -> Rgba {
+    let t = if share.is_finite() {
+        share.clamp(0.0, 1.0) as f32
+    } else {
+        0.0
+    };
+    let mix = |i: usize| BASIN_SHARE_LOW[i] + (BASIN_SHARE_HIGH[i] - BASIN_SHARE_LOW[i]) * t;
+    [mix(0), mix(1), mix(2), mix(3)]
+}
+
+// Singular points (maths §11.3): one glyph and one colour per kind.
+/// A saddle (index −1).
+pub const SINGULAR_SADDLE: Rgba = [0.10, 0.35, 0.85, 1.0];
+/// A stable node.
+pub const SINGULAR_STABLE_NODE: Rgba = [0.00, 0.55, 0.20, 1.0];
+/// An unstable node.
+pub const SINGULAR_UNSTABLE_NODE: Rgba = [0.85, 0.05, 0.05, 1.0];
+/// A stable focus.
+pub const SINGULAR_STABLE_FOCUS: Rgba = [0.00, 0.60, 0.60, 1.0];
+/// An unstable focus.
+pub const SINGULAR_UNSTABLE_FOCUS: Rgba = [0.95, 0.40, 0.00, 1.0];
+/// A centre.
+pub const SINGULAR_CENTRE: Rgba = [0.55, 0.20, 0.75, 1.0];
+/// A degenerate zero.
+pub const SINGULAR_DEGENERATE: Rgba = [0.40, 0.40, 0.40, 1.0];
+/// A discontinuity of the field.
+pub const SINGULAR_DISCONTINUITY: Rgba = [0.0, 0.0, 0.0, 1.0];
+/// The pale disc behind a singular point's glyph.
+pub const SINGULAR_BACKING: Rgba = [1.0, 1.0, 1.0, 0.85];
+
+/// The colour of a singular point of `kind`.
+pub fn singular_color(kind: crate::field::singular::SingularKind) -> Rgba {
+    use crate::field::singular::SingularKind as K;
+    match kind {
+        K::Saddle => SINGULAR_SADDLE,
+        K::StableNode => SINGULAR_STABLE_NODE,
+        K::UnstableNode => SINGULAR_UNSTABLE_NODE,
+        K::StableFocus => SINGULAR_STABLE_FOCUS,
+        K::UnstableFocus => SINGULAR_UNSTABLE_FOCUS,
+        K::Centre => SINGULAR_CENTRE,
+        K::Degenerate => SINGULAR_DEGENERATE,
+        K::Discontinuity => SINGULAR_DISCONTINUITY,
+    }
+}
+
+// Ghost flights: many turn-limited vehicles drawn as short fading trails.
+/// A ghost's trail at its head (the tail fades to transparent).
+pub const GHOST: Rgba = [0.15, 0.15, 0.35, 0.75];
+
 /// gvf-sum's hue (red).
 pub const GVF_SUM: Rgba = [0.89, 0.10, 0.11, 1.0];
 /// gvf-normalized's hue (orange).

@@ -199,6 +199,42 @@ pub struct CellSummary {
     pub median_convergence_time_s: Option<f64>,
     /// The share that collide.
     pub collided_share: f64,
+    /// How many headings reached each verdict: converged, collided, not
+    /// converged.
+    pub counts: [u32; 3],
+}
+
+impl CellSummary {
+    /// The summary of one cell's outcomes (one per heading).
+    pub fn of(cell: &[FlightOutcome]) -> Self {
+        let count = |v: Verdict| cell.iter().filter(|o| o.verdict == v).count();
+        let converged = count(Verdict::Converged);
+        let collided = count(Verdict::Collided);
+        // Times of the converged ones only (a collided flight may have
+        // settled before it hit).
+        let mut times: Vec<f64> = cell
+            .iter()
+            .filter(|o| o.verdict == Verdict::Converged)
+            .filter_map(|o| o.convergence_time_s)
+            .collect();
+        times.sort_by(f64::total_cmp);
+        let median = match times.len() {
+            0 => None,
+            n if n % 2 == 1 => Some(times[n / 2]),
+            n => Some(0.5 * (times[n / 2 - 1] + times[n / 2])),
+        };
+        let k = cell.len().max(1) as f64;
+        Self {
+            converged_share: converged as f64 / k,
+            median_convergence_time_s: median,
+            collided_share: collided as f64 / k,
+            counts: [
+                converged as u32,
+                collided as u32,
+                (cell.len() - converged - collided) as u32,
+            ],
+        }
+    }
 }
 
 /// One law's basin.
@@ -222,34 +258,7 @@ impl Basin {
 
     /// Cell `(ix, iy)`'s summary.
     pub fn summary(&self, ix: u32, iy: u32) -> CellSummary {
-        let cell = self.cell(ix, iy);
-        let converged = cell
-            .iter()
-            .filter(|o| o.verdict == Verdict::Converged)
-            .count();
-        let collided = cell
-            .iter()
-            .filter(|o| o.verdict == Verdict::Collided)
-            .count();
-        // Times of the converged ones only (a collided flight may have
-        // settled before it hit).
-        let mut times: Vec<f64> = cell
-            .iter()
-            .filter(|o| o.verdict == Verdict::Converged)
-            .filter_map(|o| o.convergence_time_s)
-            .collect();
-        times.sort_by(f64::total_cmp);
-        let median = match times.len() {
-            0 => None,
-            n if n % 2 == 1 => Some(times[n / 2]),
-            n => Some(0.5 * (times[n / 2 - 1] + times[n / 2])),
-        };
-        let k = cell.len().max(1) as f64;
-        CellSummary {
-            converged_share: converged as f64 / k,
-            median_convergence_time_s: median,
-            collided_share: collided as f64 / k,
-        }
+        CellSummary::of(self.cell(ix, iy))
     }
 
     /// The share of all starts that converge.

@@ -187,6 +187,10 @@ impl Default for FlyOptions {
 /// and as it is, at every step.
 pub struct BatchSetup {
     law: LawKind,
+    /// A researcher's own law (no built-in): flown point by point through
+    /// [`GuidanceLaw`] in f64 whatever the precision asked; `law` is then
+    /// only a placeholder.
+    custom: Option<Arc<dyn GuidanceLaw>>,
     config: FieldConfig,
     geometry: Arc<PathGeometry>,
     vehicle: VehicleConfig,
@@ -223,6 +227,25 @@ impl BatchSetup {
                 shape: shape.name(),
             });
         }
+        Self::build(scenario, law, None)
+    }
+
+    /// The setup of any law: a built-in one as [`Self::new`]; a
+    /// researcher's own (no [`GuidanceLaw::builtin`]) flown through its
+    /// [`GuidanceLaw::law_vector`], vehicle by vehicle in f64 (the world's
+    /// arithmetic) whatever [`FlyOptions::precision`] asks.
+    pub fn for_law(scenario: &Scenario, law: Arc<dyn GuidanceLaw>) -> Result<Self, BatchError> {
+        match law.builtin() {
+            Some(kind) => Self::new(scenario, kind),
+            None => Self::build(scenario, LawKind::GvfNormalized, Some(law)),
+        }
+    }
+
+    fn build(
+        scenario: &Scenario,
+        law: LawKind,
+        custom: Option<Arc<dyn GuidanceLaw>>,
+    ) -> Result<Self, BatchError> {
         let steps = scenario.steps();
         if steps > MAX_BATCH_STEPS {
             return Err(BatchError::TooLong { steps });
@@ -255,6 +278,7 @@ impl BatchSetup {
         }
         Ok(Self {
             law,
+            custom,
             epsilon: scenario.epsilon_on(&geometry),
             orbit_steps: (traversal / (v.speed * dt)).ceil() as u64,
             obstacles: scenario
@@ -285,9 +309,14 @@ impl BatchSetup {
         })
     }
 
-    /// The law flown.
+    /// The law flown (a placeholder where [`Self::custom_law`] is set).
     pub fn law(&self) -> LawKind {
         self.law
+    }
+
+    /// The researcher's own law flown, if it is one.
+    pub fn custom_law(&self) -> Option<&dyn GuidanceLaw> {
+        self.custom.as_deref()
     }
 
     /// Steps in the scenario, `N`.
@@ -350,9 +379,10 @@ impl BatchSetup {
     }
 
     /// Whether the fast path has field code for this law (every built-in
-    /// law has: gvf-parametric's is in f64).
+    /// law has: gvf-parametric's is in f64; a researcher's own law has
+    /// none).
     pub fn has_f32_path(&self) -> bool {
-        true
+        self.custom.is_none()
     }
 
     /// Flies every start (in parallel chunks) and returns one outcome per
@@ -406,7 +436,7 @@ impl BatchSetup {
 
     /// The world's step, vehicle by vehicle (maths §5.2), in f64.
     fn fly_chunk_f64(&self, starts: &[Start], steps: u64, stop: bool) -> Vec<FlightOutcome> {
-        let law: &dyn GuidanceLaw = self.law.law();
+        let law: &dyn GuidanceLaw = self.custom.as_deref().unwrap_or_else(|| self.law.law());
         let v = self.vehicle;
         let dt = self.dt_s;
         let cfg = &self.config;

@@ -18,6 +18,7 @@ use egui::RichText;
 use crate::presets;
 use crate::sim::{Leg, Scenario, World};
 
+use super::basin_overlay::{self, BasinKey, BasinOverlay};
 use super::bench::{Bench, BenchConfig};
 use super::commands::Command;
 use super::controls::{self, ControlsInput};
@@ -63,6 +64,8 @@ pub struct AppOptions {
     pub bench: Option<BenchConfig>,
     /// Simulation speed at start (overrides the saved one).
     pub sim_speed: Option<f64>,
+    /// Overlays switched on at start.
+    pub overlays: super::Overlays,
 }
 
 impl Default for AppOptions {
@@ -74,6 +77,7 @@ impl Default for AppOptions {
             screenshot: None,
             bench: None,
             sim_speed: None,
+            overlays: super::Overlays::default(),
         }
     }
 }
@@ -112,6 +116,8 @@ pub struct App {
     /// What the user should know about the adapter (a software
     /// rasterizer), until dismissed.
     pub(super) notice: Option<String>,
+    /// The basin overlay's job and the levels that landed.
+    pub(super) basin: BasinOverlay,
 }
 
 impl App {
@@ -177,6 +183,17 @@ impl App {
         if !settings.view.sim_speed.is_finite() {
             settings.view.sim_speed = 1.0;
         }
+        let o = &options.overlays;
+        if let Some(law) = &o.basin {
+            settings.view.basin.on = true;
+            settings.view.basin.law = law.clone();
+        }
+        if let Some(k) = o.basin_headings {
+            settings.view.basin.headings = k;
+        }
+        if let Some(n) = o.basin_grid {
+            settings.view.basin.finest = n;
+        }
         Self {
             persistence: options.persistence,
             base_legs: scenario.target.legs.clone(),
@@ -203,6 +220,7 @@ impl App {
             bench: options.bench.map(Bench::new),
             notice,
             settings,
+            basin: BasinOverlay::default(),
         }
     }
 
@@ -330,6 +348,36 @@ impl App {
         self.view_state.gpu_quiver
     }
 
+    /// The basin overlay (its level, generation and status).
+    pub fn basin(&self) -> &BasinOverlay {
+        &self.basin
+    }
+
+    /// The view's drawn basin level this frame: `(generation, cells a
+    /// side)`, `None` where none was drawn.
+    pub fn basin_drawn(&self) -> Option<(u64, u32)> {
+        self.view_state.basin_drawn
+    }
+
+    /// What the basin overlay should map now (`None`: it is off).
+    fn basin_key(&self) -> Option<BasinKey> {
+        let b = &self.settings.view.basin;
+        if !b.on {
+            return None;
+        }
+        let law = basin_overlay::pick_law(&self.scenario, &self.custom_laws.0, &b.law)?;
+        Some(BasinKey {
+            scenario: self.scenario.clone(),
+            law,
+            headings: b.headings.clamp(
+                *basin_overlay::HEADINGS_RANGE.start(),
+                *basin_overlay::HEADINGS_RANGE.end(),
+            ),
+            finest: b.finest.clamp(basin_overlay::COARSEST, 1024),
+            extent: crate::sim::basin::BasinGrid::default_extent(&self.scenario),
+        })
+    }
+
     /// The settings as they would be saved now.
     fn current_settings(&self) -> Settings {
         let mut s = self.settings.clone();
@@ -426,6 +474,11 @@ impl eframe::App for App {
         self.exit_and_screenshot(&ctx);
         let real_dt = f64::from(ui.input(|i| i.stable_dt));
         self.advance(real_dt);
+        // An edit made between frames (a test's `apply`) cancels here,
+        // before anything is drawn.
+        let want = self.basin_key();
+        self.basin.sync(want, &ctx);
+        self.basin.poll(&ctx);
         if self.mode == RunMode::Running || self.exit_after_s.is_some() || self.bench.is_some() {
             ctx.request_repaint();
         }
@@ -447,6 +500,10 @@ impl eframe::App for App {
             message: self.message.as_ref(),
             gpu_quiver: self.view_state.gpu_quiver || !self.gpu,
             phi_error: self.phi_error.as_deref(),
+            basin_laws: basin_overlay::law_choices(&self.scenario, &self.custom_laws.0),
+            basin_key: self.basin.key(),
+            basin_status: self.basin.status(),
+            basin_level: self.basin.level(),
         };
         egui::Panel::left("controls")
             .resizable(true)
@@ -499,6 +556,7 @@ impl eframe::App for App {
                     selected: self.selected,
                     end_mark: self.end_mark,
                     gpu: self.gpu,
+                    basin: self.basin.level().zip(self.basin.texture()),
                 };
                 world_view::show(
                     ui,
@@ -529,6 +587,16 @@ impl eframe::App for App {
         }
         if had {
             ctx.request_repaint();
+        }
+        // After the edits: a map of the scenario as it now stands (an edit
+        // cancels the job in flight in this very frame).
+        let want = self.basin_key();
+        self.basin.sync(want, &ctx);
+        if matches!(
+            self.basin.status(),
+            basin_overlay::BasinStatus::Computing { .. }
+        ) {
+            ctx.request_repaint_after(std::time::Duration::from_millis(100));
         }
     }
 

@@ -45,6 +45,14 @@ pub struct ControlsInput<'a> {
     pub gpu_quiver: bool,
     /// Why the typed φ in the expression box does not parse.
     pub phi_error: Option<&'a str>,
+    /// The laws the basin overlay can map.
+    pub basin_laws: Vec<super::basin_overlay::BasinLaw>,
+    /// What the basin overlay's job maps.
+    pub basin_key: Option<&'a super::basin_overlay::BasinKey>,
+    /// How its work stands.
+    pub basin_status: &'a super::basin_overlay::BasinStatus,
+    /// Its finest level landed.
+    pub basin_level: Option<&'a super::basin_overlay::BasinLevel>,
 }
 
 /// Shows the panel. `path` is the path field's text and `phi` the
@@ -245,6 +253,17 @@ pub fn show(
                         .weak(),
                 );
             }
+        });
+
+        section(ui, "Basin map", |ui| {
+            super::basin_overlay::controls(
+                ui,
+                &mut view.basin,
+                &input.basin_laws,
+                input.basin_key,
+                input.basin_status,
+                input.basin_level,
+            );
         });
 
         // The declared sliders and choices: the guidance's, then the rest.

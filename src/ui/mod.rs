@@ -10,12 +10,15 @@
 //! - [`state`]: saved settings apart from runtime state (world, bounded
 //!   trails and plot history).
 //! - [`controls`], [`world_view`], [`plots`]: the three panels.
+//! - [`basin_overlay`]: the basin map under the quiver, computed off the
+//!   UI thread coarse to fine.
 //!
 //! Data flows one way: panels read the state and push commands; the app
 //! applies them after the layout, rebuilding the [`crate::sim::World`] from
 //! the edited, validated scenario.
 
 pub mod app;
+pub mod basin_overlay;
 pub mod bench;
 pub mod commands;
 pub mod controls;
@@ -54,6 +57,20 @@ pub struct AppArgs {
     /// With `bench_frames`: afterwards fly at ×100 for this many seconds
     /// and print the resident-memory drift.
     pub bench_rss: Option<f64>,
+    /// Overlays switched on at start.
+    pub overlays: Overlays,
+}
+
+/// The world view's overlays switched on from the command line (for
+/// scripted screenshots: with `--screenshot` the picture waits for them).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Overlays {
+    /// The basin overlay, mapping this law (empty: the first flown).
+    pub basin: Option<String>,
+    /// Its headings per cell.
+    pub basin_headings: Option<u32>,
+    /// Its finest level.
+    pub basin_grid: Option<u32>,
 }
 
 /// Why the app could not run.
@@ -73,6 +90,9 @@ pub enum AppError {
         "a screenshot needs a time to stop at: the picture is taken when the flight stops there"
     )]
     ScreenshotWithoutExit,
+    /// An overlay's option is out of range (the message names it).
+    #[error("{0}")]
+    Overlay(String),
     /// The simulation speed is outside [`state::SIM_SPEED_RANGE`].
     #[error(
         "the simulation speed, {0}, must be between {lo} and {hi}",
@@ -101,6 +121,22 @@ pub fn run_app(args: AppArgs) -> Result<(), AppError> {
         && !(x.is_finite() && SIM_SPEED_RANGE.contains(&x))
     {
         return Err(AppError::Speed(x));
+    }
+    if let Some(k) = args.overlays.basin_headings
+        && !basin_overlay::HEADINGS_RANGE.contains(&k)
+    {
+        return Err(AppError::Overlay(format!(
+            "--basin-headings {k}: must be 1 to {}",
+            basin_overlay::HEADINGS_RANGE.end()
+        )));
+    }
+    if let Some(n) = args.overlays.basin_grid
+        && !basin_overlay::FINEST_CHOICES.contains(&n)
+    {
+        return Err(AppError::Overlay(format!(
+            "--basin-grid {n}: must be one of {:?}",
+            basin_overlay::FINEST_CHOICES
+        )));
     }
     let bench = args.bench_frames.map(|frames| bench::BenchConfig {
         warmup_frames: 120,
@@ -135,6 +171,7 @@ pub fn run_app(args: AppArgs) -> Result<(), AppError> {
         screenshot: args.screenshot.clone(),
         bench,
         sim_speed: args.speed,
+        overlays: args.overlays.clone(),
     };
     eframe::run_native(
         "circumnav",

@@ -32,6 +32,16 @@ impl App {
         if self.flying.world.step_index() < stop {
             return;
         }
+        // The overlays switched on are part of the picture: wait for the
+        // basin's finest level.
+        if self.settings.view.basin.on
+            && matches!(
+                self.basin.status(),
+                super::basin_overlay::BasinStatus::Computing { .. }
+            )
+        {
+            return;
+        }
         let Some(path) = self.screenshot_path.clone() else {
             self.closing = true;
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);

@@ -38,6 +38,8 @@ pub struct ViewSettings {
     pub color_scale: ColorScale,
     /// Simulation speed, × real time.
     pub sim_speed: f64,
+    /// The basin overlay's settings.
+    pub basin: super::basin_overlay::BasinSettings,
 }
 
 impl Default for ViewSettings {
@@ -52,6 +54,7 @@ impl Default for ViewSettings {
             grid_density: 40,
             color_scale: ColorScale::Log,
             sim_speed: 1.0,
+            basin: Default::default(),
         }
     }
 }

@@ -24,6 +24,7 @@ use crate::render::painter::{self, to_color32};
 use crate::render::{WorldCallback, overlay};
 use crate::sim::Scenario;
 
+use super::basin_overlay::{self, BasinLevel};
 use super::commands::Command;
 use super::state::{Flying, ViewSettings, ZOOM_RANGE, quiver_law, quiver_part};
 
@@ -120,6 +121,9 @@ pub struct WorldViewState {
     /// Whether the quiver went through the GPU renderer (else egui's
     /// painter).
     pub gpu_quiver: bool,
+    /// The basin level drawn in the last frame: `(generation, cells a
+    /// side)`.
+    pub basin_drawn: Option<(u64, u32)>,
 }
 
 /// What the world view reads.
@@ -134,6 +138,8 @@ pub struct SceneInput<'a> {
     pub end_mark: Option<f64>,
     /// Whether the renderer's resources are installed.
     pub gpu: bool,
+    /// The basin overlay's level and its texture, when there is one.
+    pub basin: Option<(&'a BasinLevel, &'a egui::TextureHandle)>,
 }
 
 /// The world rectangle that shows the whole scenario.
@@ -394,6 +400,22 @@ fn draw(
 ) {
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 0.0, to_color32(palette::BACKGROUND));
+    // The basin map first: under the quiver and the flights.
+    state.basin_drawn = None;
+    if let Some((level, texture)) = input.basin {
+        let [x0, x1, y0, y1] = level.grid.extent;
+        let r = Rect::from_two_pos(
+            v.to_screen(rect, DVec2::new(x0, y1)),
+            v.to_screen(rect, DVec2::new(x1, y0)),
+        );
+        painter.image(
+            texture.id(),
+            r,
+            Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0)),
+            egui::Color32::WHITE,
+        );
+        state.basin_drawn = Some((level.generation, level.grid.grid));
+    }
     let flying = input.flying;
     let world = &flying.world;
     let s = input.scenario;
@@ -448,8 +470,20 @@ fn draw(
         overlay::color_legend(&painter, lr, &ColorLegend::of(q));
     }
     overlay::line_legend(&painter, rect.min + vec2(8.0, 8.0), &frame.scene.legend);
+    if let Some((level, _)) = input.basin {
+        basin_overlay::legend(
+            &painter,
+            pos2(rect.right() - 226.0, rect.bottom() - 128.0),
+            level,
+        );
+    }
     if let Some(h) = hover {
-        readout(&painter, rect, v, world, view, h);
+        let basin = input.basin.and_then(|(level, _)| {
+            level
+                .cell_at(v.to_world(rect, h))
+                .map(basin_overlay::cell_readout)
+        });
+        readout(&painter, rect, v, world, view, h, basin);
     }
     if let Some(end) = input.end_mark {
         let text = format!("End of scenario at t = {end:.1} s: Continue or Reset");
@@ -475,6 +509,7 @@ fn readout(
     world: &crate::sim::World,
     view: &ViewSettings,
     at: Pos2,
+    basin: Option<String>,
 ) {
     let p = v.to_world(rect, at);
     let law = quiver_law(world, &view.quiver_law);
@@ -491,7 +526,10 @@ fn readout(
         ),
         None => "field: —".to_owned(),
     };
-    let text = format!("x {:.2}  y {:.2}    {field}", p.x, p.y);
+    let mut text = format!("x {:.2}  y {:.2}    {field}", p.x, p.y);
+    if let Some(b) = basin {
+        text = format!("{b}\n{text}");
+    }
     let galley = painter.layout_no_wrap(
         text,
         egui::FontId::monospace(12.0),

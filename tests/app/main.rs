@@ -16,6 +16,7 @@ mod render_support;
 #[path = "../rerun_common/mod.rs"]
 mod rerun_common;
 
+mod app_basin_overlay_appears_and_an_edit_cancels;
 mod app_cli_bad_scenario_exit_2;
 mod app_end_of_duration_pauses;
 mod app_exit_after_stops_at_sim_time;
