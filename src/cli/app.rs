@@ -43,6 +43,9 @@ pub(super) struct AppFlags {
     /// With --basin: the finest level's cells a side (16, 32, 64 or 128).
     #[arg(long, value_name = "N")]
     basin_grid: Option<u32>,
+    /// Mark the singular points of the quiver's field at start.
+    #[arg(long)]
+    singular: bool,
 }
 
 impl AppFlags {
@@ -65,6 +68,7 @@ impl AppFlags {
                     basin: self.basin,
                     basin_headings: self.basin_headings,
                     basin_grid: self.basin_grid,
+                    singular: self.singular,
                 },
             };
             run_app(args).map_err(|e| {

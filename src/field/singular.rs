@@ -62,6 +62,10 @@ pub struct SingularPoint {
     pub index: i32,
     /// What it is.
     pub kind: SingularKind,
+    /// The eigenvalues of the field's Jacobian there, each `[re, im]`
+    /// (the larger real part first; a complex pair with `+im` first);
+    /// `None` for a discontinuity, where there is no zero to take it at.
+    pub eigenvalues: Option<[[f64; 2]; 2]>,
 }
 
 /// Where and how finely to search.
@@ -309,6 +313,7 @@ fn classify(
             position: center,
             index,
             kind: SingularKind::Discontinuity,
+            eigenvalues: None,
         };
     }
     let [[a, b], [c, d]] = jacobian(field, p, h);
@@ -316,6 +321,21 @@ fn classify(
         position: p,
         index,
         kind: kind_of(a, b, c, d),
+        eigenvalues: Some(eigenvalues(a, b, c, d)),
+    }
+}
+
+/// The eigenvalues of `[[a, b], [c, d]]`, each `[re, im]`: `tr/2 ±
+/// sqrt(tr²/4 − det)`, the larger real part (or `+im`) first.
+pub fn eigenvalues(a: f64, b: f64, c: f64, d: f64) -> [[f64; 2]; 2] {
+    let half = 0.5 * (a + d);
+    let disc = half * half - (a * d - b * c);
+    if disc >= 0.0 {
+        let r = disc.sqrt();
+        [[half + r, 0.0], [half - r, 0.0]]
+    } else {
+        let i = (-disc).sqrt();
+        [[half, i], [half, -i]]
     }
 }
 
@@ -411,4 +431,17 @@ pub fn to_json(points: &[SingularPoint]) -> String {
         })
         .collect();
     format!("{{\"points\": [{}]}}", list.join(", "))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn eigenvalues_of_textbook_matrices() {
+        // A rotation-and-stretch: 1 ± 2i.
+        assert_eq!(eigenvalues(1.0, -2.0, 2.0, 1.0), [[1.0, 2.0], [1.0, -2.0]]);
+        // A saddle: 3 and −1.
+        assert_eq!(eigenvalues(1.0, 2.0, 2.0, 1.0), [[3.0, 0.0], [-1.0, 0.0]]);
+    }
 }

@@ -23,6 +23,7 @@ use super::bench::{Bench, BenchConfig};
 use super::commands::Command;
 use super::controls::{self, ControlsInput};
 use super::plots;
+use super::singular_overlay::{self, SingularKey, SingularOverlay};
 use super::state::{CustomLaws, Flying, RunMode, SIM_SPEED_RANGE, Settings};
 use super::world_view::{self, SceneInput, WorldViewState};
 use crate::picture::WorldView;
@@ -118,6 +119,8 @@ pub struct App {
     pub(super) notice: Option<String>,
     /// The basin overlay's job and the levels that landed.
     pub(super) basin: BasinOverlay,
+    /// The singular points' search and the points shown.
+    pub(super) singular: SingularOverlay,
 }
 
 impl App {
@@ -194,6 +197,9 @@ impl App {
         if let Some(n) = o.basin_grid {
             settings.view.basin.finest = n;
         }
+        if o.singular {
+            settings.view.singular = true;
+        }
         Self {
             persistence: options.persistence,
             base_legs: scenario.target.legs.clone(),
@@ -221,6 +227,7 @@ impl App {
             notice,
             settings,
             basin: BasinOverlay::default(),
+            singular: SingularOverlay::default(),
         }
     }
 
@@ -359,6 +366,34 @@ impl App {
         self.view_state.basin_drawn
     }
 
+    /// The singular points' overlay (the points shown, the searches).
+    pub fn singular(&self) -> &SingularOverlay {
+        &self.singular
+    }
+
+    /// What the singular points' search should be of now (`None`: off, or
+    /// no view yet).
+    fn singular_key(&self) -> Option<SingularKey> {
+        if !self.settings.view.singular {
+            return None;
+        }
+        let (_, v) = self.view_state.transform?;
+        let world = &self.flying.world;
+        let law = super::state::quiver_law(world, &self.settings.view.quiver_law);
+        let part = super::state::quiver_part(law, self.settings.view.quiver_part);
+        let law = match law.builtin() {
+            Some(k) => basin_overlay::BasinLaw::Builtin(k),
+            None => singular_overlay::law_named(&self.custom_laws.0, law.name())?,
+        };
+        Some(SingularKey {
+            scenario: self.scenario.clone(),
+            law,
+            part,
+            target: world.target(),
+            extent: singular_overlay::extent_of(&v),
+        })
+    }
+
     /// What the basin overlay should map now (`None`: it is off).
     fn basin_key(&self) -> Option<BasinKey> {
         let b = &self.settings.view.basin;
@@ -479,6 +514,8 @@ impl eframe::App for App {
         let want = self.basin_key();
         self.basin.sync(want, &ctx);
         self.basin.poll(&ctx);
+        let want = self.singular_key();
+        self.singular.sync(want, &ctx);
         if self.mode == RunMode::Running || self.exit_after_s.is_some() || self.bench.is_some() {
             ctx.request_repaint();
         }
@@ -557,6 +594,7 @@ impl eframe::App for App {
                     end_mark: self.end_mark,
                     gpu: self.gpu,
                     basin: self.basin.level().zip(self.basin.texture()),
+                    singular: self.singular.shown(),
                 };
                 world_view::show(
                     ui,
@@ -592,6 +630,8 @@ impl eframe::App for App {
         // cancels the job in flight in this very frame).
         let want = self.basin_key();
         self.basin.sync(want, &ctx);
+        let want = self.singular_key();
+        self.singular.sync(want, &ctx);
         if matches!(
             self.basin.status(),
             basin_overlay::BasinStatus::Computing { .. }

@@ -240,6 +240,8 @@ pub fn show(
                 ui.radio_value(&mut view.color_scale, ColorScale::Linear, "linear |v|");
                 ui.radio_value(&mut view.color_scale, ColorScale::Log, "log |v|");
             });
+            ui.checkbox(&mut view.singular, "singular points")
+                .on_hover_text("mark the zeros and jumps of the field shown (maths §11.3)");
             ui.horizontal(|ui| {
                 ui.checkbox(&mut view.follow_target, "follow target");
                 if ui.button("Reset view").clicked() {

@@ -11,7 +11,8 @@
 //!   trails and plot history).
 //! - [`controls`], [`world_view`], [`plots`]: the three panels.
 //! - [`basin_overlay`]: the basin map under the quiver, computed off the
-//!   UI thread coarse to fine.
+//!   UI thread coarse to fine; [`singular_overlay`]: the singular points of
+//!   the quiver's field.
 //!
 //! Data flows one way: panels read the state and push commands; the app
 //! applies them after the layout, rebuilding the [`crate::sim::World`] from
@@ -24,6 +25,7 @@ pub mod commands;
 pub mod controls;
 pub mod plots;
 pub mod screenshot;
+pub mod singular_overlay;
 pub mod state;
 pub mod world_view;
 
@@ -71,6 +73,8 @@ pub struct Overlays {
     pub basin_headings: Option<u32>,
     /// Its finest level.
     pub basin_grid: Option<u32>,
+    /// The singular points of the quiver's field.
+    pub singular: bool,
 }
 
 /// Why the app could not run.

@@ -42,6 +42,9 @@ impl App {
         {
             return;
         }
+        if self.settings.view.singular && self.singular.shown().is_none() {
+            return;
+        }
         let Some(path) = self.screenshot_path.clone() else {
             self.closing = true;
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);

@@ -40,6 +40,8 @@ pub struct ViewSettings {
     pub sim_speed: f64,
     /// The basin overlay's settings.
     pub basin: super::basin_overlay::BasinSettings,
+    /// Mark the singular points of the quiver's field.
+    pub singular: bool,
 }
 
 impl Default for ViewSettings {
@@ -55,6 +57,7 @@ impl Default for ViewSettings {
             color_scale: ColorScale::Log,
             sim_speed: 1.0,
             basin: Default::default(),
+            singular: false,
         }
     }
 }

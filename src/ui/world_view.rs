@@ -26,6 +26,7 @@ use crate::sim::Scenario;
 
 use super::basin_overlay::{self, BasinLevel};
 use super::commands::Command;
+use super::singular_overlay::{self, SingularResult};
 use super::state::{Flying, ViewSettings, ZOOM_RANGE, quiver_law, quiver_part};
 
 /// The payload of the palette's draggable obstacle.
@@ -140,6 +141,8 @@ pub struct SceneInput<'a> {
     pub gpu: bool,
     /// The basin overlay's level and its texture, when there is one.
     pub basin: Option<(&'a BasinLevel, &'a egui::TextureHandle)>,
+    /// The singular points shown, when switched on.
+    pub singular: Option<&'a SingularResult>,
 }
 
 /// The world rectangle that shows the whole scenario.
@@ -477,13 +480,21 @@ fn draw(
             level,
         );
     }
+    let singular = input.singular.and_then(|shown| {
+        let at = rect.min + vec2(8.0, 16.0 * frame.scene.legend.len() as f32 + 24.0);
+        singular_overlay::draw(&painter, rect, v, shown, at, hover)
+    });
     if let Some(h) = hover {
         let basin = input.basin.and_then(|(level, _)| {
             level
                 .cell_at(v.to_world(rect, h))
                 .map(basin_overlay::cell_readout)
         });
-        readout(&painter, rect, v, world, view, h, basin);
+        let extra = match (singular, basin) {
+            (Some(a), Some(b)) => Some(format!("{a}\n{b}")),
+            (a, b) => a.or(b),
+        };
+        readout(&painter, rect, v, world, view, h, extra);
     }
     if let Some(end) = input.end_mark {
         let text = format!("End of scenario at t = {end:.1} s: Continue or Reset");

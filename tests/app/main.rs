@@ -31,6 +31,7 @@ mod app_path_picker_and_expression_box;
 mod app_pause_single_step;
 mod app_preset_picker_loads;
 mod app_settings_persist;
+mod app_singular_points_marked;
 mod app_slider_extremes_no_nan;
 mod app_smoke_xvfb;
 mod app_snapshot_catches_a_missing_part;
