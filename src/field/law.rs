@@ -254,7 +254,10 @@ crate::decl::section! {
         /// gvf-parametric's gain k2.
         k2 "k2": f64 = Meta::new().or(1.0).rule(Rule::NonNegative).slider("k2", 0.0, 10.0, false),
         /// gvf-parametric's parameter scale β: F(η) = f(βη).
-        beta "beta": f64 = Meta::new().or(1.0).rule(Rule::Positive),
+        beta "beta": f64 = Meta::new()
+            .or(1.0)
+            .rule(Rule::Positive)
+            .slider("beta β", 0.01, 10.0, true),
     }
 }
 

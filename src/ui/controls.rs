@@ -309,8 +309,14 @@ pub fn show(
                 }
             }
         });
+        // β scales gvf-parametric's parameter only: shown when it flies.
+        let parametric = s.laws.contains(&LawKind::GvfParametric);
+        let shown = |p: &Param| parametric || p.to_string() != "guidance.beta";
         section(ui, "Guidance", |ui| {
-            for p in sliders.iter().filter(|p| guidance(&p.to_string())) {
+            for p in sliders
+                .iter()
+                .filter(|p| guidance(&p.to_string()) && shown(p))
+            {
                 param_slider(ui, s, p.clone(), cmds);
             }
             for path in choices.iter().filter(|p| guidance(p)) {

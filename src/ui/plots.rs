@@ -67,6 +67,16 @@ pub fn show(ui: &mut egui::Ui, scenario: &Scenario, flying: &Flying, end_mark: O
     });
 }
 
+/// The error plot's axis: on a circle the radial error `ρ − r`, on any
+/// other path the (signed) distance to the path.
+pub fn error_axis_label(shape: crate::field::path::ShapeKind) -> &'static str {
+    if shape == crate::field::path::ShapeKind::Circle {
+        "radial error e = ρ - r (ε band)"
+    } else {
+        "distance to the path e (ε band)"
+    }
+}
+
 fn error_plot(
     ui: &mut egui::Ui,
     scenario: &Scenario,
@@ -95,7 +105,7 @@ fn error_plot(
         .height(height)
         .legend(Legend::default())
         .x_axis_label("t (s)")
-        .y_axis_label("radial error e = ρ - r (ε band)")
+        .y_axis_label(error_axis_label(scenario.path.shape))
         .include_x(0.0)
         .include_x(duration)
         .include_y(-2.0 * eps)

@@ -19,6 +19,7 @@ mod rerun_common;
 mod app_basin_overlay_appears_and_an_edit_cancels;
 mod app_cli_bad_scenario_exit_2;
 mod app_end_of_duration_pauses;
+mod app_error_axis_and_beta_slider_follow_the_path;
 mod app_exit_after_stops_at_sim_time;
 mod app_follow_target_keeps_view;
 mod app_g_slider_changes_field;
