@@ -46,6 +46,9 @@ pub(super) struct AppFlags {
     /// Mark the singular points of the quiver's field at start.
     #[arg(long)]
     singular: bool,
+    /// Fly N ghost flights (1 to 10000) over the view at start.
+    #[arg(long, value_name = "N")]
+    ghosts: Option<u32>,
 }
 
 impl AppFlags {
@@ -69,6 +72,7 @@ impl AppFlags {
                     basin_headings: self.basin_headings,
                     basin_grid: self.basin_grid,
                     singular: self.singular,
+                    ghosts: self.ghosts,
                 },
             };
             run_app(args).map_err(|e| {

@@ -142,7 +142,7 @@ pub fn singular_color(kind: crate::field::singular::SingularKind) -> Rgba {
 
 // Ghost flights: many turn-limited vehicles drawn as short fading trails.
 /// A ghost's trail at its head (the tail fades to transparent).
-pub const GHOST: Rgba = [0.15, 0.15, 0.35, 0.75];
+pub const GHOST: Rgba = [0.15, 0.15, 0.35, 0.5];
 
 /// gvf-sum's hue (red).
 pub const GVF_SUM: Rgba = [0.89, 0.10, 0.11, 1.0];

@@ -51,6 +51,8 @@ pub enum Role {
     Trail(FlightId),
     /// Anything of a figure that is not a world (plot lines, heatmap cells).
     Plot,
+    /// The ghost flights' trails (the app's; [`crate::sim::ghosts`]).
+    Ghosts,
 }
 
 /// A marker's shape; its size is in pixels, whatever the zoom.
@@ -141,6 +143,14 @@ pub enum Shape {
         /// Line width, pixels.
         width_px: f32,
     },
+    /// Separate straight segments (stroke), two points each: many short
+    /// lines of one colour in one item (the ghosts' trails).
+    Segments {
+        /// The segments' ends, `[a0, b0, a1, b1, …]`.
+        points: Vec<DVec2>,
+        /// Line width, pixels.
+        width_px: f32,
+    },
     /// A filled convex polygon (fill): a disk, a rectangle.
     Fill {
         /// Its corners, in order around it.
@@ -204,23 +214,31 @@ impl Item {
     /// Whether it is drawn in the stroke pass (lines, outlines) rather
     /// than the fill pass.
     pub fn is_stroke(&self) -> bool {
-        matches!(self.shape, Shape::Polyline { .. })
+        matches!(self.shape, Shape::Polyline { .. } | Shape::Segments { .. })
     }
 
     /// A stroke's width in pixels (0 for a fill).
     pub fn width_px(&self) -> f32 {
         match self.shape {
-            Shape::Polyline { width_px, .. } => width_px,
+            Shape::Polyline { width_px, .. } | Shape::Segments { width_px, .. } => width_px,
             _ => 0.0,
         }
     }
 
     /// A stroke's straight segments, in order (none for a fill).
     pub fn for_each_segment(&self, mut f: impl FnMut(DVec2, DVec2)) {
-        if let Shape::Polyline { points, .. } = &self.shape {
-            for w in points.windows(2) {
-                f(w[0], w[1]);
+        match &self.shape {
+            Shape::Polyline { points, .. } => {
+                for w in points.windows(2) {
+                    f(w[0], w[1]);
+                }
             }
+            Shape::Segments { points, .. } => {
+                for w in points.chunks_exact(2) {
+                    f(w[0], w[1]);
+                }
+            }
+            _ => {}
         }
     }
 
@@ -252,7 +270,7 @@ impl Item {
                 }
                 marker(*size_px, self.color);
             }
-            Shape::Polyline { .. } => {}
+            Shape::Polyline { .. } | Shape::Segments { .. } => {}
         }
     }
 }
@@ -316,6 +334,31 @@ impl Scene {
     /// One straight segment.
     pub fn segment(&mut self, role: Role, a: DVec2, b: DVec2, color: Rgba, width_px: f32) {
         self.polyline(role, &[a, b], color, width_px);
+    }
+
+    /// The ghosts' trails of the first `limit` ghosts, put first (under
+    /// everything else): one item per segment age, newest first, its
+    /// colour fading from [`palette::GHOST`] to transparent with age.
+    pub fn ghost_trails(&mut self, ghosts: &crate::sim::ghosts::Ghosts, limit: usize) {
+        let total = crate::sim::ghosts::TRAIL_POINTS as f32;
+        let mut items = Vec::with_capacity(ghosts.segment_count());
+        for j in 0..ghosts.segment_count() {
+            let mut points = Vec::new();
+            if ghosts.segments(j, limit, &mut points).is_none() || points.is_empty() {
+                break;
+            }
+            let mut color = palette::GHOST;
+            color[3] *= 1.0 - j as f32 / total;
+            items.push(Item {
+                role: Role::Ghosts,
+                color,
+                shape: Shape::Segments {
+                    points,
+                    width_px: 1.0,
+                },
+            });
+        }
+        self.items.splice(0..0, items);
     }
 
     /// A circle's outline.

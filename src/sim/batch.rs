@@ -978,12 +978,12 @@ impl<T: Real> Default for Lanes<T> {
 }
 
 /// The fast step's constants: the fixed rotation by `ω_max dt` and the move.
-struct StepConstants<T> {
-    sin_a: T,
-    cos_a: T,
-    speed_dt: T,
-    wx: T,
-    wy: T,
+pub(crate) struct StepConstants<T> {
+    pub(crate) sin_a: T,
+    pub(crate) cos_a: T,
+    pub(crate) speed_dt: T,
+    pub(crate) wx: T,
+    pub(crate) wy: T,
 }
 
 /// Bang-bang on the heading vector `h`: rotate by `±ω_max dt` towards the
@@ -991,7 +991,7 @@ struct StepConstants<T> {
 /// turns clockwise), hold where `t` is zero or aligned. One Newton step
 /// keeps `|h|` at 1 against rounding drift.
 #[inline(always)]
-fn turn_bang_bang<T: Real>(hx: T, hy: T, t: V2<T>, k: &StepConstants<T>) -> (T, T) {
+pub(crate) fn turn_bang_bang<T: Real>(hx: T, hy: T, t: V2<T>, k: &StepConstants<T>) -> (T, T) {
     let cross = hx * t.y - hy * t.x;
     let dot = hx * t.x + hy * t.y;
     let zero = T::ZERO;
@@ -1014,7 +1014,7 @@ fn turn_bang_bang<T: Real>(hx: T, hy: T, t: V2<T>, k: &StepConstants<T>) -> (T, 
 /// Rate-limited on the heading vector: the command's direction where it is
 /// within `ω_max dt` of the heading, else the bang-bang rotation.
 #[inline(always)]
-fn turn_rate_limited<T: Real>(hx: T, hy: T, t: V2<T>, k: &StepConstants<T>) -> (T, T) {
+pub(crate) fn turn_rate_limited<T: Real>(hx: T, hy: T, t: V2<T>, k: &StepConstants<T>) -> (T, T) {
     let (bx, by) = turn_bang_bang(hx, hy, t, k);
     let tl = t.length_squared().sqrt();
     let dot = hx * t.x + hy * t.y;

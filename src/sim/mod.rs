@@ -9,6 +9,7 @@ pub mod batch;
 pub mod estimate;
 pub mod feasibility;
 pub mod formation;
+pub mod ghosts;
 pub mod metrics;
 pub mod params;
 pub mod path;

@@ -22,6 +22,7 @@ use super::basin_overlay::{self, BasinKey, BasinOverlay};
 use super::bench::{Bench, BenchConfig};
 use super::commands::Command;
 use super::controls::{self, ControlsInput};
+use super::ghost_overlay::{GhostKey, GhostOverlay};
 use super::plots;
 use super::singular_overlay::{self, SingularKey, SingularOverlay};
 use super::state::{CustomLaws, Flying, RunMode, SIM_SPEED_RANGE, Settings};
@@ -121,6 +122,8 @@ pub struct App {
     pub(super) basin: BasinOverlay,
     /// The singular points' search and the points shown.
     pub(super) singular: SingularOverlay,
+    /// The ghost flights.
+    pub(super) ghosts: GhostOverlay,
 }
 
 impl App {
@@ -200,6 +203,10 @@ impl App {
         if o.singular {
             settings.view.singular = true;
         }
+        if let Some(n) = o.ghosts {
+            settings.view.ghosts.on = true;
+            settings.view.ghosts.count = n;
+        }
         Self {
             persistence: options.persistence,
             base_legs: scenario.target.legs.clone(),
@@ -228,6 +235,7 @@ impl App {
             settings,
             basin: BasinOverlay::default(),
             singular: SingularOverlay::default(),
+            ghosts: GhostOverlay::default(),
         }
     }
 
@@ -394,6 +402,44 @@ impl App {
         })
     }
 
+    /// The ghost flights.
+    pub fn ghosts(&self) -> &GhostOverlay {
+        &self.ghosts
+    }
+
+    /// What the ghosts should fly now (`None`: off).
+    fn ghost_key(&self) -> Option<GhostKey> {
+        let g = &self.settings.view.ghosts;
+        if !g.on {
+            return None;
+        }
+        let law = basin_overlay::pick_law(&self.scenario, &self.custom_laws.0, &g.law)?;
+        Some(GhostKey {
+            scenario: self.scenario.clone(),
+            law,
+            count: g.count.clamp(1, crate::sim::ghosts::MAX_GHOSTS as u32),
+            seed: g.seed,
+        })
+    }
+
+    /// Scatters the ghosts anew where what they should fly changed, over
+    /// the view of the last frame.
+    fn sync_ghosts(&mut self) {
+        let want = self.ghost_key();
+        let extent = self
+            .view_state
+            .transform
+            .map(|(_, v)| singular_overlay::extent_of(&v));
+        self.ghosts.sync(want, extent);
+    }
+
+    /// One fixed step of the flight and of the ghosts beside it.
+    pub(super) fn step_once(&mut self) {
+        let target = self.flying.world.target();
+        self.ghosts.step(&target);
+        self.flying.step();
+    }
+
     /// What the basin overlay should map now (`None`: it is off).
     fn basin_key(&self) -> Option<BasinKey> {
         let b = &self.settings.view.basin;
@@ -461,7 +507,7 @@ impl App {
             if !self.past_end && self.flying.world.is_finished() {
                 break;
             }
-            self.flying.step();
+            self.step_once();
         }
         if !self.past_end && self.flying.world.is_finished() {
             self.mode = RunMode::Paused;
@@ -508,6 +554,7 @@ impl eframe::App for App {
         self.bench_frame(&ctx, frame);
         self.exit_and_screenshot(&ctx);
         let real_dt = f64::from(ui.input(|i| i.stable_dt));
+        self.sync_ghosts();
         self.advance(real_dt);
         // An edit made between frames (a test's `apply`) cancels here,
         // before anything is drawn.
@@ -541,6 +588,8 @@ impl eframe::App for App {
             basin_key: self.basin.key(),
             basin_status: self.basin.status(),
             basin_level: self.basin.level(),
+            ghosts: self.ghosts.ghosts(),
+            gpu: self.gpu,
         };
         egui::Panel::left("controls")
             .resizable(true)
@@ -595,6 +644,7 @@ impl eframe::App for App {
                     gpu: self.gpu,
                     basin: self.basin.level().zip(self.basin.texture()),
                     singular: self.singular.shown(),
+                    ghosts: self.ghosts.ghosts(),
                 };
                 world_view::show(
                     ui,
@@ -632,6 +682,7 @@ impl eframe::App for App {
         self.basin.sync(want, &ctx);
         let want = self.singular_key();
         self.singular.sync(want, &ctx);
+        self.sync_ghosts();
         if matches!(
             self.basin.status(),
             basin_overlay::BasinStatus::Computing { .. }

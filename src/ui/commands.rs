@@ -259,7 +259,7 @@ impl App {
                     self.past_end = true;
                     self.end_mark = None;
                 }
-                self.flying.step();
+                self.step_once();
             }
             Command::Continue => {
                 self.past_end = true;

@@ -53,6 +53,10 @@ pub struct ControlsInput<'a> {
     pub basin_status: &'a super::basin_overlay::BasinStatus,
     /// Its finest level landed.
     pub basin_level: Option<&'a super::basin_overlay::BasinLevel>,
+    /// The ghost flights in flight.
+    pub ghosts: Option<&'a crate::sim::ghosts::Ghosts>,
+    /// Whether the GPU renderer is installed.
+    pub gpu: bool,
 }
 
 /// Shows the panel. `path` is the path field's text and `phi` the
@@ -265,6 +269,16 @@ pub fn show(
                 input.basin_key,
                 input.basin_status,
                 input.basin_level,
+            );
+        });
+
+        section(ui, "Ghost flights", |ui| {
+            super::ghost_overlay::controls(
+                ui,
+                &mut view.ghosts,
+                &input.basin_laws,
+                input.gpu,
+                input.ghosts,
             );
         });
 

@@ -12,7 +12,7 @@
 //! - [`controls`], [`world_view`], [`plots`]: the three panels.
 //! - [`basin_overlay`]: the basin map under the quiver, computed off the
 //!   UI thread coarse to fine; [`singular_overlay`]: the singular points of
-//!   the quiver's field.
+//!   the quiver's field; [`ghost_overlay`]: ghost flights as fading trails.
 //!
 //! Data flows one way: panels read the state and push commands; the app
 //! applies them after the layout, rebuilding the [`crate::sim::World`] from
@@ -23,6 +23,7 @@ pub mod basin_overlay;
 pub mod bench;
 pub mod commands;
 pub mod controls;
+pub mod ghost_overlay;
 pub mod plots;
 pub mod screenshot;
 pub mod singular_overlay;
@@ -75,6 +76,8 @@ pub struct Overlays {
     pub basin_grid: Option<u32>,
     /// The singular points of the quiver's field.
     pub singular: bool,
+    /// Ghost flights, this many.
+    pub ghosts: Option<u32>,
 }
 
 /// Why the app could not run.
@@ -132,6 +135,14 @@ pub fn run_app(args: AppArgs) -> Result<(), AppError> {
         return Err(AppError::Overlay(format!(
             "--basin-headings {k}: must be 1 to {}",
             basin_overlay::HEADINGS_RANGE.end()
+        )));
+    }
+    if let Some(n) = args.overlays.ghosts
+        && !(1..=crate::sim::ghosts::MAX_GHOSTS as u32).contains(&n)
+    {
+        return Err(AppError::Overlay(format!(
+            "--ghosts {n}: must be 1 to {}",
+            crate::sim::ghosts::MAX_GHOSTS
         )));
     }
     if let Some(n) = args.overlays.basin_grid

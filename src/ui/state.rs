@@ -42,6 +42,8 @@ pub struct ViewSettings {
     pub basin: super::basin_overlay::BasinSettings,
     /// Mark the singular points of the quiver's field.
     pub singular: bool,
+    /// The ghost flights' settings.
+    pub ghosts: super::ghost_overlay::GhostSettings,
 }
 
 impl Default for ViewSettings {
@@ -58,6 +60,7 @@ impl Default for ViewSettings {
             sim_speed: 1.0,
             basin: Default::default(),
             singular: false,
+            ghosts: Default::default(),
         }
     }
 }

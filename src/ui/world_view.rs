@@ -143,6 +143,8 @@ pub struct SceneInput<'a> {
     pub basin: Option<(&'a BasinLevel, &'a egui::TextureHandle)>,
     /// The singular points shown, when switched on.
     pub singular: Option<&'a SingularResult>,
+    /// The ghost flights, when switched on.
+    pub ghosts: Option<&'a crate::sim::ghosts::Ghosts>,
 }
 
 /// The world rectangle that shows the whole scenario.
@@ -441,6 +443,14 @@ fn draw(
         true,
     );
     scene.grid(v);
+    if let Some(g) = input.ghosts {
+        let limit = if input.gpu {
+            usize::MAX
+        } else {
+            super::ghost_overlay::PAINTER_GHOSTS
+        };
+        scene.ghost_trails(g, limit);
+    }
     scene.retain(|role| !state.leave_out.0.contains(&role));
     let frame = std::sync::Arc::new(WorldFrame {
         view: *v,

@@ -23,6 +23,7 @@ mod app_error_axis_and_beta_slider_follow_the_path;
 mod app_exit_after_stops_at_sim_time;
 mod app_follow_target_keeps_view;
 mod app_g_slider_changes_field;
+mod app_ghost_flights_fly_and_restart;
 mod app_invalid_scenario_file_keeps_old;
 mod app_obstacle_add_by_palette_and_double_click;
 mod app_obstacle_delete;
