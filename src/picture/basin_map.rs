@@ -148,3 +148,42 @@ impl Map {
         }
     }
 }
+
+/// A basin cell's colour in the app's overlay and the recording's map: by
+/// its converged share ([`palette::basin_share_color`]) where any heading
+/// converges; where none does, [`palette::BASIN_COLLIDED`] if some
+/// collide, else [`palette::BASIN_UNSETTLED`].
+pub fn cell_color(c: &basin::CellSummary) -> palette::Rgba {
+    if c.counts[0] > 0 {
+        palette::basin_share_color(c.converged_share)
+    } else if c.counts[1] > 0 {
+        palette::BASIN_COLLIDED
+    } else {
+        palette::BASIN_UNSETTLED
+    }
+}
+
+/// The cells of an `n × n` map (row by row from the bottom-left) as an
+/// image of one pixel per cell, row 0 at the top, in [`cell_color`]s
+/// (8-bit sRGB, straight alpha: `4 n²` bytes).
+pub fn share_pixels(cells: &[basin::CellSummary], n: u32) -> Vec<u8> {
+    let n = n as usize;
+    let mut out = Vec::with_capacity(4 * n * n);
+    for row in 0..n {
+        let iy = n - 1 - row;
+        for ix in 0..n {
+            let c = cells
+                .get(iy * n + ix)
+                .map_or(palette::BASIN_UNSETTLED, cell_color);
+            out.extend_from_slice(&palette::to_u8(c));
+        }
+    }
+    out
+}
+
+/// [`share_pixels`] of one law's basin.
+pub fn share_image(b: &Basin) -> Vec<u8> {
+    let n = b.grid.grid;
+    let cells: Vec<basin::CellSummary> = (0..n * n).map(|i| b.summary(i % n, i / n)).collect();
+    share_pixels(&cells, n)
+}

@@ -194,6 +194,31 @@ fn log_node(node: &Node, bp: &RecordingStream, dt_s: f64) -> RecordingStreamResu
 /// Sends the layout for these flights (their [`entities::flight`] names) to
 /// `rec` and makes it active (and the default).
 pub fn send(rec: &RecordingStream, flights: &[String], dt_s: f64) -> RecordingStreamResult<()> {
+    send_root(rec, layout(flights), dt_s)
+}
+
+/// Sends a grid of views — each its class (`"2D"`, …), name and query
+/// expressions — to `rec` as its active (and default) layout.
+pub fn send_grid(
+    rec: &RecordingStream,
+    views: Vec<(&'static str, String, Vec<String>)>,
+) -> RecordingStreamResult<()> {
+    let children = views
+        .into_iter()
+        .map(|(class, name, contents)| {
+            Node::View(ViewSpec {
+                id: Uuid::new_v4(),
+                class,
+                name,
+                contents,
+                trails: Vec::new(),
+            })
+        })
+        .collect();
+    send_root(rec, container(ContainerKind::Grid, &[], children), 1.0)
+}
+
+fn send_root(rec: &RecordingStream, root: Node, dt_s: f64) -> RecordingStreamResult<()> {
     let app = rec
         .store_info()
         .map(|info| info.application_id().clone())
@@ -204,7 +229,6 @@ pub fn send(rec: &RecordingStream, flights: &[String], dt_s: f64) -> RecordingSt
         .blueprint()
         .memory()?;
     bp.set_time_sequence("blueprint", 0);
-    let root = layout(flights);
     log_node(&root, &bp, dt_s)?;
     let root_id = match &root {
         Node::Container { id, .. } => *id,

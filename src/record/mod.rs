@@ -18,11 +18,13 @@
 //! - `logging`: what is logged, statically and at each step.
 //! - [`archetypes`]: the one scene ([`crate::picture`]) and the quiver as
 //!   rerun archetypes; [`entities`]: the entity paths and timelines;
-//!   [`blueprint`]: the layout; [`sweep_series`]: a sweep as a recording.
+//!   [`blueprint`]: the layout; [`sweep_series`]: a sweep as a recording;
+//!   [`basin_series`]: a basin and its singular points as a recording.
 //! - `viewer`: finding a viewer (the `RERUN` variable, `rerun` on the
 //!   `PATH`, one listening at a URL).
 
 pub mod archetypes;
+pub mod basin_series;
 pub mod blueprint;
 pub mod entities;
 mod logging;

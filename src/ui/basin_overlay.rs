@@ -202,30 +202,12 @@ impl BasinLevel {
     }
 
     /// The level as an image (row 0 at the top), one pixel per cell, in
-    /// the palette's basin colours ([`cell_color`]).
+    /// the palette's basin colours
+    /// ([`crate::picture::basin_map::cell_color`]).
     pub fn image(&self) -> egui::ColorImage {
         let n = self.grid.grid as usize;
-        let mut pixels = Vec::with_capacity(n * n);
-        for row in 0..n {
-            let iy = n - 1 - row;
-            for ix in 0..n {
-                pixels.push(to_color32(cell_color(&self.cells[iy * n + ix])));
-            }
-        }
-        egui::ColorImage::new([n, n], pixels)
-    }
-}
-
-/// A cell's colour: by its converged share where any heading converges;
-/// where none does, [`palette::BASIN_COLLIDED`] if some collide, else
-/// [`palette::BASIN_UNSETTLED`].
-pub fn cell_color(c: &CellSummary) -> palette::Rgba {
-    if c.counts[0] > 0 {
-        palette::basin_share_color(c.converged_share)
-    } else if c.counts[1] > 0 {
-        palette::BASIN_COLLIDED
-    } else {
-        palette::BASIN_UNSETTLED
+        let rgba = crate::picture::basin_map::share_pixels(&self.cells, self.grid.grid);
+        egui::ColorImage::from_rgba_unmultiplied([n, n], &rgba)
     }
 }
 
@@ -275,6 +257,9 @@ pub struct BasinOverlay {
     status: BasinStatus,
     /// Interrupt flags of every job cancelled (tests look at them).
     cancelled: Vec<Arc<AtomicBool>>,
+    /// The current job's levels as they landed: cells a side and seconds
+    /// from its start.
+    landed: Vec<(u32, f64)>,
 }
 
 impl Default for BasinOverlay {
@@ -289,6 +274,7 @@ impl Default for BasinOverlay {
             texture: None,
             status: BasinStatus::Off,
             cancelled: Vec::new(),
+            landed: Vec::new(),
         }
     }
 }
@@ -344,6 +330,12 @@ impl BasinOverlay {
             .collect()
     }
 
+    /// The current job's levels as they landed: `(cells a side, seconds
+    /// from the job's start)`.
+    pub fn landed(&self) -> &[(u32, f64)] {
+        &self.landed
+    }
+
     /// The texture of [`Self::level`] (uploaded by [`Self::poll`]).
     pub fn texture(&self) -> Option<&egui::TextureHandle> {
         self.texture.as_ref()
@@ -356,6 +348,7 @@ impl BasinOverlay {
         }
         self.level = None;
         self.texture = None;
+        self.landed.clear();
     }
 
     /// Makes the job map `want` (`None`: off). A different key cancels the
@@ -435,6 +428,7 @@ impl BasinOverlay {
                             ));
                         }
                     }
+                    self.landed.push((level.grid.grid, level.elapsed_s));
                     self.level = Some(level);
                 }
                 Msg::Done {

@@ -35,15 +35,26 @@ impl App {
         // The overlays switched on are part of the picture: wait for the
         // basin's finest level.
         if self.settings.view.basin.on
-            && matches!(
+            && !matches!(
                 self.basin.status(),
-                super::basin_overlay::BasinStatus::Computing { .. }
+                super::basin_overlay::BasinStatus::Done { .. }
+                    | super::basin_overlay::BasinStatus::Failed(_)
             )
         {
             return;
         }
         if self.settings.view.singular && self.singular.shown().is_none() {
             return;
+        }
+        // Once, when the picture is about to be taken (or the app closes).
+        if self.settings.view.basin.on && self.screenshot_requested.is_none() {
+            let landed: Vec<String> = self
+                .basin
+                .landed()
+                .iter()
+                .map(|(n, t)| format!("{n}² at {t:.3} s"))
+                .collect();
+            println!("basin overlay: levels landed {}", landed.join(", "));
         }
         let Some(path) = self.screenshot_path.clone() else {
             self.closing = true;

@@ -8,6 +8,7 @@ mod common;
 #[path = "../rerun_common/mod.rs"]
 mod rerun_common;
 
+mod basin_recording_reads_back;
 mod every_preset_records;
 mod rerun_bad_output_path;
 mod rerun_ctrl_c_finishes_recording;

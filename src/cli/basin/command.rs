@@ -289,6 +289,24 @@ pub fn run_singular(args: &SingularArgs) -> Result<Vec<SingularPoint>, BasinComm
     ))
 }
 
+/// The singular points of `b`'s law's total field at `t = 0` over `b`'s
+/// extent, on a 64² search grid (what a basin's recording shows beside
+/// its map).
+pub fn basin_singular_points(s: &Scenario, b: &Basin) -> Vec<SingularPoint> {
+    let config = s.field_config();
+    let target: TargetState = crate::sim::TargetTrack::new(&s.target).state_at(0.0);
+    singular::find_in(
+        &config,
+        b.law.law(),
+        Part::Total,
+        &target,
+        &SearchGrid {
+            extent: b.grid.extent,
+            cells: 64,
+        },
+    )
+}
+
 /// The table `circumnav singular` prints without `--json`.
 pub fn singular_table(points: &[SingularPoint]) -> String {
     let mut out = format!("{:>12} {:>12} {:>6}  kind\n", "x", "y", "index");

@@ -42,6 +42,11 @@ pub(super) struct BasinFlags {
     /// One row per start and law.
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
+    /// A recording for the rerun viewer: each law's map as an image, its
+    /// verdicts' shares, and the singular points of its total field at
+    /// t = 0 over the extent as labelled points.
+    #[arg(long, value_name = "FILE")]
+    rrd: Option<PathBuf>,
 }
 
 /// `circumnav singular` arguments.
@@ -78,6 +83,28 @@ pub(super) fn basin(args: BasinFlags, interrupt: Arc<AtomicBool>) -> Result<(), 
             args.precision
         ))
     })?;
+    #[cfg(not(feature = "record"))]
+    if args.rrd.is_some() {
+        return Err(super::without(
+            "record",
+            "--rrd records for the rerun viewer",
+        ));
+    }
+    // Opened (as a temporary file beside it) before any flight, so a path
+    // that cannot be written is refused up front.
+    #[cfg(feature = "record")]
+    let rrd = args
+        .rrd
+        .as_ref()
+        .map(|p| {
+            crate::output::AtomicFile::create(p).map_err(|e| {
+                Failure::input(anyhow::anyhow!(
+                    "cannot write the recording file {}: {e}",
+                    p.display()
+                ))
+            })
+        })
+        .transpose()?;
     let a = command::BasinArgs {
         scenario: args.scenario,
         laws: args.laws,
@@ -91,11 +118,29 @@ pub(super) fn basin(args: BasinFlags, interrupt: Arc<AtomicBool>) -> Result<(), 
         progress: true,
     };
     let summary = command::run_basin(&a, &interrupt).map_err(command_failure)?;
+    #[cfg(feature = "record")]
+    if let Some(f) = rrd {
+        let points: Vec<_> = summary
+            .basins
+            .iter()
+            .map(|b| command::basin_singular_points(&summary.scenario, b))
+            .collect();
+        crate::record::basin_series::log_basin(&summary.scenario, &summary.basins, &points, f)
+            .map_err(|e| Failure::from(e.context("writing the recording")))?;
+    }
+    // Every verdict's share: "converged 0.00 %" alone does not say that
+    // every start collided.
     for b in &summary.basins {
+        let n = b.outcomes.len().max(1) as f64;
+        let share = |v: crate::sim::batch::Verdict| {
+            100.0 * b.outcomes.iter().filter(|o| o.verdict == v).count() as f64 / n
+        };
         println!(
-            "{:16} converged {:6.2} %  ({} starts)",
+            "{:16} converged {:6.2} %  collided {:6.2} %  not-converged {:6.2} %  ({} starts)",
             b.law.name(),
-            100.0 * b.converged_fraction(),
+            share(crate::sim::batch::Verdict::Converged),
+            share(crate::sim::batch::Verdict::Collided),
+            share(crate::sim::batch::Verdict::NotConverged),
             b.outcomes.len()
         );
     }
