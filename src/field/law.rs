@@ -254,7 +254,7 @@ pub struct GuidanceParams {
     #[field(rule(NonNegative), slider("k2", 0.0, 10.0, false))]
     pub k2: f64,
     /// gvf-parametric's parameter scale β: F(η) = f(βη).
-    #[field(rule(Positive))]
+    #[field(rule(Positive), slider("beta β", 0.01, 10.0, true))]
     pub beta: f64,
 }
 

@@ -18,10 +18,13 @@ use egui::RichText;
 use crate::presets;
 use crate::sim::{Leg, Scenario, World};
 
+use super::basin_overlay::{self, BasinKey, BasinOverlay};
 use super::bench::{Bench, BenchConfig};
 use super::commands::Command;
 use super::controls::{self, ControlsInput};
+use super::ghost_overlay::{GhostKey, GhostOverlay};
 use super::plots;
+use super::singular_overlay::{self, SingularKey, SingularOverlay};
 use super::state::{CustomLaws, Flying, RunMode, SIM_SPEED_RANGE, Settings};
 use super::world_view::{self, SceneInput, WorldViewState};
 use crate::picture::WorldView;
@@ -63,6 +66,8 @@ pub struct AppOptions {
     pub bench: Option<BenchConfig>,
     /// Simulation speed at start (overrides the saved one).
     pub sim_speed: Option<f64>,
+    /// Overlays switched on at start.
+    pub overlays: super::Overlays,
 }
 
 impl Default for AppOptions {
@@ -74,6 +79,7 @@ impl Default for AppOptions {
             screenshot: None,
             bench: None,
             sim_speed: None,
+            overlays: super::Overlays::default(),
         }
     }
 }
@@ -112,6 +118,12 @@ pub struct App {
     /// What the user should know about the adapter (a software
     /// rasterizer), until dismissed.
     pub(super) notice: Option<String>,
+    /// The basin overlay's job and the levels that landed.
+    pub(super) basin: BasinOverlay,
+    /// The singular points' search and the points shown.
+    pub(super) singular: SingularOverlay,
+    /// The ghost flights.
+    pub(super) ghosts: GhostOverlay,
 }
 
 impl App {
@@ -177,6 +189,24 @@ impl App {
         if !settings.view.sim_speed.is_finite() {
             settings.view.sim_speed = 1.0;
         }
+        let o = &options.overlays;
+        if let Some(law) = &o.basin {
+            settings.view.basin.on = true;
+            settings.view.basin.law = law.clone();
+        }
+        if let Some(k) = o.basin_headings {
+            settings.view.basin.headings = k;
+        }
+        if let Some(n) = o.basin_grid {
+            settings.view.basin.finest = n;
+        }
+        if o.singular {
+            settings.view.singular = true;
+        }
+        if let Some(n) = o.ghosts {
+            settings.view.ghosts.on = true;
+            settings.view.ghosts.count = n;
+        }
         Self {
             persistence: options.persistence,
             base_legs: scenario.target.legs.clone(),
@@ -203,6 +233,9 @@ impl App {
             bench: options.bench.map(Bench::new),
             notice,
             settings,
+            basin: BasinOverlay::default(),
+            singular: SingularOverlay::default(),
+            ghosts: GhostOverlay::default(),
         }
     }
 
@@ -330,6 +363,102 @@ impl App {
         self.view_state.gpu_quiver
     }
 
+    /// The basin overlay (its level, generation and status).
+    pub fn basin(&self) -> &BasinOverlay {
+        &self.basin
+    }
+
+    /// The view's drawn basin level this frame: `(generation, cells a
+    /// side)`, `None` where none was drawn.
+    pub fn basin_drawn(&self) -> Option<(u64, u32)> {
+        self.view_state.basin_drawn
+    }
+
+    /// The singular points' overlay (the points shown, the searches).
+    pub fn singular(&self) -> &SingularOverlay {
+        &self.singular
+    }
+
+    /// What the singular points' search should be of now (`None`: off, or
+    /// no view yet).
+    fn singular_key(&self) -> Option<SingularKey> {
+        if !self.settings.view.singular {
+            return None;
+        }
+        let (_, v) = self.view_state.transform?;
+        let world = &self.flying.world;
+        let law = super::state::quiver_law(world, &self.settings.view.quiver_law);
+        let part = super::state::quiver_part(law, self.settings.view.quiver_part);
+        let law = match law.builtin() {
+            Some(k) => basin_overlay::BasinLaw::Builtin(k),
+            None => singular_overlay::law_named(&self.custom_laws.0, law.name())?,
+        };
+        Some(SingularKey {
+            scenario: self.scenario.clone(),
+            law,
+            part,
+            target: world.target(),
+            extent: singular_overlay::extent_of(&v),
+        })
+    }
+
+    /// The ghost flights.
+    pub fn ghosts(&self) -> &GhostOverlay {
+        &self.ghosts
+    }
+
+    /// What the ghosts should fly now (`None`: off).
+    fn ghost_key(&self) -> Option<GhostKey> {
+        let g = &self.settings.view.ghosts;
+        if !g.on {
+            return None;
+        }
+        let law = basin_overlay::pick_law(&self.scenario, &self.custom_laws.0, &g.law)?;
+        Some(GhostKey {
+            scenario: self.scenario.clone(),
+            law,
+            count: g.count.clamp(1, crate::sim::ghosts::MAX_GHOSTS as u32),
+            seed: g.seed,
+        })
+    }
+
+    /// Scatters the ghosts anew where what they should fly changed, over
+    /// the view of the last frame.
+    fn sync_ghosts(&mut self) {
+        let want = self.ghost_key();
+        let extent = self
+            .view_state
+            .transform
+            .map(|(_, v)| singular_overlay::extent_of(&v));
+        self.ghosts.sync(want, extent);
+    }
+
+    /// One fixed step of the flight and of the ghosts beside it.
+    pub(super) fn step_once(&mut self) {
+        let target = self.flying.world.target();
+        self.ghosts.step(&target);
+        self.flying.step();
+    }
+
+    /// What the basin overlay should map now (`None`: it is off).
+    fn basin_key(&self) -> Option<BasinKey> {
+        let b = &self.settings.view.basin;
+        if !b.on {
+            return None;
+        }
+        let law = basin_overlay::pick_law(&self.scenario, &self.custom_laws.0, &b.law)?;
+        Some(BasinKey {
+            scenario: self.scenario.clone(),
+            law,
+            headings: b.headings.clamp(
+                *basin_overlay::HEADINGS_RANGE.start(),
+                *basin_overlay::HEADINGS_RANGE.end(),
+            ),
+            finest: b.finest.clamp(basin_overlay::COARSEST, 1024),
+            extent: crate::sim::basin::BasinGrid::default_extent(&self.scenario),
+        })
+    }
+
     /// The settings as they would be saved now.
     fn current_settings(&self) -> Settings {
         let mut s = self.settings.clone();
@@ -378,7 +507,7 @@ impl App {
             if !self.past_end && self.flying.world.is_finished() {
                 break;
             }
-            self.flying.step();
+            self.step_once();
         }
         if !self.past_end && self.flying.world.is_finished() {
             self.mode = RunMode::Paused;
@@ -425,7 +554,15 @@ impl eframe::App for App {
         self.bench_frame(&ctx, frame);
         self.exit_and_screenshot(&ctx);
         let real_dt = f64::from(ui.input(|i| i.stable_dt));
+        self.sync_ghosts();
         self.advance(real_dt);
+        // An edit made between frames (a test's `apply`) cancels here,
+        // before anything is drawn.
+        let want = self.basin_key();
+        self.basin.sync(want, &ctx);
+        self.basin.poll(&ctx);
+        let want = self.singular_key();
+        self.singular.sync(want, &ctx);
         if self.mode == RunMode::Running || self.exit_after_s.is_some() || self.bench.is_some() {
             ctx.request_repaint();
         }
@@ -447,6 +584,12 @@ impl eframe::App for App {
             message: self.message.as_ref(),
             gpu_quiver: self.view_state.gpu_quiver || !self.gpu,
             phi_error: self.phi_error.as_deref(),
+            basin_laws: basin_overlay::law_choices(&self.scenario, &self.custom_laws.0),
+            basin_key: self.basin.key(),
+            basin_status: self.basin.status(),
+            basin_level: self.basin.level(),
+            ghosts: self.ghosts.ghosts(),
+            gpu: self.gpu,
         };
         egui::Panel::left("controls")
             .resizable(true)
@@ -499,6 +642,9 @@ impl eframe::App for App {
                     selected: self.selected,
                     end_mark: self.end_mark,
                     gpu: self.gpu,
+                    basin: self.basin.level().zip(self.basin.texture()),
+                    singular: self.singular.shown(),
+                    ghosts: self.ghosts.ghosts(),
                 };
                 world_view::show(
                     ui,
@@ -529,6 +675,19 @@ impl eframe::App for App {
         }
         if had {
             ctx.request_repaint();
+        }
+        // After the edits: a map of the scenario as it now stands (an edit
+        // cancels the job in flight in this very frame).
+        let want = self.basin_key();
+        self.basin.sync(want, &ctx);
+        let want = self.singular_key();
+        self.singular.sync(want, &ctx);
+        self.sync_ghosts();
+        if matches!(
+            self.basin.status(),
+            basin_overlay::BasinStatus::Computing { .. }
+        ) {
+            ctx.request_repaint_after(std::time::Duration::from_millis(100));
         }
     }
 

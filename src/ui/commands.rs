@@ -283,7 +283,7 @@ impl App {
                     self.past_end = true;
                     self.end_mark = None;
                 }
-                self.flying.step();
+                self.step_once();
             }
             Command::Continue => {
                 self.past_end = true;

@@ -45,6 +45,18 @@ pub struct ControlsInput<'a> {
     pub gpu_quiver: bool,
     /// Why the typed φ in the expression box does not parse.
     pub phi_error: Option<&'a str>,
+    /// The laws the basin overlay can map.
+    pub basin_laws: Vec<super::basin_overlay::BasinLaw>,
+    /// What the basin overlay's job maps.
+    pub basin_key: Option<&'a super::basin_overlay::BasinKey>,
+    /// How its work stands.
+    pub basin_status: &'a super::basin_overlay::BasinStatus,
+    /// Its finest level landed.
+    pub basin_level: Option<&'a super::basin_overlay::BasinLevel>,
+    /// The ghost flights in flight.
+    pub ghosts: Option<&'a crate::sim::ghosts::Ghosts>,
+    /// Whether the GPU renderer is installed.
+    pub gpu: bool,
 }
 
 /// Shows the panel. `path` is the path field's text and `phi` the
@@ -232,6 +244,8 @@ pub fn show(
                 ui.radio_value(&mut view.color_scale, ColorScale::Linear, "linear |v|");
                 ui.radio_value(&mut view.color_scale, ColorScale::Log, "log |v|");
             });
+            ui.checkbox(&mut view.singular, "singular points")
+                .on_hover_text("mark the zeros and jumps of the field shown (maths §11.3)");
             ui.horizontal(|ui| {
                 ui.checkbox(&mut view.follow_target, "follow target");
                 if ui.button("Reset view").clicked() {
@@ -245,6 +259,27 @@ pub fn show(
                         .weak(),
                 );
             }
+        });
+
+        section(ui, "Basin map", |ui| {
+            super::basin_overlay::controls(
+                ui,
+                &mut view.basin,
+                &input.basin_laws,
+                input.basin_key,
+                input.basin_status,
+                input.basin_level,
+            );
+        });
+
+        section(ui, "Ghost flights", |ui| {
+            super::ghost_overlay::controls(
+                ui,
+                &mut view.ghosts,
+                &input.basin_laws,
+                input.gpu,
+                input.ghosts,
+            );
         });
 
         // The declared sliders and choices: the guidance's, then the rest.
@@ -289,8 +324,14 @@ pub fn show(
                 }
             }
         });
+        // β scales gvf-parametric's parameter only: shown when it flies.
+        let parametric = s.laws.contains(&LawKind::GvfParametric);
+        let shown = |p: &Param| parametric || p.to_string() != "guidance.beta";
         section(ui, "Guidance", |ui| {
-            for p in sliders.iter().filter(|p| guidance(&p.to_string())) {
+            for p in sliders
+                .iter()
+                .filter(|p| guidance(&p.to_string()) && shown(p))
+            {
                 param_slider(ui, s, p.clone(), cmds);
             }
             for path in choices.iter().filter(|p| guidance(p)) {

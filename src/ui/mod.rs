@@ -10,17 +10,23 @@
 //! - [`state`]: saved settings apart from runtime state (world, bounded
 //!   trails and plot history).
 //! - [`controls`], [`world_view`], [`plots`]: the three panels.
+//! - [`basin_overlay`]: the basin map under the quiver, computed off the
+//!   UI thread coarse to fine; [`singular_overlay`]: the singular points of
+//!   the quiver's field; [`ghost_overlay`]: ghost flights as fading trails.
 //!
 //! Data flows one way: panels read the state and push commands; the app
 //! applies them after the layout, rebuilding the [`crate::sim::World`] from
 //! the edited, validated scenario.
 
 pub mod app;
+pub mod basin_overlay;
 pub mod bench;
 pub mod commands;
 pub mod controls;
+pub mod ghost_overlay;
 pub mod plots;
 pub mod screenshot;
+pub mod singular_overlay;
 pub mod state;
 pub mod world_view;
 
@@ -54,6 +60,24 @@ pub struct AppArgs {
     /// With `bench_frames`: afterwards fly at ×100 for this many seconds
     /// and print the resident-memory drift.
     pub bench_rss: Option<f64>,
+    /// Overlays switched on at start.
+    pub overlays: Overlays,
+}
+
+/// The world view's overlays switched on from the command line (for
+/// scripted screenshots: with `--screenshot` the picture waits for them).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Overlays {
+    /// The basin overlay, mapping this law (empty: the first flown).
+    pub basin: Option<String>,
+    /// Its headings per cell.
+    pub basin_headings: Option<u32>,
+    /// Its finest level.
+    pub basin_grid: Option<u32>,
+    /// The singular points of the quiver's field.
+    pub singular: bool,
+    /// Ghost flights, this many.
+    pub ghosts: Option<u32>,
 }
 
 /// Why the app could not run.
@@ -73,6 +97,9 @@ pub enum AppError {
         "a screenshot needs a time to stop at: the picture is taken when the flight stops there"
     )]
     ScreenshotWithoutExit,
+    /// An overlay's option is out of range (the message names it).
+    #[error("{0}")]
+    Overlay(String),
     /// The simulation speed is outside [`state::SIM_SPEED_RANGE`].
     #[error(
         "the simulation speed, {0}, must be between {lo} and {hi}",
@@ -101,6 +128,30 @@ pub fn run_app(args: AppArgs) -> Result<(), AppError> {
         && !(x.is_finite() && SIM_SPEED_RANGE.contains(&x))
     {
         return Err(AppError::Speed(x));
+    }
+    if let Some(k) = args.overlays.basin_headings
+        && !basin_overlay::HEADINGS_RANGE.contains(&k)
+    {
+        return Err(AppError::Overlay(format!(
+            "--basin-headings {k}: must be 1 to {}",
+            basin_overlay::HEADINGS_RANGE.end()
+        )));
+    }
+    if let Some(n) = args.overlays.ghosts
+        && !(1..=crate::sim::ghosts::MAX_GHOSTS as u32).contains(&n)
+    {
+        return Err(AppError::Overlay(format!(
+            "--ghosts {n}: must be 1 to {}",
+            crate::sim::ghosts::MAX_GHOSTS
+        )));
+    }
+    if let Some(n) = args.overlays.basin_grid
+        && !basin_overlay::FINEST_CHOICES.contains(&n)
+    {
+        return Err(AppError::Overlay(format!(
+            "--basin-grid {n}: must be one of {:?}",
+            basin_overlay::FINEST_CHOICES
+        )));
     }
     let bench = args.bench_frames.map(|frames| bench::BenchConfig {
         warmup_frames: 120,
@@ -135,6 +186,7 @@ pub fn run_app(args: AppArgs) -> Result<(), AppError> {
         screenshot: args.screenshot.clone(),
         bench,
         sim_speed: args.speed,
+        overlays: args.overlays.clone(),
     };
     eframe::run_native(
         "circumnav",

@@ -38,6 +38,12 @@ pub struct ViewSettings {
     pub color_scale: ColorScale,
     /// Simulation speed, × real time.
     pub sim_speed: f64,
+    /// The basin overlay's settings.
+    pub basin: super::basin_overlay::BasinSettings,
+    /// Mark the singular points of the quiver's field.
+    pub singular: bool,
+    /// The ghost flights' settings.
+    pub ghosts: super::ghost_overlay::GhostSettings,
 }
 
 impl Default for ViewSettings {
@@ -52,6 +58,9 @@ impl Default for ViewSettings {
             grid_density: 40,
             color_scale: ColorScale::Log,
             sim_speed: 1.0,
+            basin: Default::default(),
+            singular: false,
+            ghosts: Default::default(),
         }
     }
 }

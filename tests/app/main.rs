@@ -16,12 +16,15 @@ mod render_support;
 #[path = "../rerun_common/mod.rs"]
 mod rerun_common;
 
+mod app_basin_overlay_appears_and_an_edit_cancels;
 mod app_cli_bad_scenario_exit_2;
 mod app_end_of_duration_pauses;
+mod app_error_axis_and_beta_slider_follow_the_path;
 mod app_exit_after_stops_at_sim_time;
 mod app_follow_target_keeps_view;
 mod app_formation_section;
 mod app_g_slider_changes_field;
+mod app_ghost_flights_fly_and_restart;
 mod app_invalid_scenario_file_keeps_old;
 mod app_obstacle_add_by_palette_and_double_click;
 mod app_obstacle_delete;
@@ -31,6 +34,7 @@ mod app_path_picker_and_expression_box;
 mod app_pause_single_step;
 mod app_preset_picker_loads;
 mod app_settings_persist;
+mod app_singular_points_marked;
 mod app_slider_extremes_no_nan;
 mod app_smoke_xvfb;
 mod app_snapshot_catches_a_missing_part;
