@@ -24,13 +24,14 @@ pub trait Choice:
         s.parse().ok()
     }
 
-    /// Every name, comma-separated (`gvf-sum, gvf-normalized, …`).
+    /// Every name, as a list in words (`gvf-sum, gvf-normalized, lyapunov
+    /// or gvf-parametric`).
     fn names() -> String {
-        Self::ALL
-            .iter()
-            .map(|c| c.name())
-            .collect::<Vec<_>>()
-            .join(", ")
+        let names: Vec<&str> = Self::ALL.iter().map(|c| c.name()).collect();
+        match names.split_last() {
+            Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
+            _ => names.concat(),
+        }
     }
 
     /// The value named `s`, or an error that names `what` and every name.

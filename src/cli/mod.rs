@@ -217,12 +217,18 @@ impl<C: Choice + Send + Sync + Clone> clap::builder::TypedValueParser for Choice
     fn parse_ref(
         &self,
         cmd: &clap::Command,
-        _: Option<&clap::Arg>,
+        arg: Option<&clap::Arg>,
         value: &std::ffi::OsStr,
     ) -> Result<C, clap::Error> {
         self.parse(&value.to_string_lossy()).map_err(|message| {
-            clap::Error::raw(clap::error::ErrorKind::InvalidValue, format!("{message}\n"))
-                .with_cmd(cmd)
+            let flag = arg
+                .and_then(clap::Arg::get_long)
+                .map_or_else(String::new, |l| format!("--{l}: "));
+            clap::Error::raw(
+                clap::error::ErrorKind::InvalidValue,
+                format!("{flag}{message}\n"),
+            )
+            .with_cmd(cmd)
         })
     }
 
@@ -263,8 +269,8 @@ mod tests {
         assert_eq!(
             law("pid"),
             Err(
-                "unknown law \"pid\": expected one of gvf-sum, gvf-normalized, lyapunov, \
-                 gvf-parametric"
+                "unknown law \"pid\": expected one of gvf-sum, gvf-normalized, lyapunov \
+                 or gvf-parametric"
                     .to_owned()
             )
         );

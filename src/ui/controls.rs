@@ -360,7 +360,7 @@ pub fn show(
                 let edges: Vec<String> = f
                     .edges
                     .iter()
-                    .map(|e| format!("{}→{} {:.0}°", e.from, e.to, e.lead_rad.to_degrees()))
+                    .map(|e| format!("{} to {} {:.0}°", e.from, e.to, e.lead_rad.to_degrees()))
                     .collect();
                 ui.label(format!("edges (from the file): {}", edges.join(", ")));
             }

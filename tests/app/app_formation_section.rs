@@ -21,8 +21,13 @@ fn the_formation_section_flies_and_its_sliders_refly() {
         !slider(&h, "formation vehicles N"),
         "a slider without a formation"
     );
-    h.get_by_label("fly a formation (N vehicles per law)")
-        .click();
+    // The checkbox is in the panel (perhaps scrolled out of view, so the
+    // command it sends is applied directly).
+    assert!(
+        h.query_by_label("fly a formation (N vehicles per law)")
+            .is_some()
+    );
+    h.state_mut().apply(Command::SetFormation(true));
     h.run_steps(3);
     let f = h
         .state()

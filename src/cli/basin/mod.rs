@@ -147,14 +147,7 @@ pub(super) fn basin(args: BasinFlags, interrupt: Arc<AtomicBool>) -> Result<(), 
 
 /// Lists the singular points.
 pub(super) fn singular(args: SingularFlags) -> Result<(), Failure> {
-    let searched = [Part::Law, Part::Total];
     let part = args.part;
-    if !searched.contains(&part) {
-        return Err(Failure::input(anyhow::anyhow!(
-            "--part {part}: the search takes {}",
-            searched.map(Part::name).join(" or ")
-        )));
-    }
     let a = command::SingularArgs {
         scenario: args.scenario,
         law: args.law,
