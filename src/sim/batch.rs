@@ -349,10 +349,13 @@ impl BatchSetup {
         self.exact_every_sample = on;
     }
 
-    /// Whether the fast path has field code for this law (every built-in
-    /// law has: gvf-parametric's is in f64).
+    /// Whether the fast path has code for this law and heading mode (every
+    /// built-in law has: gvf-parametric's is in f64); where it has not,
+    /// [`Precision::F32`] flies the f64 path. The deadband's hold is a
+    /// comparison of angles that the rotation of the heading vector does
+    /// not make.
     pub fn has_f32_path(&self) -> bool {
-        true
+        self.vehicle.heading_mode != HeadingMode::BangBangDeadband
     }
 
     /// Flies every start (in parallel chunks) and returns one outcome per
@@ -457,6 +460,7 @@ impl BatchSetup {
                 veh.step(
                     command,
                     v.heading_mode,
+                    v.heading_deadband_rad,
                     v.speed,
                     v.turn_rate_max_rad_s,
                     self.wind,

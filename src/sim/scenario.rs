@@ -113,6 +113,24 @@ pub struct VehicleConfig {
     /// How the heading follows the command (the seed's is `bang-bang`).
     #[serde(default)]
     pub heading_mode: HeadingMode,
+    /// `bang-bang-deadband`'s deadband: the turn rate is held at zero while
+    /// the heading error is below it (other modes ignore it).
+    #[serde(
+        rename = "heading_deadband_deg",
+        with = "crate::decl::degrees",
+        default = "default_deadband"
+    )]
+    #[field(
+        degrees,
+        rule(Within(0.0, 180.0)),
+        slider("heading deadband (°)", 0.0, 30.0, false)
+    )]
+    pub heading_deadband_rad: f64,
+}
+
+/// The deadband when the file gives none: 2°.
+fn default_deadband() -> f64 {
+    2f64.to_radians()
 }
 
 impl VehicleConfig {

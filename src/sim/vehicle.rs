@@ -29,6 +29,9 @@ pub enum HeadingMode {
     BangBang,
     /// Turn by the heading error, clamped to `±ω_max dt`.
     RateLimited,
+    /// Bang-bang, but hold the heading (turn rate zero) while the heading
+    /// error is below `heading_deadband_deg` (the common fix for chatter).
+    BangBangDeadband,
 }
 
 impl crate::choice::Choice for HeadingMode {}
@@ -52,8 +55,15 @@ pub struct Turn {
 }
 
 /// The heading increment for one step towards `command` (`None`: the field
-/// is zero there, hold).
-pub fn turn(heading: f64, command: Option<f64>, mode: HeadingMode, max_step: f64) -> Turn {
+/// is zero there, hold); `deadband` (radians) is read by
+/// [`HeadingMode::BangBangDeadband`] only.
+pub fn turn(
+    heading: f64,
+    command: Option<f64>,
+    mode: HeadingMode,
+    max_step: f64,
+    deadband: f64,
+) -> Turn {
     let Some(command) = command else {
         return Turn {
             increment: 0.0,
@@ -62,7 +72,11 @@ pub fn turn(heading: f64, command: Option<f64>, mode: HeadingMode, max_step: f64
     };
     let delta = wrap_angle(command - heading);
     match mode {
-        HeadingMode::BangBang => {
+        HeadingMode::BangBangDeadband if delta.abs() < deadband => Turn {
+            increment: 0.0,
+            saturated: false,
+        },
+        HeadingMode::BangBang | HeadingMode::BangBangDeadband => {
             if delta > 0.0 {
                 Turn {
                     increment: max_step,
@@ -102,17 +116,26 @@ pub fn turn(heading: f64, command: Option<f64>, mode: HeadingMode, max_step: f64
 }
 
 impl Vehicle {
-    /// Steps 2 and 3 of maths §5.2: turn, then move with the new heading.
+    /// Steps 2 and 3 of maths §5.2: turn, then move with the new heading
+    /// (`deadband` in radians, for [`HeadingMode::BangBangDeadband`]).
+    #[allow(clippy::too_many_arguments)]
     pub fn step(
         &mut self,
         command: Option<f64>,
         mode: HeadingMode,
+        deadband: f64,
         speed: f64,
         turn_rate_max_rad_s: f64,
         wind: DVec2,
         dt: f64,
     ) -> Turn {
-        let t = turn(self.heading, command, mode, turn_rate_max_rad_s * dt);
+        let t = turn(
+            self.heading,
+            command,
+            mode,
+            turn_rate_max_rad_s * dt,
+            deadband,
+        );
         self.heading = wrap_angle(self.heading + t.increment);
         self.position += (speed * DVec2::from_angle(self.heading) + wind) * dt;
         t

@@ -143,6 +143,7 @@ impl Flight {
         let turn = self.vehicle.step(
             command,
             v.heading_mode,
+            v.heading_deadband_rad,
             speed,
             v.turn_rate_max_rad_s,
             setup.wind,

@@ -49,6 +49,7 @@ mod gvf_circulation_part_alone_hand_values;
 mod gvf_normalized_convergence_fades_across_the_circle;
 mod gvf_sum_law_hand_values;
 mod gvf_time_varying_part_follows_the_radial_target_motion;
+mod heading_deadband_holds_and_batch_falls_back;
 mod inputs_at_their_limits_fly_or_name_the_key;
 mod layers_match_the_features;
 mod loiter_ratio_csv_flags_points_below_the_moving_bound;
