@@ -255,13 +255,22 @@ pub fn write_csv(world: &World, provenance: &Provenance, out: &mut impl Write) -
         return write_formation_csv(world, provenance, out);
     }
     writeln!(out, "{}", provenance.comment_line(&s.name))?;
-    writeln!(out, "{CSV_HEADER}")?;
     let flights = world.flights();
+    // gvf-blend's weight gets a column of its own only where it flies, so
+    // the other scenarios' files stay as they were.
+    let blends = flights
+        .iter()
+        .any(|f| f.law().builtin() == Some(crate::field::LawKind::GvfBlend));
+    if blends {
+        writeln!(out, "{CSV_HEADER},blend_weight")?;
+    } else {
+        writeln!(out, "{CSV_HEADER}")?;
+    }
     let n = flights.iter().map(|f| f.series().len()).max().unwrap_or(0);
     for k in 0..n {
         for f in flights {
             if let Some(x) = f.series().get(k) {
-                writeln!(
+                write!(
                     out,
                     "{:?},{},{:?},{:?},{:?},{:?},{:?},{:?},{:?}",
                     x.t,
@@ -274,6 +283,14 @@ pub fn write_csv(world: &World, provenance: &Provenance, out: &mut impl Write) -
                     x.target.y,
                     x.radial_error
                 )?;
+                if blends {
+                    match x.blend_weight {
+                        Some(w) => writeln!(out, ",{w:?}")?,
+                        None => writeln!(out, ",")?,
+                    }
+                } else {
+                    writeln!(out)?;
+                }
             }
         }
     }

@@ -163,7 +163,8 @@ impl BulkSpec<'_> {
         out_y: &mut [T],
     ) -> Result<BulkStats, BulkError> {
         self.check(xs, ys, out_x, out_y)?;
-        let Some(kind) = self.law.builtin() else {
+        // gvf-blend has no vectorised path: point by point.
+        let Some(kind) = self.law.builtin().filter(|&k| k != LawKind::GvfBlend) else {
             self.point_by_point(xs, ys, out_x, out_y);
             return Ok(BulkStats::default());
         };
@@ -213,7 +214,8 @@ impl BulkSpec<'_> {
             .zip(ys.par_chunks(CHUNK))
             .zip(out_x.par_chunks_mut(CHUNK))
             .zip(out_y.par_chunks_mut(CHUNK));
-        let Some(kind) = self.law.builtin() else {
+        // gvf-blend has no vectorised path: point by point.
+        let Some(kind) = self.law.builtin().filter(|&k| k != LawKind::GvfBlend) else {
             chunks.for_each(|(((x, y), ox), oy)| self.point_by_point(x, y, ox, oy));
             return Ok(BulkStats::default());
         };
@@ -241,7 +243,8 @@ impl BulkSpec<'_> {
             LawKind::GvfSum => Some(PathLaw::GvfSum),
             LawKind::GvfNormalized => Some(PathLaw::GvfNormalized),
             // Lyapunov flies circles only; refused by the scenario.
-            LawKind::Lyapunov => None,
+            // gvf-blend never comes here (point by point).
+            LawKind::Lyapunov | LawKind::GvfBlend => None,
         }
     }
 
@@ -572,8 +575,9 @@ fn dispatch_inline<T: Real>(
                         oy[i] = v.y;
                     }
                 })*
-                // gvf-parametric carries η: the path batch evaluates it.
-                (LawKind::GvfParametric, _) => {
+                // gvf-parametric carries η: the path batch evaluates it;
+                // gvf-blend is evaluated point by point.
+                (LawKind::GvfParametric | LawKind::GvfBlend, _) => {
                     ox.fill(T::ZERO);
                     oy.fill(T::ZERO);
                 }

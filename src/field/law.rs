@@ -113,6 +113,9 @@ pub enum LawKind {
     /// The singularity-free parametric GVF (maths §10.6), on parametric
     /// paths.
     GvfParametric,
+    /// gvf-sum far from the path, gvf-normalized near it, their unit
+    /// vectors blended by the distance (maths §13.1), on implicit paths.
+    GvfBlend,
 }
 
 impl crate::choice::Choice for LawKind {}
@@ -141,7 +144,7 @@ impl LawKind {
     /// Lyapunov circles only.
     pub fn flies(self, kind: ShapeKind) -> bool {
         match self {
-            Self::GvfSum | Self::GvfNormalized => kind.has_implicit(),
+            Self::GvfSum | Self::GvfNormalized | Self::GvfBlend => kind.has_implicit(),
             Self::GvfParametric => kind.has_parametric(),
             Self::Lyapunov => kind == ShapeKind::Circle,
         }
@@ -256,6 +259,20 @@ pub struct GuidanceParams {
     /// gvf-parametric's parameter scale β: F(η) = f(βη).
     #[field(rule(Positive))]
     pub beta: f64,
+    /// gvf-blend's inner distance e_in: gvf-normalized alone within it (maths §13.1).
+    #[field(
+        unit("length"),
+        rule(NonNegative),
+        slider("blend e_in", 0.0, 5.0, false)
+    )]
+    pub blend_in: f64,
+    /// gvf-blend's outer distance e_out: gvf-sum alone beyond it (e_out ≤ e_in: a hard switch at e_in).
+    #[field(
+        unit("length"),
+        rule(NonNegative),
+        slider("blend e_out", 0.0, 5.0, false)
+    )]
+    pub blend_out: f64,
 }
 
 impl GuidanceParams {
@@ -282,6 +299,8 @@ impl Default for GuidanceParams {
             k1: 1.0,
             k2: 1.0,
             beta: 1.0,
+            blend_in: 0.1,
+            blend_out: 1.0,
         }
     }
 }
@@ -371,6 +390,12 @@ pub trait GuidanceLaw: Send + Sync {
         (self.law_vector(config, target, p), 0.0)
     }
 
+    /// gvf-blend's weight `w` of gvf-sum at `p` (maths §13.1); `None`: the
+    /// law blends nothing.
+    fn blend_weight(&self, _config: &FieldConfig, _target: &TargetState, _p: DVec2) -> Option<f64> {
+        None
+    }
+
     /// Whether a picture can show `part` of this law: `total`, `law` and
     /// `repulsion` for every law, the three GVF parts for the GVF laws.
     fn has_part(&self, part: Part) -> bool {
@@ -389,17 +414,19 @@ impl LawKind {
     /// The built-in law as a [`GuidanceLaw`] (for the batch evaluator and
     /// anything else that takes any law).
     pub fn law(self) -> &'static dyn GuidanceLaw {
-        const LAWS: [BuiltinLaw; 4] = [
+        const LAWS: [BuiltinLaw; 5] = [
             BuiltinLaw(LawKind::GvfSum),
             BuiltinLaw(LawKind::GvfNormalized),
             BuiltinLaw(LawKind::Lyapunov),
             BuiltinLaw(LawKind::GvfParametric),
+            BuiltinLaw(LawKind::GvfBlend),
         ];
         match self {
             Self::GvfSum => &LAWS[0],
             Self::GvfNormalized => &LAWS[1],
             Self::Lyapunov => &LAWS[2],
             Self::GvfParametric => &LAWS[3],
+            Self::GvfBlend => &LAWS[4],
         }
     }
 }
@@ -427,6 +454,16 @@ impl GuidanceLaw for BuiltinLaw {
                     .map_or(DVec2::ZERO, |f| f.law(mode, p).vector),
                 exact_fallback: false,
             },
+            (LawKind::GvfBlend, _) if !circle => {
+                let gp = &config.guidance;
+                LawSample {
+                    vector: ImplicitField::<f64>::new(&config.path(), config, target)
+                        .map_or(DVec2::ZERO, |f| {
+                            f.blend(p, gp.blend_in, gp.blend_out).vector
+                        }),
+                    exact_fallback: false,
+                }
+            }
             // Lyapunov is defined on circles only (a scenario pairing it
             // with another shape is refused).
             (LawKind::Lyapunov, _) if !circle => LawSample::default(),
@@ -443,6 +480,15 @@ impl GuidanceLaw for BuiltinLaw {
 
     fn reports_exact_fallback(&self, config: &FieldConfig) -> bool {
         self.0 == LawKind::Lyapunov && config.guidance.lyapunov_mode == LyapunovMode::Exact
+    }
+
+    fn blend_weight(&self, config: &FieldConfig, target: &TargetState, p: DVec2) -> Option<f64> {
+        if self.0 != LawKind::GvfBlend {
+            return None;
+        }
+        let gp = &config.guidance;
+        let e = config.path_distance_estimate(target, p)?;
+        Some(blend_weight(e.abs(), gp.blend_in, gp.blend_out))
     }
 
     fn start_eta(&self, config: &FieldConfig, target: &TargetState, p: DVec2) -> Option<f64> {
@@ -510,6 +556,17 @@ impl FieldConfig {
             None => std::borrow::Cow::Owned(
                 Path::circle(self.guidance.standoff_radius.unwrap_or(1.0)).unwrap_or_default(),
             ),
+        }
+    }
+
+    /// The cheap distance to the path of maths §13.1 at `p`: `ρ − r` on a
+    /// circle, `φ/|∇φ|` on another implicit path (`None`: the path has no
+    /// implicit form).
+    pub fn path_distance_estimate(&self, target: &TargetState, p: DVec2) -> Option<f64> {
+        match self.circle_radius() {
+            Some(r) => Some((p - target.position).length() - r),
+            None => ImplicitField::<f64>::new(&self.path(), self, target)
+                .map(|f| f.distance_estimate(p)),
         }
     }
 
@@ -598,6 +655,9 @@ pub(crate) struct Prepared<T> {
     pub l: T,
     pub speed: T,
     pub lyapunov_mode: LyapunovMode,
+    /// gvf-blend's `e_in`, `e_out`.
+    pub blend_in: T,
+    pub blend_out: T,
     /// gvf-sum's folded weights: `−2G`, `2H·(±1)`, `L ċ`.
     pub k_conv: T,
     pub k_circ: T,
@@ -624,6 +684,8 @@ impl<T: Real> Prepared<T> {
             l: f(gp.l),
             speed: f(config.vehicle_speed),
             lyapunov_mode: gp.lyapunov_mode,
+            blend_in: f(gp.blend_in),
+            blend_out: f(gp.blend_out),
             k_conv: f(-2.0 * gp.g),
             k_circ: f(2.0 * gp.h * gp.orbit.ccw_sign::<f64>()),
             l_cdot: V2::new(f(gp.l * target.velocity.x), f(gp.l * target.velocity.y)),
@@ -655,6 +717,15 @@ impl<T: Real> Prepared<T> {
                 let vl = lyapunov::field(d, self.r, self.speed, self.ccw_sign);
                 let (v, fb) = lyapunov::moving(vl, self.c_rel, self.speed, self.lyapunov_mode);
                 (v.finite_or_zero(), fb)
+            }
+            LawKind::GvfBlend => {
+                let d = p.sub(self.center);
+                let v_sum = gvf::sum_fused(d, self.r2, self.k_conv, self.k_circ, self.l_cdot);
+                let [a, b, c] = self.gvf_weighted(GvfMode::Normalized, p);
+                let v_norm = a.add(b).add(c).finite_or_zero();
+                let e = d.length_squared().sqrt() - self.r;
+                let v = blend(v_sum, v_norm, abs(e), self.blend_in, self.blend_out);
+                (v, false)
             }
             // It carries η: the path code evaluates it, never this one.
             LawKind::GvfParametric => (V2::ZERO, false),
@@ -694,4 +765,48 @@ pub(crate) fn repulsion_sum<T: Real>(obstacles: &[Obstacle], p: V2<T>) -> V2<T> 
         sum = sum.add(obstacle::repulsion(o, p));
     }
     sum.finite_or_zero()
+}
+
+/// `|x|` (NaN stays NaN).
+#[inline(always)]
+pub(crate) fn abs<T: Real>(x: T) -> T {
+    if x < T::ZERO { -x } else { x }
+}
+
+/// gvf-blend's weight of gvf-sum at the distance `e_abs = |e|` from the
+/// path (maths §13.1): `smoothstep((|e| − e_in)/(e_out − e_in))`, 0 within
+/// `e_in`, 1 beyond `e_out`; where `e_out ≤ e_in`, a hard switch at `e_in`
+/// (0 below it, 1 from it on). A NaN distance weighs 0 (gvf-normalized).
+///
+/// ```
+/// use circumnav::field::law::blend_weight;
+/// assert_eq!(blend_weight(0.05, 0.1, 1.0), 0.0);
+/// assert_eq!(blend_weight(0.55, 0.1, 1.0), 0.5);
+/// assert_eq!(blend_weight(2.0, 0.1, 1.0), 1.0);
+/// ```
+#[inline(always)]
+pub fn blend_weight<T: Real>(e_abs: T, e_in: T, e_out: T) -> T {
+    if !(e_out > e_in) {
+        return if e_abs >= e_in { T::ONE } else { T::ZERO };
+    }
+    let x = (e_abs - e_in) / (e_out - e_in);
+    if !(x > T::ZERO) {
+        T::ZERO
+    } else if x >= T::ONE {
+        T::ONE
+    } else {
+        x * x * (T::from_f64(3.0) - T::TWO * x)
+    }
+}
+
+/// gvf-blend's vector: `w û(V_sum) + (1 − w) û(V_norm)` with `w` of
+/// [`blend_weight`] (zero, so "hold", where the two cancel).
+#[inline(always)]
+pub(crate) fn blend<T: Real>(v_sum: V2<T>, v_norm: V2<T>, e_abs: T, e_in: T, e_out: T) -> V2<T> {
+    let w = blend_weight(e_abs, e_in, e_out);
+    v_sum
+        .normalize_or_zero()
+        .scale(w)
+        .add(v_norm.normalize_or_zero().scale(T::ONE - w))
+        .finite_or_zero()
 }

@@ -89,6 +89,8 @@ pub const GVF_NORMALIZED: Rgba = [0.90, 0.45, 0.00, 1.0];
 pub const LYAPUNOV: Rgba = [0.80, 0.15, 0.75, 1.0];
 /// gvf-parametric's hue (brown).
 pub const GVF_PARAMETRIC: Rgba = [0.45, 0.25, 0.10, 1.0];
+/// gvf-blend's hue (teal).
+pub const GVF_BLEND: Rgba = [0.0, 0.55, 0.55, 1.0];
 /// The hues of the researcher's own laws, the first custom law flown
 /// black, the next ones these in turn (repeating after the last).
 pub const CUSTOM_HUES: [Rgba; 3] = [
@@ -141,6 +143,7 @@ impl LawHue {
             Self::Builtin(LawKind::GvfNormalized) => GVF_NORMALIZED,
             Self::Builtin(LawKind::Lyapunov) => LYAPUNOV,
             Self::Builtin(LawKind::GvfParametric) => GVF_PARAMETRIC,
+            Self::Builtin(LawKind::GvfBlend) => GVF_BLEND,
             Self::Custom(n) => CUSTOM_HUES[n % CUSTOM_HUES.len()],
         }
     }

@@ -98,6 +98,12 @@ fn layout(flights: &[String]) -> Node {
         &["+ /plots/heading_error/**"],
         Vec::new(),
     );
+    let blend = view(
+        "TimeSeries",
+        "gvf-blend weight w of gvf-sum",
+        &["+ /plots/blend_weight/**"],
+        Vec::new(),
+    );
     let events = view("TextLog", "Events", &["+ /events/**"], Vec::new());
     let scenario = view("TextDocument", "Scenario", &["+ /scenario"], Vec::new());
     container(
@@ -110,7 +116,7 @@ fn layout(flights: &[String]) -> Node {
                 &[2.0, 1.0, 1.0],
                 vec![
                     error,
-                    container(ContainerKind::Tabs, &[], vec![turn, heading]),
+                    container(ContainerKind::Tabs, &[], vec![turn, heading, blend]),
                     container(ContainerKind::Tabs, &[], vec![events, scenario]),
                 ],
             ),

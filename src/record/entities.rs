@@ -55,6 +55,11 @@ pub fn radial_error(flight: &str) -> String {
     format!("plots/radial_error/{flight}")
 }
 
+/// Per step: gvf-blend's weight `w` of gvf-sum (maths §13.1).
+pub fn blend_weight(flight: &str) -> String {
+    format!("plots/blend_weight/{flight}")
+}
+
 /// Per step: the turn rate `θ̇_k`.
 pub fn turn_rate(flight: &str) -> String {
     format!("plots/turn_rate/{flight}")

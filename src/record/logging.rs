@@ -30,6 +30,7 @@ pub(super) struct FlightLog {
     heading: String,
     radial_error: String,
     turn_rate: String,
+    blend_weight: String,
     heading_error: String,
     first_entry: bool,
     converged: bool,
@@ -88,6 +89,7 @@ pub(super) fn log_static(
             heading,
             radial_error: entities::radial_error(&key),
             turn_rate: entities::turn_rate(&key),
+            blend_weight: entities::blend_weight(&key),
             heading_error: entities::heading_error(&key),
             first_entry: false,
             converged: false,
@@ -251,6 +253,9 @@ pub(super) fn fly_logged(
                 &rerun::Scalars::single(s.radial_error),
             )?;
             rec.log(law.turn_rate.as_str(), &rerun::Scalars::single(s.turn_rate))?;
+            if let Some(w) = s.blend_weight {
+                rec.log(law.blend_weight.as_str(), &rerun::Scalars::single(w))?;
+            }
             let heading_error = s
                 .commanded_heading
                 .map_or(0.0, |c| wrap_angle(c - s.heading));

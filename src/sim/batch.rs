@@ -355,7 +355,7 @@ impl BatchSetup {
     /// comparison of angles that the rotation of the heading vector does
     /// not make.
     pub fn has_f32_path(&self) -> bool {
-        self.vehicle.heading_mode != HeadingMode::BangBangDeadband
+        self.vehicle.heading_mode != HeadingMode::BangBangDeadband && self.law != LawKind::GvfBlend
     }
 
     /// Flies every start (in parallel chunks) and returns one outcome per

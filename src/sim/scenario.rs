@@ -185,7 +185,9 @@ pub struct Scenario {
     pub duration_s: f64,
     /// Which built-in laws fly, side by side, no repeats.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    #[field(absent("a circle: the seed's three; another path: every law that flies it"))]
+    #[field(absent(
+        "a circle: the seed's three; another path: every law that flies it but gvf-blend"
+    ))]
     pub laws: Vec<LawKind>,
     /// Tracking band ε of the metrics.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -424,7 +426,8 @@ impl Scenario {
     }
 
     /// No `laws`: on a circle the seed's three, on another path every law
-    /// that flies it.
+    /// that flies it but gvf-blend (which flies where it is named, so
+    /// scenarios written before it fly what they flew).
     pub fn fill_laws(&mut self) {
         if self.laws.is_empty() {
             let shape = self.path.kind();
@@ -434,7 +437,7 @@ impl Scenario {
                 LawKind::ALL
                     .iter()
                     .copied()
-                    .filter(|l| l.flies(shape))
+                    .filter(|&l| l.flies(shape) && l != LawKind::GvfBlend)
                     .collect()
             };
         }

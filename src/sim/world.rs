@@ -38,6 +38,9 @@ pub struct Sample {
     pub radial_error: f64,
     /// Whether the turn-rate limit was applied.
     pub saturated: bool,
+    /// gvf-blend's weight `w` of gvf-sum at the command's point (maths
+    /// §13.1); `None` for every other law.
+    pub blend_weight: Option<f64>,
 }
 
 /// Which flight: the law's place among the scenario's laws, and the
@@ -138,6 +141,7 @@ impl Flight {
             }
         };
         let (total, law_sample) = config.total_of(law_sample, p0);
+        let blend_weight = self.law.blend_weight(config, target_before, p0);
         let command = (total != DVec2::ZERO).then(|| total.y.atan2(total.x));
         // 2–3. Turn, then move.
         let turn = self.vehicle.step(
@@ -182,6 +186,7 @@ impl Flight {
             target: target_now.position,
             radial_error,
             saturated: turn.saturated,
+            blend_weight,
         };
         self.metrics.push(&StepSample {
             error: sample.radial_error,

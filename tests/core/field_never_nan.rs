@@ -149,6 +149,8 @@ fn random_points_and_parameters() {
                 beta: 1.0,
                 k1: 1.0,
                 k2: 1.0,
+                blend_in: 0.1,
+                blend_out: 1.0,
             },
             vehicle_speed: rng.uniform(0.1, 10.0),
             wind: DVec2::new(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0)),

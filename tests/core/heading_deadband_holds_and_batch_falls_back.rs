@@ -18,18 +18,48 @@ fn turn_holds_inside_the_deadband_by_hand() {
     let step = 0.035;
     let h = 0.3;
     // 1° left of the heading: inside, held.
-    let t = turn(h, Some(h + 1f64.to_radians()), HeadingMode::BangBangDeadband, step, db);
+    let t = turn(
+        h,
+        Some(h + 1f64.to_radians()),
+        HeadingMode::BangBangDeadband,
+        step,
+        db,
+    );
     assert_eq!((t.increment, t.saturated), (0.0, false));
     // 1° right: held too.
-    let t = turn(h, Some(h - 1f64.to_radians()), HeadingMode::BangBangDeadband, step, db);
+    let t = turn(
+        h,
+        Some(h - 1f64.to_radians()),
+        HeadingMode::BangBangDeadband,
+        step,
+        db,
+    );
     assert_eq!(t.increment, 0.0);
     // 3° left and right: the full rate.
-    let t = turn(h, Some(h + 3f64.to_radians()), HeadingMode::BangBangDeadband, step, db);
+    let t = turn(
+        h,
+        Some(h + 3f64.to_radians()),
+        HeadingMode::BangBangDeadband,
+        step,
+        db,
+    );
     assert_eq!((t.increment, t.saturated), (step, true));
-    let t = turn(h, Some(h - 3f64.to_radians()), HeadingMode::BangBangDeadband, step, db);
+    let t = turn(
+        h,
+        Some(h - 3f64.to_radians()),
+        HeadingMode::BangBangDeadband,
+        step,
+        db,
+    );
     assert_eq!(t.increment, -step);
     // Plain bang-bang ignores the deadband.
-    let t = turn(h, Some(h + 1f64.to_radians()), HeadingMode::BangBang, step, db);
+    let t = turn(
+        h,
+        Some(h + 1f64.to_radians()),
+        HeadingMode::BangBang,
+        step,
+        db,
+    );
     assert_eq!(t.increment, step);
     // Across ±π the error is wrapped: 1° apart, held.
     let t = turn(
@@ -91,14 +121,19 @@ fn batch_fast_path_falls_back_and_equals_the_world() {
         .collect();
     for law in [LawKind::GvfSum, LawKind::GvfNormalized, LawKind::Lyapunov] {
         let setup = BatchSetup::new(&s, law).expect("a batch");
-        assert!(!setup.has_f32_path(), "{law}: the fast path has no deadband");
+        assert!(
+            !setup.has_f32_path(),
+            "{law}: the fast path has no deadband"
+        );
         let fly = |precision| {
             let opts = FlyOptions {
                 steps: Some(600),
                 stop_when_final: false,
                 precision,
             };
-            setup.fly(&starts, &opts, None, None).expect("not interrupted")
+            setup
+                .fly(&starts, &opts, None, None)
+                .expect("not interrupted")
         };
         let (fast, exact) = (fly(Precision::F32), fly(Precision::F64));
         for (i, (a, b)) in fast.iter().zip(&exact).enumerate() {

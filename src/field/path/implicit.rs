@@ -227,6 +227,33 @@ impl<'a, T: PathFloat> ImplicitField<'a, T> {
         }
     }
 
+    /// The distance estimate of maths §13.1 at `p`: `ρ − r` on the circle,
+    /// `φ/|∇φ|` elsewhere (NaN where ∇φ = 0 or φ is not finite).
+    #[inline(always)]
+    pub(crate) fn distance_estimate_at(&self, p: V2<T>, pg: Grad<T>) -> T {
+        if self.circle {
+            return self.circle_d(p).length_squared().sqrt() - self.r2.sqrt();
+        }
+        let (phi, g, _) = self.grad_world(pg);
+        let n = g.length_squared().sqrt();
+        if n > T::ZERO {
+            phi / n
+        } else {
+            T::ZERO / T::ZERO
+        }
+    }
+
+    /// gvf-blend's vector at `p` (maths §13.1), given the path-frame
+    /// `(φ, ∇φ)` there.
+    #[inline(always)]
+    pub(crate) fn blend_at(&self, p: V2<T>, pg: Grad<T>, e_in: T, e_out: T) -> (V2<T>, bool) {
+        let (v_sum, ok) = self.law_at(GvfMode::Sum, p, pg);
+        let (v_norm, _) = self.law_at(GvfMode::Normalized, p, pg);
+        let e = crate::field::law::abs(self.distance_estimate_at(p, pg));
+        let v = crate::field::law::blend(v_sum, v_norm, e, e_in, e_out);
+        (v.keep_if(ok), ok)
+    }
+
     /// The path-frame `(φ, ∇φ)` at `p` (one point; the batch evaluates a
     /// typed φ a block at a time).
     #[inline(always)]
@@ -241,6 +268,22 @@ impl<'a, T: PathFloat> ImplicitField<'a, T> {
 }
 
 impl ImplicitField<'_, f64> {
+    /// The distance estimate of maths §13.1 at the world point `p`.
+    pub fn distance_estimate(&self, p: DVec2) -> f64 {
+        let p = V2::from_glam(p);
+        self.distance_estimate_at(p, self.phi_at(p))
+    }
+
+    /// gvf-blend's vector at `p` (maths §13.1).
+    pub fn blend(&self, p: DVec2, e_in: f64, e_out: f64) -> ImplicitSample {
+        let p = V2::from_glam(p);
+        let (v, ok) = self.blend_at(p, self.phi_at(p), e_in, e_out);
+        ImplicitSample {
+            vector: v.to_glam(),
+            phi_finite: ok,
+        }
+    }
+
     /// φ and its world-frame gradient at the world point `p`.
     pub fn phi_grad(&self, p: DVec2) -> (f64, DVec2) {
         let q = if self.circle {
