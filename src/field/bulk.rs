@@ -163,8 +163,11 @@ impl BulkSpec<'_> {
         out_y: &mut [T],
     ) -> Result<BulkStats, BulkError> {
         self.check(xs, ys, out_x, out_y)?;
-        // gvf-blend has no vectorised path: point by point.
-        let Some(kind) = self.law.builtin().filter(|&k| k != LawKind::GvfBlend) else {
+        // gvf-blend, and scheduled gains of the GVF laws, have no vectorised
+        // path: point by point.
+        let Some(kind) = self.law.builtin().filter(|&k| {
+            k != LawKind::GvfBlend && !(k.is_gvf() && self.config.guidance.is_scheduled())
+        }) else {
             self.point_by_point(xs, ys, out_x, out_y);
             return Ok(BulkStats::default());
         };
@@ -214,8 +217,11 @@ impl BulkSpec<'_> {
             .zip(ys.par_chunks(CHUNK))
             .zip(out_x.par_chunks_mut(CHUNK))
             .zip(out_y.par_chunks_mut(CHUNK));
-        // gvf-blend has no vectorised path: point by point.
-        let Some(kind) = self.law.builtin().filter(|&k| k != LawKind::GvfBlend) else {
+        // gvf-blend, and scheduled gains of the GVF laws, have no vectorised
+        // path: point by point.
+        let Some(kind) = self.law.builtin().filter(|&k| {
+            k != LawKind::GvfBlend && !(k.is_gvf() && self.config.guidance.is_scheduled())
+        }) else {
             chunks.for_each(|(((x, y), ox), oy)| self.point_by_point(x, y, ox, oy));
             return Ok(BulkStats::default());
         };
@@ -570,7 +576,7 @@ fn dispatch_inline<T: Real>(
             match (law, part) {
                 $((LawKind::$l, Part::$p) => {
                     for i in 0..n {
-                        let v = prep.eval(LawKind::$l, Part::$p, $obs, V2::new(xs[i], ys[i]));
+                        let v = prep.eval_unscheduled(LawKind::$l, Part::$p, $obs, V2::new(xs[i], ys[i]));
                         ox[i] = v.x;
                         oy[i] = v.y;
                     }

@@ -16,6 +16,7 @@ use super::gvf::{self, GvfMode};
 use super::lyapunov;
 use super::obstacle::{self, Obstacle};
 use super::real::{Real, V2};
+use super::schedule::Schedule;
 
 /// Orbit direction, one scenario-wide choice for every law (maths §1).
 #[derive(
@@ -239,6 +240,18 @@ pub struct GuidanceParams {
     /// Time-varying gain L.
     #[field(rule(NonNegative), slider("L", 0.0, 10.0, false))]
     pub l: f64,
+    /// G as a function of the distance |e| to the path, knots `[[distance, G], …]` (maths §13.2).
+    #[serde(skip_serializing_if = "Schedule::is_empty")]
+    #[field(absent("the constant `g`"))]
+    pub g_schedule: Schedule,
+    /// H as a function of |e|, knots `[[distance, H], …]`.
+    #[serde(skip_serializing_if = "Schedule::is_empty")]
+    #[field(absent("the constant `h`"))]
+    pub h_schedule: Schedule,
+    /// L as a function of |e|, knots `[[distance, L], …]`.
+    #[serde(skip_serializing_if = "Schedule::is_empty")]
+    #[field(absent("the constant `l`"))]
+    pub l_schedule: Schedule,
     /// Δz, the vehicle's height above the guidance plane (maths §2.1, §2.6).
     #[field(
         unit("length"),
@@ -276,6 +289,21 @@ pub struct GuidanceParams {
 }
 
 impl GuidanceParams {
+    /// Whether any of G, H, L has a schedule (maths §13.2).
+    pub fn is_scheduled(&self) -> bool {
+        !(self.g_schedule.is_empty() && self.h_schedule.is_empty() && self.l_schedule.is_empty())
+    }
+
+    /// G, H, L at the distance `d = |e|` from the path: each its schedule's
+    /// value, or the constant where it has none.
+    pub fn gains_at(&self, d: f64) -> [f64; 3] {
+        [
+            self.g_schedule.at(d, self.g),
+            self.h_schedule.at(d, self.h),
+            self.l_schedule.at(d, self.l),
+        ]
+    }
+
     /// gvf-parametric's gains.
     pub fn parametric_gains(&self) -> ParametricGains {
         ParametricGains {
@@ -293,6 +321,9 @@ impl Default for GuidanceParams {
             g: 1.0,
             h: 1.0,
             l: 1.0,
+            g_schedule: Schedule::default(),
+            h_schedule: Schedule::default(),
+            l_schedule: Schedule::default(),
             plane_offset: 1.0,
             orbit: Orbit::Cw,
             lyapunov_mode: LyapunovMode::Add,
@@ -662,6 +693,10 @@ pub(crate) struct Prepared<T> {
     pub k_conv: T,
     pub k_circ: T,
     pub l_cdot: V2<T>,
+    /// The guidance parameters, for the scheduled gains (maths §13.2).
+    pub params: GuidanceParams,
+    /// The target's velocity in f64 (`L ċ` is folded in f64).
+    pub velocity: DVec2,
 }
 
 impl<T: Real> Prepared<T> {
@@ -689,7 +724,47 @@ impl<T: Real> Prepared<T> {
             k_conv: f(-2.0 * gp.g),
             k_circ: f(2.0 * gp.h * gp.orbit.ccw_sign::<f64>()),
             l_cdot: V2::new(f(gp.l * target.velocity.x), f(gp.l * target.velocity.y)),
+            params: *gp,
+            velocity: target.velocity,
         }
+    }
+
+    /// The constants with the gains `[G, H, L]`, folded as [`Prepared::new`]
+    /// folds the constant ones (the same operations: the same bits).
+    #[inline]
+    pub fn with_gains(&self, [g, h, l]: [f64; 3]) -> Self {
+        let f = T::from_f64;
+        let s = self.params.orbit.ccw_sign::<f64>();
+        Self {
+            g: f(g),
+            h: f(h),
+            l: f(l),
+            k_conv: f(-2.0 * g),
+            k_circ: f(2.0 * h * s),
+            l_cdot: V2::new(f(l * self.velocity.x), f(l * self.velocity.y)),
+            ..*self
+        }
+    }
+
+    /// With scheduled gains and a law that uses them: the constants with
+    /// the gains at `p`'s distance `|ρ − r|` (maths §13.2).
+    #[inline]
+    fn scheduled_at(&self, law: LawKind, p: V2<T>) -> Option<Self> {
+        if !self.params.is_scheduled()
+            || !matches!(
+                law,
+                LawKind::GvfSum | LawKind::GvfNormalized | LawKind::GvfBlend
+            )
+        {
+            return None;
+        }
+        let d = p.sub(self.center);
+        let e = abs(d.length_squared().sqrt() - self.r).to_f64();
+        let mut me = self.with_gains(self.params.gains_at(e));
+        me.params.g_schedule = Schedule::default();
+        me.params.h_schedule = Schedule::default();
+        me.params.l_schedule = Schedule::default();
+        Some(me)
     }
 
     #[inline(always)]
@@ -699,9 +774,20 @@ impl<T: Real> Prepared<T> {
         gvf::weighted(&parts, mode, self.g, self.h, self.l)
     }
 
-    /// The law's vector and whether `exact` fell back.
+    /// The law's vector and whether `exact` fell back (with scheduled
+    /// gains, at `p`'s gains).
     #[inline(always)]
     pub fn law(&self, law: LawKind, p: V2<T>) -> (V2<T>, bool) {
+        match self.scheduled_at(law, p) {
+            Some(me) => me.law_unscheduled(law, p),
+            None => self.law_unscheduled(law, p),
+        }
+    }
+
+    /// [`Prepared::law`] with the constant gains (the batch's and the bulk
+    /// evaluator's kernels, which never see a schedule).
+    #[inline(always)]
+    pub fn law_unscheduled(&self, law: LawKind, p: V2<T>) -> (V2<T>, bool) {
         match law {
             LawKind::GvfSum => {
                 let d = p.sub(self.center);
@@ -736,6 +822,21 @@ impl<T: Real> Prepared<T> {
     /// a GVF part asked of Lyapunov is zero).
     #[inline(always)]
     pub fn eval(&self, law: LawKind, part: Part, obstacles: &[Obstacle], p: V2<T>) -> V2<T> {
+        match self.scheduled_at(law, p) {
+            Some(me) => me.eval_unscheduled(law, part, obstacles, p),
+            None => self.eval_unscheduled(law, part, obstacles, p),
+        }
+    }
+
+    /// [`Prepared::eval`] with the constant gains.
+    #[inline(always)]
+    pub fn eval_unscheduled(
+        &self,
+        law: LawKind,
+        part: Part,
+        obstacles: &[Obstacle],
+        p: V2<T>,
+    ) -> V2<T> {
         let gvf_part = |i: usize| {
             let Some(mode) = law.gvf_mode() else {
                 return V2::ZERO;
@@ -743,9 +844,9 @@ impl<T: Real> Prepared<T> {
             self.gvf_weighted(mode, p)[i].finite_or_zero()
         };
         match part {
-            Part::Law => self.law(law, p).0,
+            Part::Law => self.law_unscheduled(law, p).0,
             Part::Total => self
-                .law(law, p)
+                .law_unscheduled(law, p)
                 .0
                 .normalize_or_zero()
                 .add(repulsion_sum(obstacles, p))

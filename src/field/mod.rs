@@ -36,6 +36,7 @@ pub mod lyapunov;
 pub mod obstacle;
 pub mod path;
 mod real;
+pub mod schedule;
 pub mod singular;
 
 pub use law::{

@@ -355,7 +355,9 @@ impl BatchSetup {
     /// comparison of angles that the rotation of the heading vector does
     /// not make.
     pub fn has_f32_path(&self) -> bool {
-        self.vehicle.heading_mode != HeadingMode::BangBangDeadband && self.law != LawKind::GvfBlend
+        self.vehicle.heading_mode != HeadingMode::BangBangDeadband
+            && self.law != LawKind::GvfBlend
+            && !(self.law.is_gvf() && self.config.guidance.is_scheduled())
     }
 
     /// Flies every start (in parallel chunks) and returns one outcome per
@@ -525,32 +527,32 @@ impl BatchSetup {
                     match (kind, obstacles) {
                         (LawKind::GvfSum, false) => {
                             s.kernel::<_, _, _, false>(starts, steps, stop, make, |f, p| {
-                                f.law(LawKind::GvfSum, p).0
+                                f.law_unscheduled(LawKind::GvfSum, p).0
                             })
                         }
                         (LawKind::GvfSum, true) => {
                             s.kernel::<_, _, _, true>(starts, steps, stop, make, |f, p| {
-                                f.law(LawKind::GvfSum, p).0
+                                f.law_unscheduled(LawKind::GvfSum, p).0
                             })
                         }
                         (LawKind::GvfNormalized, false) => {
                             s.kernel::<_, _, _, false>(starts, steps, stop, make, |f, p| {
-                                f.law(LawKind::GvfNormalized, p).0
+                                f.law_unscheduled(LawKind::GvfNormalized, p).0
                             })
                         }
                         (LawKind::GvfNormalized, true) => {
                             s.kernel::<_, _, _, true>(starts, steps, stop, make, |f, p| {
-                                f.law(LawKind::GvfNormalized, p).0
+                                f.law_unscheduled(LawKind::GvfNormalized, p).0
                             })
                         }
                         (_, false) => {
                             s.kernel::<_, _, _, false>(starts, steps, stop, make, |f, p| {
-                                f.law(LawKind::Lyapunov, p).0
+                                f.law_unscheduled(LawKind::Lyapunov, p).0
                             })
                         }
                         (_, true) => {
                             s.kernel::<_, _, _, true>(starts, steps, stop, make, |f, p| {
-                                f.law(LawKind::Lyapunov, p).0
+                                f.law_unscheduled(LawKind::Lyapunov, p).0
                             })
                         }
                     }

@@ -6,6 +6,7 @@ use crate::common;
 use circumnav::choice::Choice as _;
 
 use circumnav::field::bulk::BulkSpec;
+use circumnav::field::schedule::Schedule;
 use circumnav::field::{
     Activation, FieldConfig, GuidanceParams, LawKind, LyapunovMode, Obstacle, Orbit, Part,
     TargetState,
@@ -151,6 +152,13 @@ fn random_points_and_parameters() {
                 k2: 1.0,
                 blend_in: 0.1,
                 blend_out: 1.0,
+                g_schedule: if rng.uniform(0.0, 1.0) < 0.5 {
+                    Schedule::new(&[[0.0, rng.uniform(0.0, 10.0)], [1.0, 0.5]]).unwrap_or_default()
+                } else {
+                    Schedule::default()
+                },
+                h_schedule: Schedule::default(),
+                l_schedule: Schedule::new(&[[0.5, 0.0]]).unwrap_or_default(),
             },
             vehicle_speed: rng.uniform(0.1, 10.0),
             wind: DVec2::new(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0)),

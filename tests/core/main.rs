@@ -45,6 +45,7 @@ mod formation_vehicle_ahead_widens_or_slows;
 mod fuzz_cli_exits_0_or_2_and_writes_nothing_on_2;
 mod fuzz_parsers_never_panic_and_name_the_field;
 mod fuzz_path_and_formation_keys_at_their_bounds;
+mod gain_schedule_hand_values_and_constant_is_today;
 mod gvf_blend_weight_and_command_hand_values;
 mod gvf_circulation_part_alone_hand_values;
 mod gvf_normalized_convergence_fades_across_the_circle;

@@ -55,6 +55,10 @@ pub struct ImplicitField<'a, T> {
     neg_g: T,
     hs: T,
     pub(crate) obstacles: &'a [Obstacle],
+    /// The guidance parameters, for the scheduled gains (maths §13.2).
+    params: &'a crate::field::GuidanceParams,
+    /// The target's velocity in f64 (`L ċ` is folded in f64).
+    velocity: DVec2,
 }
 
 impl<'a, T: PathFloat> ImplicitField<'a, T> {
@@ -91,6 +95,34 @@ impl<'a, T: PathFloat> ImplicitField<'a, T> {
             neg_g: f(-gp.g),
             hs: f(gp.h * s),
             obstacles: &config.obstacles,
+            params: gp,
+            velocity: target.velocity,
+        })
+    }
+
+    /// With scheduled gains: the field with the gains at the distance
+    /// `|e|` of maths §13.2 at `p`, folded as [`ImplicitField::new`] folds
+    /// the constant ones (the same operations: the same bits). `None`: no
+    /// schedule.
+    #[inline]
+    pub(crate) fn scheduled_at(&self, p: V2<T>, pg: Grad<T>) -> Option<Self> {
+        if !self.params.is_scheduled() {
+            return None;
+        }
+        let e = crate::field::law::abs(self.distance_estimate_at(p, pg)).to_f64();
+        let [g, h, l] = self.params.gains_at(e);
+        let f = T::from_f64;
+        let s = self.params.orbit.ccw_sign::<f64>();
+        Some(Self {
+            g: f(g),
+            h: f(h),
+            l: f(l),
+            k_conv: f(-2.0 * g),
+            k_circ: f(2.0 * h * s),
+            l_cdot: V2::new(f(l * self.velocity.x), f(l * self.velocity.y)),
+            neg_g: f(-g),
+            hs: f(h * s),
+            ..*self
         })
     }
 
@@ -277,7 +309,11 @@ impl ImplicitField<'_, f64> {
     /// gvf-blend's vector at `p` (maths §13.1).
     pub fn blend(&self, p: DVec2, e_in: f64, e_out: f64) -> ImplicitSample {
         let p = V2::from_glam(p);
-        let (v, ok) = self.blend_at(p, self.phi_at(p), e_in, e_out);
+        let pg = self.phi_at(p);
+        let (v, ok) = match self.scheduled_at(p, pg) {
+            Some(me) => me.blend_at(p, pg, e_in, e_out),
+            None => self.blend_at(p, pg, e_in, e_out),
+        };
         ImplicitSample {
             vector: v.to_glam(),
             phi_finite: ok,
@@ -299,10 +335,15 @@ impl ImplicitField<'_, f64> {
         }
     }
 
-    /// The law's vector (`gvf-sum` or `gvf-normalized`) at `p`.
+    /// The law's vector (`gvf-sum` or `gvf-normalized`) at `p` (with
+    /// scheduled gains, at `p`'s gains).
     pub fn law(&self, mode: GvfMode, p: DVec2) -> ImplicitSample {
         let p = V2::from_glam(p);
-        let (v, ok) = self.law_at(mode, p, self.phi_at(p));
+        let pg = self.phi_at(p);
+        let (v, ok) = match self.scheduled_at(p, pg) {
+            Some(me) => me.law_at(mode, p, pg),
+            None => self.law_at(mode, p, pg),
+        };
         ImplicitSample {
             vector: v.to_glam(),
             phi_finite: ok,
@@ -312,7 +353,11 @@ impl ImplicitField<'_, f64> {
     /// One part of the law at `p` (see [`Part`]).
     pub fn part(&self, mode: GvfMode, part: Part, p: DVec2) -> ImplicitSample {
         let p = V2::from_glam(p);
-        let (v, ok) = self.eval_at(mode, part, self.obstacles, p, self.phi_at(p));
+        let pg = self.phi_at(p);
+        let (v, ok) = match self.scheduled_at(p, pg) {
+            Some(me) => me.eval_at(mode, part, self.obstacles, p, pg),
+            None => self.eval_at(mode, part, self.obstacles, p, pg),
+        };
         ImplicitSample {
             vector: v.to_glam(),
             phi_finite: ok,
