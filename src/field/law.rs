@@ -240,15 +240,15 @@ pub struct GuidanceParams {
     /// Time-varying gain L.
     #[field(rule(NonNegative), slider("L", 0.0, 10.0, false))]
     pub l: f64,
-    /// G as a function of the distance |e| to the path, knots `[[distance, G], …]` (maths §13.2).
+    /// G as a function of the distance to the path, knots `[[distance, G], …]` (maths §13.2).
     #[serde(skip_serializing_if = "Schedule::is_empty")]
     #[field(absent("the constant `g`"))]
     pub g_schedule: Schedule,
-    /// H as a function of |e|, knots `[[distance, H], …]`.
+    /// H as a function of the distance to the path, knots `[[distance, H], …]`.
     #[serde(skip_serializing_if = "Schedule::is_empty")]
     #[field(absent("the constant `h`"))]
     pub h_schedule: Schedule,
-    /// L as a function of |e|, knots `[[distance, L], …]`.
+    /// L as a function of the distance to the path, knots `[[distance, L], …]`.
     #[serde(skip_serializing_if = "Schedule::is_empty")]
     #[field(absent("the constant `l`"))]
     pub l_schedule: Schedule,
@@ -887,16 +887,17 @@ pub(crate) fn abs<T: Real>(x: T) -> T {
 /// ```
 #[inline(always)]
 pub fn blend_weight<T: Real>(e_abs: T, e_in: T, e_out: T) -> T {
-    if !(e_out > e_in) {
+    // e_in and e_out are checked finite; a NaN |e| fails every comparison.
+    if e_out <= e_in {
         return if e_abs >= e_in { T::ONE } else { T::ZERO };
     }
     let x = (e_abs - e_in) / (e_out - e_in);
-    if !(x > T::ZERO) {
-        T::ZERO
-    } else if x >= T::ONE {
+    if x >= T::ONE {
         T::ONE
-    } else {
+    } else if x > T::ZERO {
         x * x * (T::from_f64(3.0) - T::TWO * x)
+    } else {
+        T::ZERO
     }
 }
 

@@ -59,7 +59,7 @@ impl Schedule {
         let Some((first, last)) = k.first().zip(k.last()) else {
             return constant;
         };
-        if !(d > first[0]) {
+        if d.is_nan() || d <= first[0] {
             return first[1];
         }
         if d >= last[0] {

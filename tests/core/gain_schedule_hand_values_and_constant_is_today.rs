@@ -168,7 +168,7 @@ fn bad_knots_name_their_key() {
             .to_string();
         assert!(e.contains(key) && e.contains(why), "{knots}: {e}");
     }
-    let nine = vec!["[1.0, 1.0]"; 9].join(", ");
+    let nine = ["[1.0, 1.0]"; 9].join(", ");
     let t = text.replacen(
         "[guidance]\n",
         &format!("[guidance]\nh_schedule = [{nine}]\n"),

@@ -138,7 +138,7 @@ fn flies_implicit_paths_with_its_weight_in_the_series_and_csv() {
             ws.push(want);
             p0 = x.position;
         }
-        assert!(ws.iter().any(|&w| w == 1.0), "{name}: starts far, w = 1");
+        assert!(ws.contains(&1.0), "{name}: starts far, w = 1");
         assert!(
             ws.iter().any(|&w| w < 1.0),
             "{name}: reaches the path, w < 1"

@@ -271,7 +271,7 @@ impl<'a, T: PathFloat> ImplicitField<'a, T> {
         if n > T::ZERO {
             phi / n
         } else {
-            T::ZERO / T::ZERO
+            T::from_f64(f64::NAN)
         }
     }
 
