@@ -129,6 +129,29 @@ fn one_knot_schedules_of_the_constants_fly_the_committed_csv() {
         "a constant schedule moved the numbers"
     );
     let _ = std::fs::remove_dir_all(&dir);
+    // Bang-bang turns by the sign of the heading error only, so a change in
+    // the last bits of the command can hide there: rate-limited turns by
+    // the error itself, and must agree to the bit too.
+    let mut plain = common::preset("seed-pulse");
+    plain.vehicle.heading_mode = circumnav::sim::HeadingMode::RateLimited;
+    let mut one = plain.clone();
+    one.guidance.g_schedule = sched(&[[0.0, plain.guidance.g]]);
+    one.guidance.h_schedule = sched(&[[2.0, plain.guidance.h]]);
+    one.guidance.l_schedule = sched(&[[0.1, plain.guidance.l]]);
+    let (mut a, mut b) = (World::new(&plain), World::new(&one));
+    a.run_to_end();
+    b.run_to_end();
+    for (x, y) in a.flights().iter().zip(b.flights()) {
+        let bits = |f: &circumnav::sim::world::Flight| {
+            let v = f.vehicle;
+            (
+                v.position.x.to_bits(),
+                v.position.y.to_bits(),
+                v.heading.to_bits(),
+            )
+        };
+        assert_eq!(bits(x), bits(y), "{} rate-limited", x.name());
+    }
     // And a schedule that varies changes the flight.
     let mut varied = common::preset("seed-pulse");
     varied.guidance.g_schedule = sched(&[[0.0, 0.2], [1.0, 3.0]]);
