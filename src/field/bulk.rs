@@ -163,7 +163,11 @@ impl BulkSpec<'_> {
         out_y: &mut [T],
     ) -> Result<BulkStats, BulkError> {
         self.check(xs, ys, out_x, out_y)?;
-        let Some(kind) = self.law.builtin() else {
+        // gvf-blend, and scheduled gains of the GVF laws, have no vectorised
+        // path: point by point.
+        let Some(kind) = self.law.builtin().filter(|&k| {
+            k != LawKind::GvfBlend && !(k.is_gvf() && self.config.guidance.is_scheduled())
+        }) else {
             self.point_by_point(xs, ys, out_x, out_y);
             return Ok(BulkStats::default());
         };
@@ -213,7 +217,11 @@ impl BulkSpec<'_> {
             .zip(ys.par_chunks(CHUNK))
             .zip(out_x.par_chunks_mut(CHUNK))
             .zip(out_y.par_chunks_mut(CHUNK));
-        let Some(kind) = self.law.builtin() else {
+        // gvf-blend, and scheduled gains of the GVF laws, have no vectorised
+        // path: point by point.
+        let Some(kind) = self.law.builtin().filter(|&k| {
+            k != LawKind::GvfBlend && !(k.is_gvf() && self.config.guidance.is_scheduled())
+        }) else {
             chunks.for_each(|(((x, y), ox), oy)| self.point_by_point(x, y, ox, oy));
             return Ok(BulkStats::default());
         };
@@ -241,7 +249,8 @@ impl BulkSpec<'_> {
             LawKind::GvfSum => Some(PathLaw::GvfSum),
             LawKind::GvfNormalized => Some(PathLaw::GvfNormalized),
             // Lyapunov flies circles only; refused by the scenario.
-            LawKind::Lyapunov => None,
+            // gvf-blend never comes here (point by point).
+            LawKind::Lyapunov | LawKind::GvfBlend => None,
         }
     }
 
@@ -567,13 +576,14 @@ fn dispatch_inline<T: Real>(
             match (law, part) {
                 $((LawKind::$l, Part::$p) => {
                     for i in 0..n {
-                        let v = prep.eval(LawKind::$l, Part::$p, $obs, V2::new(xs[i], ys[i]));
+                        let v = prep.eval_unscheduled(LawKind::$l, Part::$p, $obs, V2::new(xs[i], ys[i]));
                         ox[i] = v.x;
                         oy[i] = v.y;
                     }
                 })*
-                // gvf-parametric carries η: the path batch evaluates it.
-                (LawKind::GvfParametric, _) => {
+                // gvf-parametric carries η: the path batch evaluates it;
+                // gvf-blend is evaluated point by point.
+                (LawKind::GvfParametric | LawKind::GvfBlend, _) => {
                     ox.fill(T::ZERO);
                     oy.fill(T::ZERO);
                 }

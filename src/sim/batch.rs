@@ -378,11 +378,16 @@ impl BatchSetup {
         self.exact_every_sample = on;
     }
 
-    /// Whether the fast path has field code for this law (every built-in
-    /// law has: gvf-parametric's is in f64; a researcher's own law has
-    /// none).
+    /// Whether the fast path has code for this law and heading mode (every
+    /// built-in law has: gvf-parametric's is in f64); where it has not,
+    /// [`Precision::F32`] flies the f64 path. The deadband's hold is a
+    /// comparison of angles that the rotation of the heading vector does
+    /// not make.
     pub fn has_f32_path(&self) -> bool {
         self.custom.is_none()
+            && self.vehicle.heading_mode != HeadingMode::BangBangDeadband
+            && self.law != LawKind::GvfBlend
+            && !(self.law.is_gvf() && self.config.guidance.is_scheduled())
     }
 
     /// Flies every start (in parallel chunks) and returns one outcome per
@@ -487,6 +492,7 @@ impl BatchSetup {
                 veh.step(
                     command,
                     v.heading_mode,
+                    v.heading_deadband_rad,
                     v.speed,
                     v.turn_rate_max_rad_s,
                     self.wind,
@@ -551,32 +557,32 @@ impl BatchSetup {
                     match (kind, obstacles) {
                         (LawKind::GvfSum, false) => {
                             s.kernel::<_, _, _, false>(starts, steps, stop, make, |f, p| {
-                                f.law(LawKind::GvfSum, p).0
+                                f.law_unscheduled(LawKind::GvfSum, p).0
                             })
                         }
                         (LawKind::GvfSum, true) => {
                             s.kernel::<_, _, _, true>(starts, steps, stop, make, |f, p| {
-                                f.law(LawKind::GvfSum, p).0
+                                f.law_unscheduled(LawKind::GvfSum, p).0
                             })
                         }
                         (LawKind::GvfNormalized, false) => {
                             s.kernel::<_, _, _, false>(starts, steps, stop, make, |f, p| {
-                                f.law(LawKind::GvfNormalized, p).0
+                                f.law_unscheduled(LawKind::GvfNormalized, p).0
                             })
                         }
                         (LawKind::GvfNormalized, true) => {
                             s.kernel::<_, _, _, true>(starts, steps, stop, make, |f, p| {
-                                f.law(LawKind::GvfNormalized, p).0
+                                f.law_unscheduled(LawKind::GvfNormalized, p).0
                             })
                         }
                         (_, false) => {
                             s.kernel::<_, _, _, false>(starts, steps, stop, make, |f, p| {
-                                f.law(LawKind::Lyapunov, p).0
+                                f.law_unscheduled(LawKind::Lyapunov, p).0
                             })
                         }
                         (_, true) => {
                             s.kernel::<_, _, _, true>(starts, steps, stop, make, |f, p| {
-                                f.law(LawKind::Lyapunov, p).0
+                                f.law_unscheduled(LawKind::Lyapunov, p).0
                             })
                         }
                     }

@@ -113,6 +113,24 @@ pub struct VehicleConfig {
     /// How the heading follows the command (the seed's is `bang-bang`).
     #[serde(default)]
     pub heading_mode: HeadingMode,
+    /// `bang-bang-deadband`'s deadband: the turn rate is held at zero while
+    /// the heading error is below it (other modes ignore it).
+    #[serde(
+        rename = "heading_deadband_deg",
+        with = "crate::decl::degrees",
+        default = "default_deadband"
+    )]
+    #[field(
+        degrees,
+        rule(Within(0.0, 180.0)),
+        slider("heading deadband (°)", 0.0, 30.0, false)
+    )]
+    pub heading_deadband_rad: f64,
+}
+
+/// The deadband when the file gives none: 2°.
+fn default_deadband() -> f64 {
+    2f64.to_radians()
 }
 
 impl VehicleConfig {
@@ -167,7 +185,9 @@ pub struct Scenario {
     pub duration_s: f64,
     /// Which built-in laws fly, side by side, no repeats.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    #[field(absent("a circle: the seed's three; another path: every law that flies it"))]
+    #[field(absent(
+        "a circle: the seed's three; another path: every law that flies it but gvf-blend"
+    ))]
     pub laws: Vec<LawKind>,
     /// Tracking band ε of the metrics.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -405,7 +425,8 @@ impl Scenario {
     }
 
     /// No `laws`: on a circle the seed's three, on another path every law
-    /// that flies it.
+    /// that flies it but gvf-blend (which flies where it is named, so
+    /// scenarios written before it fly what they flew).
     pub fn fill_laws(&mut self) {
         if self.laws.is_empty() {
             let shape = self.path.kind();
@@ -415,7 +436,7 @@ impl Scenario {
                 LawKind::ALL
                     .iter()
                     .copied()
-                    .filter(|l| l.flies(shape))
+                    .filter(|&l| l.flies(shape) && l != LawKind::GvfBlend)
                     .collect()
             };
         }

@@ -55,6 +55,10 @@ pub struct ImplicitField<'a, T> {
     neg_g: T,
     hs: T,
     pub(crate) obstacles: &'a [Obstacle],
+    /// The guidance parameters, for the scheduled gains (maths §13.2).
+    params: &'a crate::field::GuidanceParams,
+    /// The target's velocity in f64 (`L ċ` is folded in f64).
+    velocity: DVec2,
 }
 
 impl<'a, T: PathFloat> ImplicitField<'a, T> {
@@ -91,6 +95,34 @@ impl<'a, T: PathFloat> ImplicitField<'a, T> {
             neg_g: f(-gp.g),
             hs: f(gp.h * s),
             obstacles: &config.obstacles,
+            params: gp,
+            velocity: target.velocity,
+        })
+    }
+
+    /// With scheduled gains: the field with the gains at the distance
+    /// `|e|` of maths §13.2 at `p`, folded as [`ImplicitField::new`] folds
+    /// the constant ones (the same operations: the same bits). `None`: no
+    /// schedule.
+    #[inline]
+    pub(crate) fn scheduled_at(&self, p: V2<T>, pg: Grad<T>) -> Option<Self> {
+        if !self.params.is_scheduled() {
+            return None;
+        }
+        let e = crate::field::law::abs(self.distance_estimate_at(p, pg)).to_f64();
+        let [g, h, l] = self.params.gains_at(e);
+        let f = T::from_f64;
+        let s = self.params.orbit.ccw_sign::<f64>();
+        Some(Self {
+            g: f(g),
+            h: f(h),
+            l: f(l),
+            k_conv: f(-2.0 * g),
+            k_circ: f(2.0 * h * s),
+            l_cdot: V2::new(f(l * self.velocity.x), f(l * self.velocity.y)),
+            neg_g: f(-g),
+            hs: f(h * s),
+            ..*self
         })
     }
 
@@ -227,6 +259,33 @@ impl<'a, T: PathFloat> ImplicitField<'a, T> {
         }
     }
 
+    /// The distance estimate of maths §13.1 at `p`: `ρ − r` on the circle,
+    /// `φ/|∇φ|` elsewhere (NaN where ∇φ = 0 or φ is not finite).
+    #[inline(always)]
+    pub(crate) fn distance_estimate_at(&self, p: V2<T>, pg: Grad<T>) -> T {
+        if self.circle {
+            return self.circle_d(p).length_squared().sqrt() - self.r2.sqrt();
+        }
+        let (phi, g, _) = self.grad_world(pg);
+        let n = g.length_squared().sqrt();
+        if n > T::ZERO {
+            phi / n
+        } else {
+            T::from_f64(f64::NAN)
+        }
+    }
+
+    /// gvf-blend's vector at `p` (maths §13.1), given the path-frame
+    /// `(φ, ∇φ)` there.
+    #[inline(always)]
+    pub(crate) fn blend_at(&self, p: V2<T>, pg: Grad<T>, e_in: T, e_out: T) -> (V2<T>, bool) {
+        let (v_sum, ok) = self.law_at(GvfMode::Sum, p, pg);
+        let (v_norm, _) = self.law_at(GvfMode::Normalized, p, pg);
+        let e = crate::field::law::abs(self.distance_estimate_at(p, pg));
+        let v = crate::field::law::blend(v_sum, v_norm, e, e_in, e_out);
+        (v.keep_if(ok), ok)
+    }
+
     /// The path-frame `(φ, ∇φ)` at `p` (one point; the batch evaluates a
     /// typed φ a block at a time).
     #[inline(always)]
@@ -241,6 +300,26 @@ impl<'a, T: PathFloat> ImplicitField<'a, T> {
 }
 
 impl ImplicitField<'_, f64> {
+    /// The distance estimate of maths §13.1 at the world point `p`.
+    pub fn distance_estimate(&self, p: DVec2) -> f64 {
+        let p = V2::from_glam(p);
+        self.distance_estimate_at(p, self.phi_at(p))
+    }
+
+    /// gvf-blend's vector at `p` (maths §13.1).
+    pub fn blend(&self, p: DVec2, e_in: f64, e_out: f64) -> ImplicitSample {
+        let p = V2::from_glam(p);
+        let pg = self.phi_at(p);
+        let (v, ok) = match self.scheduled_at(p, pg) {
+            Some(me) => me.blend_at(p, pg, e_in, e_out),
+            None => self.blend_at(p, pg, e_in, e_out),
+        };
+        ImplicitSample {
+            vector: v.to_glam(),
+            phi_finite: ok,
+        }
+    }
+
     /// φ and its world-frame gradient at the world point `p`.
     pub fn phi_grad(&self, p: DVec2) -> (f64, DVec2) {
         let q = if self.circle {
@@ -256,10 +335,15 @@ impl ImplicitField<'_, f64> {
         }
     }
 
-    /// The law's vector (`gvf-sum` or `gvf-normalized`) at `p`.
+    /// The law's vector (`gvf-sum` or `gvf-normalized`) at `p` (with
+    /// scheduled gains, at `p`'s gains).
     pub fn law(&self, mode: GvfMode, p: DVec2) -> ImplicitSample {
         let p = V2::from_glam(p);
-        let (v, ok) = self.law_at(mode, p, self.phi_at(p));
+        let pg = self.phi_at(p);
+        let (v, ok) = match self.scheduled_at(p, pg) {
+            Some(me) => me.law_at(mode, p, pg),
+            None => self.law_at(mode, p, pg),
+        };
         ImplicitSample {
             vector: v.to_glam(),
             phi_finite: ok,
@@ -269,7 +353,11 @@ impl ImplicitField<'_, f64> {
     /// One part of the law at `p` (see [`Part`]).
     pub fn part(&self, mode: GvfMode, part: Part, p: DVec2) -> ImplicitSample {
         let p = V2::from_glam(p);
-        let (v, ok) = self.eval_at(mode, part, self.obstacles, p, self.phi_at(p));
+        let pg = self.phi_at(p);
+        let (v, ok) = match self.scheduled_at(p, pg) {
+            Some(me) => me.eval_at(mode, part, self.obstacles, p, pg),
+            None => self.eval_at(mode, part, self.obstacles, p, pg),
+        };
         ImplicitSample {
             vector: v.to_glam(),
             phi_finite: ok,
