@@ -263,16 +263,17 @@ mod tests {
 
     #[test]
     fn choice_names_every_value() {
-        let law = choice::<crate::field::LawKind>("law");
+        use crate::field::LawKind;
+        let law = choice::<LawKind>("law");
         let law = |s| law.parse(s);
-        assert_eq!(law("lyapunov"), Ok(crate::field::LawKind::Lyapunov));
-        assert_eq!(
-            law("pid"),
-            Err(
-                "unknown law \"pid\": expected one of gvf-sum, gvf-normalized, lyapunov \
-                 or gvf-parametric"
-                    .to_owned()
-            )
+        assert_eq!(law("lyapunov"), Ok(LawKind::Lyapunov));
+        let e = law("pid").expect_err("not a law");
+        assert!(
+            e.starts_with("unknown law \"pid\": expected one of "),
+            "{e}"
         );
+        for l in LawKind::ALL {
+            assert!(e.contains(l.name()), "{e} lacks {l}");
+        }
     }
 }
