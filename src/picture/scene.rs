@@ -134,7 +134,7 @@ fn offset_polyline(points: &[DVec2], by: f64) -> Vec<DVec2> {
 /// An item's geometry, in world coordinates; widths and marker sizes in
 /// pixels.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Shape {
+pub enum Geometry {
     /// An open polyline (stroke); a circle's outline is one of
     /// [`CIRCLE_SEGMENTS`] segments ([`circle_points`]).
     Polyline {
@@ -207,20 +207,23 @@ pub struct Item {
     /// Its colour.
     pub color: Rgba,
     /// Its geometry.
-    pub shape: Shape,
+    pub shape: Geometry,
 }
 
 impl Item {
     /// Whether it is drawn in the stroke pass (lines, outlines) rather
     /// than the fill pass.
     pub fn is_stroke(&self) -> bool {
-        matches!(self.shape, Shape::Polyline { .. } | Shape::Segments { .. })
+        matches!(
+            self.shape,
+            Geometry::Polyline { .. } | Geometry::Segments { .. }
+        )
     }
 
     /// A stroke's width in pixels (0 for a fill).
     pub fn width_px(&self) -> f32 {
         match self.shape {
-            Shape::Polyline { width_px, .. } | Shape::Segments { width_px, .. } => width_px,
+            Geometry::Polyline { width_px, .. } | Geometry::Segments { width_px, .. } => width_px,
             _ => 0.0,
         }
     }
@@ -228,12 +231,12 @@ impl Item {
     /// A stroke's straight segments, in order (none for a fill).
     pub fn for_each_segment(&self, mut f: impl FnMut(DVec2, DVec2)) {
         match &self.shape {
-            Shape::Polyline { points, .. } => {
+            Geometry::Polyline { points, .. } => {
                 for w in points.windows(2) {
                     f(w[0], w[1]);
                 }
             }
-            Shape::Segments { points, .. } => {
+            Geometry::Segments { points, .. } => {
                 for w in points.chunks_exact(2) {
                     f(w[0], w[1]);
                 }
@@ -248,13 +251,13 @@ impl Item {
     pub fn for_each_triangle(&self, mut f: impl FnMut([FillVertex; 3], Rgba)) {
         let at = |at: DVec2, offset_px: [f32; 2]| FillVertex { at, offset_px };
         match &self.shape {
-            Shape::Fill { points } => {
+            Geometry::Fill { points } => {
                 for w in points.get(1..).unwrap_or_default().windows(2) {
                     let z = [0.0; 2];
                     f([at(points[0], z), at(w[0], z), at(w[1], z)], self.color);
                 }
             }
-            Shape::Marker {
+            Geometry::Marker {
                 at: p,
                 kind,
                 size_px,
@@ -270,7 +273,7 @@ impl Item {
                 }
                 marker(*size_px, self.color);
             }
-            Shape::Polyline { .. } | Shape::Segments { .. } => {}
+            Geometry::Polyline { .. } | Geometry::Segments { .. } => {}
         }
     }
 }
@@ -319,7 +322,7 @@ pub enum Trails<'a> {
 
 impl Scene {
     /// Adds an item.
-    pub fn push(&mut self, role: Role, color: Rgba, shape: Shape) {
+    pub fn push(&mut self, role: Role, color: Rgba, shape: Geometry) {
         self.items.push(Item { role, color, shape });
     }
 
@@ -327,7 +330,7 @@ impl Scene {
     pub fn polyline(&mut self, role: Role, points: &[DVec2], color: Rgba, width_px: f32) {
         if points.len() >= 2 {
             let points = points.to_vec();
-            self.push(role, color, Shape::Polyline { points, width_px });
+            self.push(role, color, Geometry::Polyline { points, width_px });
         }
     }
 
@@ -352,7 +355,7 @@ impl Scene {
             items.push(Item {
                 role: Role::Ghosts,
                 color,
-                shape: Shape::Segments {
+                shape: Geometry::Segments {
                     points,
                     width_px: 1.0,
                 },
@@ -364,18 +367,18 @@ impl Scene {
     /// A circle's outline.
     pub fn circle(&mut self, role: Role, center: DVec2, radius: f64, color: Rgba, width_px: f32) {
         let points = circle_points(center, radius).collect();
-        self.push(role, color, Shape::Polyline { points, width_px });
+        self.push(role, color, Geometry::Polyline { points, width_px });
     }
 
     /// A filled axis-aligned rectangle between corners `a` and `b`.
     pub fn rect(&mut self, role: Role, a: DVec2, b: DVec2, color: Rgba) {
         let points = vec![a, DVec2::new(b.x, a.y), b, DVec2::new(a.x, b.y)];
-        self.push(role, color, Shape::Fill { points });
+        self.push(role, color, Geometry::Fill { points });
     }
 
     /// A marker of `size_px` pixels at a world point, without a rim.
     pub fn marker(&mut self, role: Role, at: DVec2, kind: Marker, size_px: f32, color: Rgba) {
-        let shape = Shape::Marker {
+        let shape = Geometry::Marker {
             at,
             kind,
             size_px,
@@ -441,7 +444,7 @@ impl Scene {
     pub fn obstacle(&mut self, i: usize, o: &Obstacle) {
         let role = Role::Obstacle(i);
         let points = circle_points(o.center, o.radius).collect();
-        self.push(role, palette::OBSTACLE_FILL, Shape::Fill { points });
+        self.push(role, palette::OBSTACLE_FILL, Geometry::Fill { points });
         self.circle(role, o.center, o.radius, palette::OBSTACLE, 2.0);
         let half = o.radius * o.activation.half_radius_fraction();
         self.circle(role, o.center, half, palette::OBSTACLE_HALF, 1.0);
@@ -477,7 +480,7 @@ impl Scene {
         trail: &[DVec2],
     ) {
         self.polyline(Role::Trail(id), trail, color, 2.0);
-        let shape = Shape::Marker {
+        let shape = Geometry::Marker {
             at: position,
             kind: Marker::Triangle { heading },
             size_px: 8.5,

@@ -14,7 +14,7 @@ use rerun::RecordingStream;
 use crate::picture::Quiver;
 use crate::picture::palette::{self, Rgba};
 use crate::picture::quiver::ARROW;
-use crate::picture::scene::{Item, Role, Scene, Shape};
+use crate::picture::scene::{Geometry, Item, Role, Scene};
 
 use super::{RecordError, entities};
 
@@ -31,7 +31,7 @@ fn f2(p: DVec2) -> [f32; 2] {
 /// A stroke's points, moved by `-offset` (none for a fill).
 fn strip(item: &Item, offset: DVec2) -> Option<Vec<[f32; 2]>> {
     match &item.shape {
-        Shape::Polyline { points, .. } => Some(points.iter().map(|p| f2(*p - offset)).collect()),
+        Geometry::Polyline { points, .. } => Some(points.iter().map(|p| f2(*p - offset)).collect()),
         _ => None,
     }
 }
@@ -57,7 +57,7 @@ fn strips<'a>(items: impl Iterator<Item = &'a Item>, offset: DVec2) -> Option<re
 /// A marker's point, colour and size (ui points), if `item` is a marker.
 fn marker(item: &Item) -> Option<(DVec2, rerun::Color, rerun::Radius)> {
     match item.shape {
-        Shape::Marker { at, size_px, .. } => {
+        Geometry::Marker { at, size_px, .. } => {
             Some((at, color(item.color), rerun::Radius::new_ui_points(size_px)))
         }
         _ => None,

@@ -19,9 +19,13 @@ fn dragging_the_rim_resizes() {
 
     let after = h.state().scenario().obstacles[1];
     let expected = o.radius + 40.0 * t.world_per_point(rect);
+    // The pointer is an f32 position: a few of its ulps at the rim's screen
+    // coordinate, in world units, is as close as a drag can land.
+    let ulps = 4.0 * f64::from(f32::EPSILON) * f64::from(out.x.abs().max(out.y.abs()));
+    let tolerance = ulps * t.world_per_point(rect);
     assert!(
-        (after.radius - expected).abs() < 1e-6,
-        "radius {}, expected {expected}",
+        (after.radius - expected).abs() <= tolerance,
+        "radius {}, expected {expected} (within {tolerance})",
         after.radius
     );
     assert_eq!(after.center, o.center, "resizing does not move it");

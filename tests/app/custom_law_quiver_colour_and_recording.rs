@@ -18,7 +18,7 @@ use circumnav::field::{
     BuiltinLaw, FieldConfig, GuidanceLaw, LawKind, LawSample, Orbit, Part, TargetState,
 };
 use circumnav::picture::palette::{self, LawHue};
-use circumnav::picture::scene::{Role, Scene, Shape, Trails};
+use circumnav::picture::scene::{Geometry, Role, Scene, Trails};
 use circumnav::picture::{Quiver, QuiverGrid, QuiverStyle, WorldFrame, WorldView};
 use circumnav::record::{FieldOptions, RecordOptions, Recorder, Sink};
 use circumnav::sim::{FlightId, Scenario, World};
@@ -184,7 +184,7 @@ fn batch_and_quiver_show_a_custom_laws_field() {
     let vehicle: Vec<_> = scene.items_of(Role::Vehicle(id)).collect();
     assert_eq!(vehicle.len(), 1);
     assert_eq!(vehicle[0].color, want);
-    assert!(matches!(vehicle[0].shape, Shape::Marker { .. }));
+    assert!(matches!(vehicle[0].shape, Geometry::Marker { .. }));
     assert_eq!(scene.items_of(Role::Trail(id)).count(), 1);
     assert!(scene.legend.contains(&(NAME.to_owned(), want)));
     let others: Vec<_> = LawKind::ALL
