@@ -16,6 +16,8 @@ pub type Rgba = [f32; 4];
 
 /// The figure's background.
 pub const BACKGROUND: Rgba = [1.0, 1.0, 1.0, 1.0];
+/// The tint of an image drawn as it is (the basin map's texture).
+pub const IMAGE_AS_IS: Rgba = [1.0, 1.0, 1.0, 1.0];
 /// Grid lines.
 pub const GRID: Rgba = [0.0, 0.0, 0.0, 0.10];
 /// The path the vehicles converge to (today the standoff circle).

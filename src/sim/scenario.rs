@@ -250,12 +250,18 @@ impl Scenario {
         let shape = self.path.kind();
         for (i, law) in self.laws.iter().enumerate() {
             if !law.flies(shape) {
-                let flies: Vec<&str> = ShapeKind::ALL
+                let shapes: Vec<&str> = ShapeKind::ALL
                     .iter()
                     .filter(|&&k| law.flies(k))
                     .map(|k| k.name())
                     .collect();
-                let flies = format!("paths of shape {} only", flies.join(", "));
+                let flies = match law {
+                    LawKind::Lyapunov => "circles only".to_owned(),
+                    LawKind::GvfParametric => {
+                        format!("parametric paths only ({})", shapes.join(", "))
+                    }
+                    _ => format!("implicit paths only ({})", shapes.join(", ")),
+                };
                 return Err(Invalid::new(
                     at.key(&format!("laws[{i}]")),
                     format!("\"{law}\""),

@@ -133,7 +133,7 @@ pub fn run_app(args: AppArgs) -> Result<(), AppError> {
         && !basin_overlay::HEADINGS_RANGE.contains(&k)
     {
         return Err(AppError::Overlay(format!(
-            "--basin-headings {k}: must be 1 to {}",
+            "basin map headings {k}: must be 1 to {}",
             basin_overlay::HEADINGS_RANGE.end()
         )));
     }
@@ -141,7 +141,7 @@ pub fn run_app(args: AppArgs) -> Result<(), AppError> {
         && !(1..=crate::sim::ghosts::MAX_GHOSTS as u32).contains(&n)
     {
         return Err(AppError::Overlay(format!(
-            "--ghosts {n}: must be 1 to {}",
+            "ghost flights {n}: must be 1 to {}",
             crate::sim::ghosts::MAX_GHOSTS
         )));
     }
@@ -149,7 +149,7 @@ pub fn run_app(args: AppArgs) -> Result<(), AppError> {
         && !basin_overlay::FINEST_CHOICES.contains(&n)
     {
         return Err(AppError::Overlay(format!(
-            "--basin-grid {n}: must be one of {:?}",
+            "basin map finest grid {n}: must be one of {:?}",
             basin_overlay::FINEST_CHOICES
         )));
     }

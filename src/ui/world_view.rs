@@ -417,7 +417,7 @@ fn draw(
             texture.id(),
             r,
             Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0)),
-            egui::Color32::WHITE,
+            to_color32(palette::IMAGE_AS_IS),
         );
         state.basin_drawn = Some((level.generation, level.grid.grid));
     }

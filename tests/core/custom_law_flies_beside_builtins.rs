@@ -49,6 +49,9 @@ impl GuidanceLaw for Delegate {
     }
     // A law with a virtual coordinate (gvf-parametric's η) says so through
     // these two; the world carries the coordinate for it as for its own.
+    fn blend_weight(&self, c: &FieldConfig, t: &TargetState, p: DVec2) -> Option<f64> {
+        BuiltinLaw(self.0).blend_weight(c, t, p)
+    }
     fn start_eta(&self, c: &FieldConfig, t: &TargetState, p: DVec2) -> Option<f64> {
         BuiltinLaw(self.0).start_eta(c, t, p)
     }
