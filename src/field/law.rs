@@ -882,7 +882,8 @@ pub(crate) fn abs<T: Real>(x: T) -> T {
 /// ```
 /// use circumnav::field::law::blend_weight;
 /// assert_eq!(blend_weight(0.05, 0.1, 1.0), 0.0);
-/// assert_eq!(blend_weight(0.55, 0.1, 1.0), 0.5);
+/// // Halfway between e_in = 0.25 and e_out = 1 (exact in binary): w = ½.
+/// assert_eq!(blend_weight(0.625, 0.25, 1.0), 0.5);
 /// assert_eq!(blend_weight(2.0, 0.1, 1.0), 1.0);
 /// ```
 #[inline(always)]
