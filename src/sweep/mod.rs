@@ -20,7 +20,7 @@ mod summary;
 
 pub use csv::{merge_csv, to_csv};
 pub use file::load_sweep;
-pub use run::{PointResult, Shard, run_sweep};
+pub use run::{PointResult, Shard, run_sweep, run_sweep_until};
 pub use summary::{percentile, summary};
 
 use crate::decl::{Metric, Metrics as _};

@@ -1,5 +1,7 @@
 //! Flying the points, in parallel, in point order.
 
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use rayon::prelude::*;
 
 use crate::sim::World;
@@ -54,16 +56,30 @@ impl Shard {
 
 /// Flies the points of `shard` on rayon's pool; results in point order.
 pub fn run_sweep(sweep: &Sweep, shard: Shard) -> Result<Vec<PointResult>, SweepError> {
+    let never = AtomicBool::new(false);
+    run_sweep_until(sweep, shard, &never).map(Option::unwrap_or_default)
+}
+
+/// [`run_sweep`] that stops when `interrupt` is set (no point starts after
+/// it; those in flight finish): `None` then.
+pub fn run_sweep_until(
+    sweep: &Sweep,
+    shard: Shard,
+    interrupt: &AtomicBool,
+) -> Result<Option<Vec<PointResult>>, SweepError> {
     let indices: Vec<usize> = (0..sweep.len())
         .filter(|i| i % shard.count == shard.index)
         .collect();
-    indices
+    let results: Vec<Option<PointResult>> = indices
         .par_iter()
         .map(|&i| {
+            if interrupt.load(Ordering::Relaxed) {
+                return Ok(None);
+            }
             let s = sweep.scenario(i)?;
             let mut w = World::new(&s);
             w.run_to_end();
-            Ok(PointResult {
+            Ok(Some(PointResult {
                 index: i,
                 values: sweep.point(i),
                 laws: crate::report::law_reports(&w),
@@ -76,7 +92,8 @@ pub fn run_sweep(sweep: &Sweep, shard: Shard) -> Result<Vec<PointResult>, SweepE
                             .unwrap_or_default()
                     })
                     .collect(),
-            })
+            }))
         })
-        .collect()
+        .collect::<Result<_, SweepError>>()?;
+    Ok(results.into_iter().collect())
 }
