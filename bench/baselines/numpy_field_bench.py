@@ -8,7 +8,10 @@ The field is the one examples/speed.rs evaluates in Rust: standoff radius
 
 Usage (the project's venv, made by scripts/test.sh):
 
-    .venv/bin/python bench/baselines/numpy_field_bench.py [N]
+    .venv/bin/python bench/baselines/numpy_field_bench.py [N] [--f64]
+
+``--f64`` evaluates in float64 instead (the Python package's benchmark,
+python/bench/bench.py, gives both).
 
 N defaults to 1 000 000. After one untimed call, ten calls are timed; the
 script prints one line, which examples/speed.rs reads (the number after the
@@ -22,16 +25,17 @@ import time
 
 import numpy as np
 
-F = np.float32
-CENTER = (F(1.0), F(2.0))
-TARGET_VELOCITY = (F(1.0), F(0.5))
-RADIUS = F(20.0)
-G, H, L = F(1.0), F(1.0), F(1.0)
 TIMED_CALLS = 10
 
 
 def gvf_sum(px, py):
-    """G V_conv + H V_circ + L V_tv, horizontal part, at the points (px, py)."""
+    """G V_conv + H V_circ + L V_tv, horizontal part, at the points (px, py),
+    in the points' dtype."""
+    F = px.dtype.type
+    CENTER = (F(1.0), F(2.0))
+    TARGET_VELOCITY = (F(1.0), F(0.5))
+    RADIUS = F(20.0)
+    G, H, L = F(1.0), F(1.0), F(1.0)
     dx = px - CENTER[0]
     dy = py - CENTER[1]
     rho2 = dx * dx + dy * dy
@@ -47,7 +51,9 @@ def gvf_sum(px, py):
 
 
 def main():
-    n = int(sys.argv[1]) if len(sys.argv) > 1 else 1_000_000
+    args = [a for a in sys.argv[1:] if a != "--f64"]
+    F = np.float64 if "--f64" in sys.argv[1:] else np.float32
+    n = int(args[0]) if args else 1_000_000
     if n < 1:
         sys.exit(f"numpy_field_bench.py: N must be at least 1, got {n}")
     rng = np.random.default_rng(1)
@@ -60,7 +66,8 @@ def main():
         gvf_sum(px, py)
     elapsed = time.perf_counter() - start
     rate = n * TIMED_CALLS / elapsed
-    print(f"numpy gvf-sum: {rate / 1e6:.1f} M evaluations/s (n={n})")
+    label = "" if F is np.float32 else " (float64)"
+    print(f"numpy gvf-sum{label}: {rate / 1e6:.1f} M evaluations/s (n={n})")
 
 
 if __name__ == "__main__":
