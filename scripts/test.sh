@@ -54,8 +54,10 @@ phase "python venv"
 # crate) and the researchers' baselines (numpy, matplotlib).
 venv="${CIRCUMNAV_VENV:-$PWD/.venv}"
 [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
-if ! "$venv/bin/python" -c 'import rerun, numpy, matplotlib; assert rerun.__version__ == "0.36.3"' 2>"$discard"; then
-  "$venv/bin/pip" install -q --disable-pip-version-check rerun-sdk==0.36.3 numpy matplotlib
+# The Python package's build backend and tests: maturin, pytest, Dask.
+if ! "$venv/bin/python" -c 'import rerun, numpy, matplotlib, maturin, pytest, distributed; assert rerun.__version__ == "0.36.3"' 2>"$discard"; then
+  "$venv/bin/pip" install -q --disable-pip-version-check rerun-sdk==0.36.3 numpy matplotlib \
+    maturin==1.16.0 'pytest==9.2.*' 'dask[distributed]==2026.8.0'
 fi
 export CIRCUMNAV_VENV="$venv"
 
@@ -106,6 +108,24 @@ cargo clippy --release --no-default-features --features app --all-targets -- -D 
 phase "lean core: tests"
 empty_dev_null
 cargo test --release --no-default-features
+phase "python package"
+# The package (python/: pyo3 over the lean core) built by maturin into the
+# venv, as `pip install ./python` builds it, in the same target directory;
+# no window, GPU or rerun crate in its tree; lint-clean; its tests against
+# the binary built above.
+empty_dev_null
+cargo tree -p circumnav-python -e normal --prefix none >"$core_tree"
+if grep -E '^(egui|eframe|wgpu|winit|rerun)' "$core_tree"; then
+  echo "error: the Python package depends on the crates above" >&2
+  exit 1
+fi
+empty_dev_null
+PATH="$venv/bin:$PATH" "$venv/bin/pip" install -q --disable-pip-version-check \
+  --no-build-isolation --no-deps --force-reinstall ./python
+empty_dev_null
+cargo clippy --release -p circumnav-python -- -D warnings
+empty_dev_null
+CIRCUMNAV_BIN="$CARGO_TARGET_DIR/release/circumnav" "$venv/bin/python" -m pytest -q -p no:cacheprovider python/tests
 phase "benches (build)"
 empty_dev_null
 cargo bench --no-run
