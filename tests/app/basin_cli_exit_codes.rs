@@ -165,7 +165,9 @@ fn a_run_writes_csv_and_png() {
         String::from_utf8_lossy(&out.stderr)
     );
     let text = std::fs::read_to_string(&csv).expect("csv");
-    assert_eq!(text.lines().count(), 1 + 8 * 8 * 2 * 2);
+    // The provenance line, the header, a row per start and law.
+    assert!(text.starts_with("# circumnav "), "{text}");
+    assert_eq!(text.lines().count(), 2 + 8 * 8 * 2 * 2);
     let img = image::open(&png).expect("png").to_rgba8();
     assert_eq!(img.width(), 2 * circumnav::picture::basin_map::MAP_PX + 36);
     assert_eq!(img.height(), 2 * circumnav::picture::basin_map::MAP_PX + 36);

@@ -28,6 +28,12 @@ fn field(args: &[&str]) -> Output {
 fn rows(path: &Path) -> Vec<[f64; 4]> {
     let text = std::fs::read_to_string(path).expect("the CSV");
     let mut lines = text.lines();
+    // The provenance line of `run`'s CSV, then the header.
+    let provenance = lines.next().expect("a provenance line");
+    assert!(
+        provenance.starts_with("# circumnav ") && provenance.contains(" scenario_sha256 "),
+        "{provenance}"
+    );
     assert_eq!(lines.next(), Some("x,y,vx,vy"));
     lines
         .map(|l| {

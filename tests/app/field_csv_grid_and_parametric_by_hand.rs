@@ -30,6 +30,12 @@ fn field_rows(args: &[&str]) -> Vec<[f64; 4]> {
         .expect("--csv");
     let text = std::fs::read_to_string(csv).expect("the CSV");
     let mut lines = text.lines();
+    // The provenance line of `run`'s CSV, then the header.
+    let provenance = lines.next().expect("a provenance line");
+    assert!(
+        provenance.starts_with("# circumnav ") && provenance.contains(" scenario_sha256 "),
+        "{provenance}"
+    );
     assert_eq!(lines.next(), Some("x,y,vx,vy"));
     lines
         .map(|l| {
@@ -37,6 +43,33 @@ fn field_rows(args: &[&str]) -> Vec<[f64; 4]> {
             <[f64; 4]>::try_from(v).expect("four columns")
         })
         .collect()
+}
+
+#[test]
+fn the_extent_given_is_sampled_whatever_the_pictures_shape() {
+    // A square extent in a wide picture: 9 cells of exactly 1 a side in x
+    // and in y (the picture's own grid would follow its 3:2 layout), the
+    // centres −4 … 4 exact in f64.
+    let d = dir("extent");
+    let csv = d.join("f.csv");
+    let rows = field_rows(&[
+        "seed-pulse",
+        "--law",
+        "gvf-normalized",
+        "--grid",
+        "9",
+        "--extent=-4.5,4.5,-4.5,4.5",
+        "--size",
+        "300x200",
+        "--csv",
+        csv.to_str().expect("path"),
+    ]);
+    assert_eq!(rows.len(), 81);
+    for (k, r) in rows.iter().enumerate() {
+        let (i, j) = ((k % 9) as f64, (k / 9) as f64);
+        assert_eq!([r[0], r[1]], [i - 4.0, j - 4.0], "row {k}");
+    }
+    let _ = std::fs::remove_dir_all(&d);
 }
 
 #[test]

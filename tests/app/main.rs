@@ -55,6 +55,7 @@ mod fuzz_cli_basin_singular_field_exit_0_or_2;
 mod headless_commands_keep_stderr_quiet;
 mod outputs_checked_before_any_work;
 mod picture_update_refused_under_ci;
+mod provenance_in_every_output;
 mod render_arrow_count_matches_grid;
 mod render_buffers_grow_by_capacity;
 mod render_circulation_arrows_point_and_colour;

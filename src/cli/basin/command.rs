@@ -5,6 +5,7 @@
 use std::path::PathBuf;
 
 use crate::choice::Choice as _;
+use std::io::Write as _;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 use crate::field::singular::{self, SearchGrid, SingularPoint};
@@ -228,6 +229,9 @@ pub fn run_basin(
         (Some(path), Some(mut f)) => {
             {
                 let mut w = std::io::BufWriter::new(&mut f);
+                // The provenance line of `run`'s CSV first.
+                let provenance = crate::report::Provenance::of(&s).comment_line(&s.name);
+                writeln!(w, "{provenance}").map_err(io(path))?;
                 basin::write_csv(&basins, &mut w).map_err(io(path))?;
                 std::io::Write::flush(&mut w).map_err(io(path))?;
             }
@@ -250,7 +254,11 @@ pub fn run_basin(
 
 /// `circumnav singular`: the singular points of one law's field in the
 /// extent, at the target's state at t = 0.
-pub fn run_singular(args: &SingularArgs) -> Result<Vec<SingularPoint>, BasinCommandError> {
+/// Returns the scenario searched with its points (its provenance goes
+/// into the JSON).
+pub fn run_singular(
+    args: &SingularArgs,
+) -> Result<(Scenario, Vec<SingularPoint>), BasinCommandError> {
     let s = load(&args.scenario, None)?;
     if !args.law.flies(s.path.kind()) {
         return Err(BasinCommandError::Input(format!(
@@ -277,7 +285,7 @@ pub fn run_singular(args: &SingularArgs) -> Result<Vec<SingularPoint>, BasinComm
     };
     let config = s.field_config();
     let target: TargetState = crate::sim::TargetTrack::new(&s.target).state_at(0.0);
-    Ok(singular::find_in(
+    let points = singular::find_in(
         &config,
         args.law.law(),
         args.part,
@@ -286,7 +294,8 @@ pub fn run_singular(args: &SingularArgs) -> Result<Vec<SingularPoint>, BasinComm
             extent,
             cells: args.cells,
         },
-    ))
+    );
+    Ok((s, points))
 }
 
 /// The singular points of `b`'s law's total field at `t = 0` over `b`'s

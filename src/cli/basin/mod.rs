@@ -69,7 +69,7 @@ pub(super) struct SingularFlags {
     /// Search cells a side (1 to 1024).
     #[arg(long, value_name = "N", default_value_t = 64)]
     cells: u32,
-    /// Print {"points": [{"x", "y", "index", "kind"}, ...]}.
+    /// Print {"points": [{"x", "y", "index", "kind"}, ...], "provenance": {...}}.
     #[arg(long)]
     json: bool,
 }
@@ -155,9 +155,13 @@ pub(super) fn singular(args: SingularFlags) -> Result<(), Failure> {
         extent: args.extent,
         cells: args.cells,
     };
-    let points = command::run_singular(&a).map_err(command_failure)?;
+    let (scenario, points) = command::run_singular(&a).map_err(command_failure)?;
     if args.json {
-        println!("{}", crate::field::singular::to_json(&points));
+        // The points' JSON with the provenance of `run --json` beside them.
+        let mut json: serde_json::Value =
+            serde_json::from_str(&crate::field::singular::to_json(&points))?;
+        json["provenance"] = serde_json::to_value(crate::report::Provenance::of(&scenario))?;
+        println!("{}", serde_json::to_string_pretty(&json)?);
     } else {
         print!("{}", command::singular_table(&points));
     }

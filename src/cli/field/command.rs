@@ -222,8 +222,13 @@ pub fn run(args: &FieldArgs) -> Result<FieldSummary, FieldError> {
     let (figure, arrows, at) = build(args, &checked)?;
     let mut non_finite = 0;
     if let Some((world, law, part)) = &at {
-        let grid = QuiverGrid::covering(&figure.frame.view, args.grid);
-        let (text, stats) = grid_csv(world, *law, *part, &grid)?;
+        // `--extent`: exactly that extent, `--grid` cell centres a side, in
+        // f64; else the picture's own arrow grid.
+        let (xs, ys) = match checked.extent {
+            Some(e) => extent_points(e, args.grid),
+            None => grid_points(&QuiverGrid::covering(&figure.frame.view, args.grid))?,
+        };
+        let (text, stats) = points_csv(world, *law, *part, &xs, &ys)?;
         non_finite = stats.non_finite;
         if let (Some(file), Some(path)) = (csv_file, &args.csv) {
             let io = |source| FieldError::Io {
@@ -252,26 +257,38 @@ pub fn run(args: &FieldArgs) -> Result<FieldSummary, FieldError> {
     })
 }
 
-/// The field of `law` and `part` at every point of `grid` (row by row from
-/// the bottom), evaluated in f64 for the world's target now, as CSV:
-/// `x,y,vx,vy`, numbers in shortest round-trip form; for `gvf-parametric`
-/// each point takes the η of its closest path point (maths §10.6).
-pub fn grid_csv(
+/// The cell centres of `extent` (`[x0, x1, y0, y1]`), `n` a side, row by
+/// row from the bottom, x fastest, in f64.
+pub fn extent_points([x0, x1, y0, y1]: [f64; 4], n: u32) -> (Vec<f64>, Vec<f64>) {
+    let n = n as usize;
+    let centre = |lo: f64, hi: f64, i: usize| lo + (hi - lo) * (i as f64 + 0.5) / n as f64;
+    (0..n * n)
+        .map(|k| (centre(x0, x1, k % n), centre(y0, y1, k / n)))
+        .unzip()
+}
+
+/// The points of the picture's arrow grid, row by row from the bottom.
+fn grid_points(grid: &QuiverGrid) -> Result<(Vec<f64>, Vec<f64>), FieldError> {
+    grid.check().map_err(RenderError::from)?;
+    Ok((0..grid.ny)
+        .flat_map(|j| (0..grid.nx).map(move |i| grid.point(i, j)))
+        .map(|p| (p.x, p.y))
+        .unzip())
+}
+
+/// The field of `law` and `part` at the points `(xs, ys)`, evaluated in f64
+/// for the world's target now, as CSV: the provenance line of `run`'s CSV,
+/// then `x,y,vx,vy`, numbers in shortest round-trip form; for
+/// `gvf-parametric` each point takes the η of its closest path point
+/// (maths §10.6).
+pub fn points_csv(
     world: &World,
     law: LawKind,
     part: Part,
-    grid: &QuiverGrid,
+    xs: &[f64],
+    ys: &[f64],
 ) -> Result<(String, BulkStats), FieldError> {
-    grid.check().map_err(RenderError::from)?;
-    let n = grid.nx as usize * grid.ny as usize;
-    let (mut xs, mut ys) = (Vec::with_capacity(n), Vec::with_capacity(n));
-    for j in 0..grid.ny {
-        for i in 0..grid.nx {
-            let p = grid.point(i, j);
-            xs.push(p.x);
-            ys.push(p.y);
-        }
-    }
+    let n = xs.len();
     let (mut vx, mut vy) = (vec![0.0; n], vec![0.0; n]);
     let spec = BulkSpec {
         config: world.field_config(),
@@ -280,9 +297,15 @@ pub fn grid_csv(
         part,
     };
     let stats = spec
-        .eval_par(&xs, &ys, &mut vx, &mut vy)
+        .eval_par(xs, ys, &mut vx, &mut vy)
         .map_err(|e| FieldError::Render(RenderError::Quiver(QuiverError::Bulk(e))))?;
+    let s = world.scenario();
     let mut out = String::with_capacity(n * 64);
+    let _ = writeln!(
+        out,
+        "{}",
+        crate::report::Provenance::of(s).comment_line(&s.name)
+    );
     out.push_str("x,y,vx,vy\n");
     for k in 0..n {
         let _ = writeln!(out, "{},{},{},{}", xs[k], ys[k], vx[k], vy[k]);

@@ -63,9 +63,10 @@ pub(super) struct FieldFlags {
     /// The PNG to write.
     #[arg(long, value_name = "FILE", required_unless_present = "csv")]
     png: Option<PathBuf>,
-    /// Also (or instead) write the field's vectors as CSV, `x,y,vx,vy` for
-    /// every grid point, in f64 (for gvf-parametric each point with the η
-    /// of its closest path point).
+    /// Also (or instead) write the field's vectors as CSV: `run`'s
+    /// provenance line, then `x,y,vx,vy` for every grid point, in f64 (with
+    /// `--extent`, the `--grid` cell centres of exactly that extent; for
+    /// gvf-parametric each point with the η of its closest path point).
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
 }
