@@ -20,6 +20,18 @@ values = [0.5, 2.0]
 """
 
 
+def same_csv(mine, theirs):
+    """Byte for byte, the provenance line included (the build's commit: the
+    binary and the package must come from one checkout, as scripts/test.sh
+    builds them)."""
+    commit = lambda text: text.split()[4] if text.startswith("# circumnav") else None
+    assert commit(mine) == commit(theirs), (
+        f"the package was built at {commit(mine)} and the binary at {commit(theirs)}: "
+        "rebuild both from this checkout"
+    )
+    assert mine == theirs
+
+
 @pytest.fixture
 def sweep_file(tmp_path):
     p = tmp_path / "py-sweep.toml"
@@ -31,16 +43,17 @@ def test_whole_and_sharded_equal_the_command_line(cli, sweep_file, tmp_path):
     assert cn.sweep_points(sweep_file) == 6
     whole = cn.sweep_csv(sweep_file)
     cli("sweep", sweep_file, "--csv", tmp_path / "whole.csv")
-    assert whole == (tmp_path / "whole.csv").read_text()
+    same_csv(whole, (tmp_path / "whole.csv").read_text())
     parts = []
     for i in range(3):
         part = cn.sweep_csv(sweep_file, shard=(i, 3), threads=1)
         cli("sweep", sweep_file, "--shard", f"{i}/3", "--csv", tmp_path / f"s{i}.csv")
-        assert part == (tmp_path / f"s{i}.csv").read_text()
+        same_csv(part, (tmp_path / f"s{i}.csv").read_text())
         parts.append(part)
     merged = cn.merge_csv(parts[::-1])
     cli("merge", *[tmp_path / f"s{i}.csv" for i in range(3)], "-o", tmp_path / "merged.csv")
-    assert merged == (tmp_path / "merged.csv").read_text() == whole
+    same_csv(merged, (tmp_path / "merged.csv").read_text())
+    assert merged == whole
     rows = cn.sweep_rows(merged)
     assert len(rows) == 6 * 3
     assert {r["law"] for r in rows} == {"gvf-sum", "gvf-normalized", "lyapunov"}
@@ -69,4 +82,4 @@ def test_dask_workers_give_the_command_lines_rows(cli, sweep_file, tmp_path):
         parts = client.gather(futures)
     merged = cn.merge_csv(parts)
     cli("sweep", sweep_file, "--csv", tmp_path / "whole.csv")
-    assert merged == (tmp_path / "whole.csv").read_text()
+    same_csv(merged, (tmp_path / "whole.csv").read_text())
