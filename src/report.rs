@@ -68,6 +68,9 @@ pub struct LawReport {
     /// The formation's metrics, with every vehicle's (absent: one vehicle).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub formation: Option<FormationMetrics>,
+    /// A sweep point's basin (its `[basin]` table; absent elsewhere).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub basin: Option<crate::sim::basin::BasinMetrics>,
 }
 
 impl std::ops::Deref for LawReport {
@@ -86,6 +89,7 @@ pub fn law_reports(world: &World) -> Vec<LawReport> {
         .map(|(i, metrics)| LawReport {
             metrics,
             formation: world.formation_metrics(i),
+            basin: None,
         })
         .collect()
 }

@@ -302,6 +302,30 @@ pub fn compute(
         .collect()
 }
 
+/// A basin's figure as a sweep ranks it (maths §11.2; the sweep file's
+/// `[basin]` table flies one at every point).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, crate::decl::Metrics)]
+pub struct BasinMetrics {
+    /// The share of the basin's starts (every cell's centre at every heading) that converge.
+    #[metric(
+        label("basin converged share"),
+        unit("1"),
+        precision(3),
+        sweeps,
+        higher_is_better
+    )]
+    pub basin_converged_fraction: Option<f64>,
+}
+
+impl Basin {
+    /// Its figures for a sweep.
+    pub fn metrics(&self) -> BasinMetrics {
+        BasinMetrics {
+            basin_converged_fraction: Some(self.converged_fraction()),
+        }
+    }
+}
+
 /// The CSV's header line.
 pub const CSV_HEADER: &str = "law,x,y,heading_deg,verdict,convergence_time_s,min_obstacle_distance";
 

@@ -46,6 +46,11 @@ impl Sweep {
             }
             h.push_str(",order_ok");
         }
+        if self.basin.is_some() {
+            for m in basin_metrics() {
+                let _ = write!(h, ",{}", m.key);
+            }
+        }
         h.push_str(",warnings");
         h
     }
@@ -92,6 +97,11 @@ pub fn to_csv(sweep: &Sweep, results: &[PointResult]) -> String {
                     ",{}",
                     f.map_or(String::new(), |f| f.order_ok.to_string())
                 );
+            }
+            if sweep.basin.is_some() {
+                for d in basin_metrics() {
+                    let _ = write!(out, ",{}", cell(m.basin.as_ref().and_then(|b| (d.get)(b))));
+                }
             }
             let _ = writeln!(out, ",{}", r.warnings.join(";"));
         }

@@ -171,6 +171,28 @@ struct SweepFile {
     #[serde(default)]
     links: Vec<LinkFile>,
     random_target: Option<RandomTargetFile>,
+    basin: Option<BasinFile>,
+}
+
+/// `[basin]` as serde reads it.
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BasinFile {
+    #[serde(default = "BasinFile::default_grid")]
+    grid: u32,
+    #[serde(default = "BasinFile::default_headings")]
+    headings: u32,
+    law: Option<LawKind>,
+}
+
+impl BasinFile {
+    fn default_grid() -> u32 {
+        16
+    }
+
+    fn default_headings() -> u32 {
+        8
+    }
 }
 
 /// `base`: a preset's name, a scenario file, or the scenario inline.
@@ -337,7 +359,43 @@ impl Sweep {
             base.laws = laws;
             base.validate(file).map_err(base_err)?;
         }
+        let basin = match f.basin {
+            None => None,
+            Some(b) => {
+                // The grid is checked as `circumnav basin` checks it (its
+                // size with the base's steps, at every point alike).
+                crate::sim::basin::BasinGrid::new(
+                    crate::sim::basin::BasinGrid::default_extent(&base),
+                    b.grid,
+                    b.headings,
+                )
+                .and_then(|g| {
+                    let laws = if b.law.is_some() { 1 } else { base.laws.len() };
+                    g.check_size(laws, base.steps(), false)
+                })
+                .map_err(|e| invalid(file, "basin", e.to_string()))?;
+                if let Some(law) = b.law.filter(|l| !base.laws.contains(l)) {
+                    return Err(invalid(
+                        file,
+                        "basin.law",
+                        format!("`{law}` is not one of the sweep's laws"),
+                    ));
+                }
+                Some(SweepBasin {
+                    grid: b.grid,
+                    headings: b.headings,
+                    law: b.law,
+                })
+            }
+        };
         let metric = f.metric.unwrap_or_else(|| "steady_rms_error".to_owned());
+        if basin.is_none() && basin_metrics().any(|m| m.key == metric) {
+            return Err(invalid(
+                file,
+                "metric",
+                format!("`{metric}` needs a [basin] table (grid, headings, law)"),
+            ));
+        }
         if !is_metric(&metric) {
             return Err(invalid(
                 file,
@@ -470,6 +528,7 @@ impl Sweep {
             axes,
             links,
             random_target,
+            basin,
             metric,
             source_sha256: hex(&Sha256::digest(text.as_bytes())),
             source: file.to_owned(),

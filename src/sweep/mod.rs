@@ -25,6 +25,7 @@ pub use summary::{percentile, summary};
 
 use crate::decl::{Metric, Metrics as _};
 use crate::report::LawReport;
+use crate::sim::basin::BasinMetrics;
 use crate::sim::formation::FormationMetrics;
 use crate::sim::{
     AfterLastLeg, LawMetrics, Leg, ObstacleClearance, Scenario, SplitMix64, TargetPath,
@@ -189,6 +190,9 @@ pub struct Sweep {
     pub links: Vec<LinkedParam>,
     /// For a `seed` axis.
     pub random_target: Option<RandomTarget>,
+    /// A basin flown at every point (`[basin]`), for the metric
+    /// `basin_converged_fraction`.
+    pub basin: Option<SweepBasin>,
     /// The metric the summary ranks by (lower is better, or higher where its declaration says `best: highest`, as for `coverage`).
     pub metric: String,
     /// SHA-256 of the sweep file's text (provenance).
@@ -197,8 +201,21 @@ pub struct Sweep {
     pub source: String,
 }
 
+/// `[basin]`: the basin of convergence flown at every point (maths §11.2,
+/// the scenario's default extent), whose converged share is the metric
+/// `basin_converged_fraction` of each law it maps.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SweepBasin {
+    /// Cells a side.
+    pub grid: u32,
+    /// Headings per cell.
+    pub headings: u32,
+    /// The one law mapped (`None`: every law of the sweep).
+    pub law: Option<crate::field::LawKind>,
+}
+
 /// `(name, TOML text)` of the sweep presets (`assets/sweeps/`).
-pub const SWEEP_PRESETS: [(&str, &str); 4] = [
+pub const SWEEP_PRESETS: [(&str, &str); 5] = [
     (
         "loiter-ratio",
         include_str!("../../assets/sweeps/loiter-ratio.toml"),
@@ -214,6 +231,10 @@ pub const SWEEP_PRESETS: [(&str, &str); 4] = [
     (
         "formation-loss-speed",
         include_str!("../../assets/sweeps/formation-loss-speed.toml"),
+    ),
+    (
+        "basin-gain",
+        include_str!("../../assets/sweeps/basin-gain.toml"),
     ),
 ];
 
@@ -237,26 +258,46 @@ pub fn formation_metrics() -> impl Iterator<Item = &'static Metric<FormationMetr
     FormationMetrics::METRICS.iter().filter(|m| m.in_sweeps)
 }
 
-/// The names of [`metrics`] and [`formation_metrics`], comma-separated.
+/// The basin's metrics (maths §11.2) a sweep can rank by, in CSV order
+/// (last, in sweeps with a `[basin]` table).
+pub fn basin_metrics() -> impl Iterator<Item = &'static Metric<BasinMetrics>> {
+    BasinMetrics::METRICS.iter().filter(|m| m.in_sweeps)
+}
+
+/// The names of [`metrics`], [`formation_metrics`] and [`basin_metrics`],
+/// comma-separated.
 pub fn metric_names() -> String {
     metrics()
         .map(|m| m.key)
         .chain(formation_metrics().map(|m| m.key))
+        .chain(basin_metrics().map(|m| m.key))
         .collect::<Vec<_>>()
         .join(", ")
 }
 
 /// A metric's value (`None`: null, or not a metric; a formation metric of
-/// a law without a formation is null).
+/// a law without a formation is null, and a basin metric of a law no
+/// basin mapped).
 pub fn metric_value(m: &LawReport, name: &str) -> Option<f64> {
-    match LawMetrics::metric(name) {
-        Some(d) => (d.get)(&m.metrics),
-        None => FormationMetrics::metric(name)
-            .and_then(|d| m.formation.as_ref().and_then(|f| (d.get)(f))),
+    if let Some(d) = LawMetrics::metric(name) {
+        return (d.get)(&m.metrics);
     }
+    if let Some(d) = FormationMetrics::metric(name) {
+        return m.formation.as_ref().and_then(|f| (d.get)(f));
+    }
+    BasinMetrics::metric(name).and_then(|d| m.basin.as_ref().and_then(|b| (d.get)(b)))
 }
 
 /// Whether `name` is a metric a sweep can rank by.
 pub fn is_metric(name: &str) -> bool {
-    metrics().any(|m| m.key == name) || formation_metrics().any(|m| m.key == name)
+    metrics().any(|m| m.key == name)
+        || formation_metrics().any(|m| m.key == name)
+        || basin_metrics().any(|m| m.key == name)
+}
+
+/// Whether a larger value of the metric `name` is better (its declaration).
+pub fn higher_is_better(name: &str) -> bool {
+    metrics().any(|m| m.key == name && m.higher_is_better)
+        || formation_metrics().any(|m| m.key == name && m.higher_is_better)
+        || basin_metrics().any(|m| m.key == name && m.higher_is_better)
 }

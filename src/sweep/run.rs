@@ -54,6 +54,36 @@ impl Shard {
     }
 }
 
+/// Flies the `[basin]` of a point's scenario `s` for each law it maps and
+/// puts its metrics in that law's report; `false`: interrupted.
+fn fly_basins(
+    sweep: &Sweep,
+    b: &SweepBasin,
+    s: &crate::sim::Scenario,
+    laws: &mut [LawReport],
+    interrupt: &AtomicBool,
+) -> Result<bool, SweepError> {
+    use crate::sim::basin::{self, BasinGrid};
+    let failed = |e: basin::BasinError| SweepError::Invalid {
+        file: sweep.source.clone(),
+        field: "basin".to_owned(),
+        message: e.to_string(),
+    };
+    let grid = BasinGrid::new(BasinGrid::default_extent(s), b.grid, b.headings).map_err(failed)?;
+    for (li, law) in s.laws.iter().enumerate() {
+        if b.law.is_some_and(|l| l != *law) {
+            continue;
+        }
+        let precision = crate::sim::batch::Precision::F32;
+        match basin::compute(s, &[*law], &grid, precision, None, Some(interrupt)) {
+            Ok(mapped) => laws[li].basin = mapped.first().map(basin::Basin::metrics),
+            Err(_) if interrupt.load(Ordering::Relaxed) => return Ok(false),
+            Err(e) => return Err(failed(e)),
+        }
+    }
+    Ok(true)
+}
+
 /// Flies the points of `shard` on rayon's pool; results in point order.
 pub fn run_sweep(sweep: &Sweep, shard: Shard) -> Result<Vec<PointResult>, SweepError> {
     let never = AtomicBool::new(false);
@@ -79,10 +109,16 @@ pub fn run_sweep_until(
             let s = sweep.scenario(i)?;
             let mut w = World::new(&s);
             w.run_to_end();
+            let mut laws = crate::report::law_reports(&w);
+            if let Some(b) = &sweep.basin {
+                if !fly_basins(sweep, b, &s, &mut laws, interrupt)? {
+                    return Ok(None);
+                }
+            }
             Ok(Some(PointResult {
                 index: i,
                 values: sweep.point(i),
-                laws: crate::report::law_reports(&w),
+                laws,
                 warnings: crate::sim::feasibility_warnings(&s)
                     .iter()
                     .map(|w| {

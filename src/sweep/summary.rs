@@ -20,7 +20,7 @@ pub fn percentile(sorted: &[f64], q: f64) -> f64 {
 /// the seeds per law (and per value of the other axis).
 pub fn summary(sweep: &Sweep, results: &[PointResult], metric: &str) -> String {
     let mut out = String::new();
-    let higher = metrics().any(|m| m.key == metric && m.higher_is_better);
+    let higher = higher_is_better(metric);
     let _ = writeln!(
         out,
         "sweep {}: {} points × {} laws, metric {metric} ({} is better)",

@@ -93,6 +93,7 @@ mod singular_figure8_parametric_none_on_path;
 mod singular_kinds_and_indices_by_hand;
 mod singular_obstacle_trap_saddle;
 mod sweep_bad_files_exit_2;
+mod sweep_basin_converged_fraction;
 mod sweep_csv_independent_of_threads_and_shards;
 mod sweep_monte_carlo_reproducible;
 mod sweep_over_path_parameters;

@@ -671,6 +671,10 @@ pub const SWEEP_PATHS: &[&str] = &[
     "random_target.heading_deg",
     "random_target.duration_s",
     "random_target.after_last_leg",
+    "basin",
+    "basin.grid",
+    "basin.headings",
+    "basin.law",
 ];
 
 /// Whether `field` names a field: one of the format's `paths`, or (for an
