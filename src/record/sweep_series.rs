@@ -5,7 +5,7 @@
 use rerun::RecordingStreamBuilder;
 
 use crate::output::AtomicFile;
-use crate::sweep::{PointResult, Sweep, metrics};
+use crate::sweep::{PointResult, Sweep, basin_metrics, formation_metrics, metric_value, metrics};
 
 /// Logs `results` to a recording written to `file` (moved into place only
 /// when complete).
@@ -31,6 +31,12 @@ pub fn log_sweep(sweep: &Sweep, results: &[PointResult], file: AtomicFile) -> an
                 .join(" × ")
         )),
     )?;
+    // Every metric the CSV has: the maths §7 ones, a formation's, a basin's.
+    let keys: Vec<&str> = metrics()
+        .map(|d| d.key)
+        .chain(formation_metrics().map(|d| d.key))
+        .chain(basin_metrics().map(|d| d.key))
+        .collect();
     for r in results {
         rec.set_time_sequence("point", r.index as i64);
         for (a, v) in sweep.axes.iter().zip(&r.values) {
@@ -40,10 +46,10 @@ pub fn log_sweep(sweep: &Sweep, results: &[PointResult], file: AtomicFile) -> an
             )?;
         }
         for m in &r.laws {
-            for d in metrics() {
-                if let Some(v) = (d.get)(m) {
+            for key in &keys {
+                if let Some(v) = metric_value(m, key) {
                     rec.log(
-                        format!("sweep/metrics/{}/{}", d.key, m.law),
+                        format!("sweep/metrics/{key}/{}", m.law),
                         &rerun::Scalars::single(v),
                     )?;
                 }

@@ -20,6 +20,41 @@ for chunk in RrdReader(sys.argv[1]).stream():
 json.dump({"rows": rows, "timelines": {k: sorted(v) for k, v in timelines.items()}, "static": sorted(static)}, sys.stdout)
 "#;
 
+/// The recording's rows per entity and their timelines, read with the
+/// official reader.
+fn rows(rrd: &std::path::Path, dir: &Scratch) -> serde_json::Value {
+    let script = dir.path("count.py");
+    std::fs::write(&script, COUNT_ROWS).unwrap_or_else(|e| panic!("{e}"));
+    let out = Command::new(venv().join("bin/python"))
+        .arg(&script)
+        .arg(rrd)
+        .output()
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn basin_gain_recording_has_the_basin_share_per_point() {
+    let dir = Scratch::new("sweep-basin-rrd");
+    let rrd = dir.path("bg.rrd");
+    let out = circumnav(
+        &["sweep", "basin-gain", "--rrd", &rrd.display().to_string()],
+        &[],
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert_verified(&rrd);
+    let v = rows(&rrd, &dir);
+    for law in ["gvf-sum", "gvf-normalized"] {
+        let path = format!("/sweep/metrics/basin_converged_fraction/{law}");
+        assert_eq!(v["rows"][&path], 13, "{path}: {}", v["rows"]);
+    }
+}
+
 #[test]
 fn loiter_ratio_recording_has_a_row_per_point() {
     let dir = Scratch::new("sweep-rrd");
