@@ -83,3 +83,14 @@ def test_dask_workers_give_the_command_lines_rows(cli, sweep_file, tmp_path):
     merged = cn.merge_csv(parts)
     cli("sweep", sweep_file, "--csv", tmp_path / "whole.csv")
     same_csv(merged, (tmp_path / "whole.csv").read_text())
+
+
+def test_a_basin_sweep_has_its_share_column(cli, tmp_path):
+    # One point of the basin-gain preset (G = 1): every start converges for
+    # both laws, as the README's figures say.
+    part = cn.sweep_csv("basin-gain", shard=(8, 13))
+    cli("sweep", "basin-gain", "--shard", "8/13", "--csv", tmp_path / "p.csv")
+    same_csv(part, (tmp_path / "p.csv").read_text())
+    rows = cn.sweep_rows(part)
+    assert [r["guidance.g"] for r in rows] == [1.0, 1.0]
+    assert [r["basin_converged_fraction"] for r in rows] == [1.0, 1.0]
