@@ -142,7 +142,8 @@ fn law_arg(item: &Bound<'_, PyAny>) -> PyResult<LawArg> {
     })))
 }
 
-/// One flight's series as arrays, in `dict`.
+/// The series' columns of `flights` (a law's vehicles), each column every
+/// vehicle's samples one vehicle after another.
 fn series_columns(flights: &[Flight]) -> Vec<(&'static str, Vec<f64>)> {
     type Col = (&'static str, fn(&circumnav::sim::Sample) -> f64);
     let columns: [Col; 10] = [
