@@ -142,6 +142,26 @@ pub fn singular_color(kind: crate::field::singular::SingularKind) -> Rgba {
     }
 }
 
+// A formation's radio links (maths §12), by the age of the latest news:
+// green, amber, red, apart from the laws' warm hues by their lightness and
+// drawn thinner than the trails.
+/// A link whose news is fresh ([`crate::sim::formation::NewsAge::Fresh`]).
+pub const LINK_FRESH: Rgba = [0.10, 0.62, 0.25, 0.9];
+/// A link whose news is stale but still used.
+pub const LINK_STALE: Rgba = [0.95, 0.70, 0.05, 0.9];
+/// A link with no news, or news older than the timeout (not used).
+pub const LINK_DROPPED: Rgba = [0.80, 0.10, 0.10, 0.6];
+
+/// The colour of a link whose latest news is of class `age`.
+pub fn link_color(age: crate::sim::formation::NewsAge) -> Rgba {
+    use crate::sim::formation::NewsAge as A;
+    match age {
+        A::Fresh => LINK_FRESH,
+        A::Stale => LINK_STALE,
+        A::Dropped => LINK_DROPPED,
+    }
+}
+
 // Ghost flights: many turn-limited vehicles drawn as short fading trails.
 /// A ghost's trail at its head (the tail fades to transparent).
 pub const GHOST: Rgba = [0.15, 0.15, 0.35, 0.5];

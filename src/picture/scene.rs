@@ -21,6 +21,7 @@ use glam::DVec2;
 
 use crate::field::Obstacle;
 use crate::field::path::PathGeometry;
+use crate::sim::formation::NewsAge;
 use crate::sim::{FlightId, World};
 
 use super::palette::{self, Rgba};
@@ -53,6 +54,10 @@ pub enum Role {
     Plot,
     /// The ghost flights' trails (the app's; [`crate::sim::ghosts`]).
     Ghosts,
+    /// The radio links of law `law`'s formation (maths §12): half a
+    /// segment per directed link, from the vehicle that hears to the
+    /// middle, coloured by the age of its latest news.
+    Links(usize),
 }
 
 /// A marker's shape; its size is in pixels, whatever the zoom.
@@ -189,10 +194,11 @@ pub fn circle_points(center: DVec2, radius: f64) -> impl Iterator<Item = DVec2> 
     })
 }
 
-/// What a flight is called in legends and labels: its law's name, and
-/// `#k` after it for the law's vehicle k ≥ 1.
-pub fn flight_label(name: &str, id: FlightId) -> String {
-    if id.vehicle == 0 {
+/// What a flight is called in legends, labels and the app's hover: its
+/// law's name, and in a formation (`vehicles_per_law > 1`) `#k` after it
+/// for the law's vehicle k (from `#0`), as the phase errors `e(i,j)` count.
+pub fn flight_label(name: &str, id: FlightId, vehicles_per_law: usize) -> String {
+    if vehicles_per_law <= 1 && id.vehicle == 0 {
         name.to_owned()
     } else {
         format!("{name} #{}", id.vehicle)
@@ -489,8 +495,44 @@ impl Scene {
         self.push(Role::Vehicle(id), color, shape);
     }
 
+    /// The radio links of law `law`'s formation at the world's clock: for
+    /// each link (receiver `i` hears sender `j`) the half of the segment
+    /// from `i` towards `j` that ends at their middle, in the colour of
+    /// the age of `i`'s latest news of `j` ([`palette::link_color`]), so a
+    /// pair that hears each other both ways is one line, each half saying
+    /// what its end knows. Nothing without a formation.
+    pub fn links(&mut self, world: &World, law: usize) {
+        let (Some(plan), Some(radio)) = (world.formation_plan(), world.formation_radio(law)) else {
+            return;
+        };
+        let flights = world.law_flights(law);
+        let dt = world.scenario().dt_s;
+        for (link, age) in plan.links.iter().zip(radio.news_ages(world.time())) {
+            let (Some(a), Some(b)) = (flights.get(link.receiver), flights.get(link.sender)) else {
+                continue;
+            };
+            let (a, b) = (a.vehicle.position, b.vehicle.position);
+            let color = palette::link_color(NewsAge::of(age, &plan.radio, dt));
+            self.segment(Role::Links(law), a, (a + b) * 0.5, color, 1.5);
+        }
+    }
+
+    /// The links' legend entries (one per [`NewsAge`]), for a world with a
+    /// formation.
+    pub fn links_legend(&mut self) {
+        for (age, text) in [
+            (NewsAge::Fresh, "link: fresh news"),
+            (NewsAge::Stale, "link: stale news (used)"),
+            (NewsAge::Dropped, "link: no news or timed out"),
+        ] {
+            self.legend
+                .push((text.to_owned(), palette::link_color(age)));
+        }
+    }
+
     /// The world now: obstacles, path and band, target, and (with
-    /// `vehicles`) every flight and a legend naming them; `trails` as asked.
+    /// `vehicles`) every flight, in a formation its radio links
+    /// ([`Self::links`]), and a legend naming them; `trails` as asked.
     pub fn world(world: &World, trails: Trails<'_>, vehicles: bool) -> Self {
         let mut s = Self::default();
         let scenario = world.scenario();
@@ -527,10 +569,19 @@ impl Scene {
             };
             let color = palette::flight_color(world, f.id);
             s.flight(f.id, color, f.vehicle.position, f.vehicle.heading, &trail);
-            let entry = (flight_label(f.name(), f.id), color);
+            let entry = (
+                flight_label(f.name(), f.id, world.vehicles_per_law()),
+                color,
+            );
             s.legend.push(entry);
         }
         s.legend.push(("target".to_owned(), palette::TARGET_TRAIL));
+        if world.formation_plan().is_some() {
+            for law in 0..world.flights().len() / world.vehicles_per_law() {
+                s.links(world, law);
+            }
+            s.links_legend();
+        }
         s
     }
 

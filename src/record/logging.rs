@@ -66,7 +66,7 @@ pub(super) fn log_static(
     let mut flights = Vec::new();
     for f in world.flights() {
         let key = entities::flight(f.name(), f.id);
-        let label = crate::picture::scene::flight_label(f.name(), f.id);
+        let label = crate::picture::scene::flight_label(f.name(), f.id, world.vehicles_per_law());
         let color = archetypes::color(palette::flight_color(world, f.id));
         let vehicle = entities::vehicle(&key);
         archetypes::log_marker_style(rec, &vehicle, &picture, Role::Vehicle(f.id), &label)?;

@@ -648,6 +648,21 @@ impl World {
             .map(|l| &l.coordinator)
     }
 
+    /// Law `law`'s true phase error `e_ij` (radians) on each edge, in
+    /// [`World::formation_edges`] order, against the true target after the
+    /// last step (`None` without a formation or before the first step).
+    pub fn formation_phase_errors(&self, law: usize) -> Option<Vec<f64>> {
+        let fm = self.formations.as_ref()?;
+        let l = fm.laws.get(law).filter(|l| l.phases_at.is_some())?;
+        Some(
+            fm.plan
+                .edges
+                .iter()
+                .map(|e| super::formation::edge_error(&l.phases, e))
+                .collect(),
+        )
+    }
+
     /// Law `law`'s formation metrics so far, with each vehicle's (`None`
     /// without a formation).
     pub fn formation_metrics(&self, law: usize) -> Option<FormationMetrics> {

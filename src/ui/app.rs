@@ -347,6 +347,11 @@ impl App {
         self.view_state.transform
     }
 
+    /// How many radio half-links the world view drew in the last frame.
+    pub fn links_drawn(&self) -> usize {
+        self.view_state.links_drawn
+    }
+
     /// The quiver of the last frame.
     pub fn quiver(&self) -> &world_view::QuiverData {
         &self.view_state.quiver

@@ -1,18 +1,22 @@
 //! The bottom panel: the paper's Fig. 10 live (radial error against time
-//! for every flown law, the ±ε band, each law's convergence marked), the
-//! metrics table of maths §7, and the feasibility warnings.
+//! for every flown law, the ±ε band, each law's convergence marked), in a
+//! formation the phase errors beside it (each edge's `e_ij`, the tolerance
+//! band, each law's formation time marked), the metrics table of maths §7
+//! (and §12: one row set per law, one vehicle's §7 figures at a time), and
+//! the feasibility warnings.
 
 use eframe::egui;
 use egui::{Color32, RichText};
 use egui_plot::{Axis, Legend, Line, LineStyle, Plot, Span, VLine};
 
 use crate::decl::Metrics as _;
-use crate::picture::palette;
+use crate::picture::palette::{self, LawHue};
 use crate::picture::scene::flight_label;
 use crate::render::painter::to_color32;
+use crate::sim::formation::FormationMetrics;
 use crate::sim::{LawMetrics, ObstacleClearance, Scenario};
 
-use super::state::Flying;
+use super::state::{Flying, PhaseSeries};
 
 /// Each flight's name and colour (the scene's), in the world's order.
 fn flights(flying: &Flying) -> Vec<(String, Color32)> {
@@ -22,7 +26,22 @@ fn flights(flying: &Flying) -> Vec<(String, Color32)> {
         .iter()
         .map(|f| {
             let c = to_color32(palette::flight_color(&flying.world, f.id));
-            (flight_label(f.name(), f.id), c)
+            (
+                flight_label(f.name(), f.id, flying.world.vehicles_per_law()),
+                c,
+            )
+        })
+        .collect()
+}
+
+/// Each law's name and colour (its first vehicle's), in the world's order.
+fn laws(flying: &Flying) -> Vec<(String, Color32)> {
+    let world = &flying.world;
+    (0..world.flights().len() / world.vehicles_per_law())
+        .filter_map(|law| world.law_flights(law).first())
+        .map(|f| {
+            let c = to_color32(palette::flight_color(world, f.id));
+            (f.name().to_owned(), c)
         })
         .collect()
 }
@@ -58,13 +77,36 @@ pub fn show(ui: &mut egui::Ui, scenario: &Scenario, flying: &Flying, end_mark: O
     ui.horizontal_top(|ui| {
         ui.vertical(|ui| {
             ui.set_width(plot_width);
-            error_plot(ui, scenario, flying, &metrics, end_mark);
+            if flying.phase_history.is_empty() {
+                error_plot(ui, scenario, flying, &metrics, end_mark);
+            } else {
+                let half = (plot_width - 8.0) / 2.0;
+                ui.horizontal_top(|ui| {
+                    ui.vertical(|ui| {
+                        ui.set_width(half);
+                        error_plot(ui, scenario, flying, &metrics, end_mark);
+                    });
+                    ui.vertical(|ui| {
+                        ui.set_width(half);
+                        phase_plot(ui, scenario, flying, end_mark);
+                    });
+                });
+            }
         });
         ui.separator();
         egui::ScrollArea::vertical()
             .id_salt("metrics-scroll")
             .show(ui, |ui| metrics_table(ui, flying, &metrics));
     });
+}
+
+/// A plot's legend: in a formation, of many lines, in small type.
+fn legend(flying: &Flying) -> Legend {
+    if flying.phase_history.is_empty() {
+        Legend::default()
+    } else {
+        Legend::default().text_style(egui::TextStyle::Small)
+    }
 }
 
 /// The error plot's axis: on a circle the radial error `ρ − r`, on any
@@ -103,7 +145,7 @@ fn error_plot(
         .collect();
     Plot::new("radial-error")
         .height(height)
-        .legend(Legend::default())
+        .legend(legend(flying))
         .x_axis_label("t (s)")
         .y_axis_label(error_axis_label(scenario.path.kind()))
         .include_x(0.0)
@@ -138,18 +180,162 @@ fn error_plot(
         });
 }
 
+/// The phase-error plot's axis.
+pub const PHASE_AXIS_LABEL: &str = "phase error e_ij (°) (tolerance band)";
+
+/// What a phase-error line is called in the legend: the law and the edge
+/// `(i, j)` (vehicle indices).
+pub fn phase_line_name(law: &str, i: usize, j: usize) -> String {
+    format!("{law} e({i},{j})")
+}
+
+/// Each law's phase errors (degrees) against time, each edge in a shade of
+/// the law's colour ([`palette::vehicle_color`] by the edge's place), the
+/// ±tolerance band, each law's formation time marked.
+fn phase_plot(ui: &mut egui::Ui, scenario: &Scenario, flying: &Flying, end_mark: Option<f64>) {
+    let world = &flying.world;
+    let tol = world
+        .formation_plan()
+        .map_or(5.0, |p| p.tolerance.to_degrees());
+    let duration = scenario.duration_s;
+    let height = ui.available_height().max(80.0);
+    let edges = world.formation_edges();
+    let mut lines: Vec<(String, Color32, Vec<[f64; 2]>)> = Vec::new();
+    let mut formed: Vec<(String, Color32, f64)> = Vec::new();
+    for (law, series) in flying.phase_history.iter().enumerate() {
+        let Some(first) = world.law_flights(law).first() else {
+            continue;
+        };
+        let name = first.name();
+        let hue = LawHue::in_world(world, law);
+        match series {
+            PhaseSeries::Edges(hs) => {
+                for (j, (e, h)) in edges.iter().zip(hs).enumerate() {
+                    lines.push((
+                        phase_line_name(name, e.receiver, e.sender),
+                        to_color32(palette::vehicle_color(hue, j)),
+                        h.points().to_vec(),
+                    ));
+                }
+            }
+            PhaseSeries::Largest(h) => lines.push((
+                format!("{name} max |e_ij| of {} edges", edges.len()),
+                to_color32(hue.color()),
+                h.points().to_vec(),
+            )),
+        }
+        if let Some(t) = world
+            .formation_metrics(law)
+            .and_then(|m| m.formation_time_s)
+        {
+            formed.push((format!("{name} formed"), to_color32(hue.color()), t));
+        }
+    }
+    Plot::new("phase-error")
+        .height(height)
+        .legend(legend(flying))
+        .x_axis_label("t (s)")
+        .y_axis_label(PHASE_AXIS_LABEL)
+        .include_x(0.0)
+        .include_x(duration)
+        .include_y(-2.0 * tol)
+        .include_y(2.0 * tol)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            plot.span(
+                Span::new("±tolerance band", -tol..=tol)
+                    .axis(Axis::Y)
+                    .fill(to_color32(palette::BAND)),
+            );
+            for (name, col, pts) in lines {
+                plot.line(Line::new(name, pts).color(col).width(1.5));
+            }
+            for (name, col, t) in formed {
+                plot.vline(
+                    VLine::new(name, t)
+                        .color(col)
+                        .style(LineStyle::dashed_loose()),
+                );
+            }
+            if let Some(t) = end_mark {
+                plot.vline(VLine::new("paused at end", t).color(to_color32(palette::UI_END)));
+            }
+        });
+}
+
+/// The label of the metrics table's vehicle picker (formations only).
+pub const VEHICLE_PICKER_LABEL: &str = "§7 figures of vehicle";
+
 /// Every declared metric, its label and precision, "—" where it does not
-/// exist yet; then each obstacle's clearance.
+/// exist yet; then each obstacle's clearance. One column per law; in a
+/// formation the §12 rows first, then the §7 rows of one vehicle of each
+/// law, picked above the table (vehicle 0 at first).
 fn metrics_table(ui: &mut egui::Ui, flying: &Flying, metrics: &[LawMetrics]) {
+    ui.vertical(|ui| metrics_rows(ui, flying, metrics));
+}
+
+fn metrics_rows(ui: &mut egui::Ui, flying: &Flying, metrics: &[LawMetrics]) {
+    let world = &flying.world;
+    let n = world.vehicles_per_law();
+    let picker = egui::Id::unique("metrics-vehicle");
+    let vehicle = ui
+        .data(|d| d.get_temp::<usize>(picker))
+        .unwrap_or(0)
+        .min(n - 1);
+    let picked: Vec<LawMetrics>;
+    let metrics = if vehicle == 0 {
+        metrics
+    } else {
+        picked = (0..metrics.len())
+            .filter_map(|law| world.law_flights(law).get(vehicle))
+            .map(|f| f.metrics())
+            .collect();
+        &picked[..]
+    };
+    let formation: Vec<FormationMetrics> = (0..metrics.len())
+        .filter_map(|law| world.formation_metrics(law))
+        .collect();
+    if n > 1 {
+        let mut pick = vehicle;
+        egui::ComboBox::new("metrics-vehicle-picker", VEHICLE_PICKER_LABEL)
+            .selected_text(format!("#{pick}"))
+            .show_ui(ui, |ui| {
+                for k in 0..n {
+                    ui.selectable_value(&mut pick, k, format!("#{k}"));
+                }
+            });
+        if pick != vehicle {
+            ui.data_mut(|d| d.insert_temp(picker, pick));
+        }
+    }
     egui::Grid::new("metrics")
         .striped(true)
         .num_columns(metrics.len() + 1)
         .show(ui, |ui| {
             ui.label(RichText::new("metric").strong());
-            for (name, c) in flights(flying) {
+            for (name, c) in laws(flying) {
                 ui.label(RichText::new(name).strong().color(c));
             }
             ui.end_row();
+            if !formation.is_empty() {
+                for d in FormationMetrics::METRICS {
+                    ui.label(d.label).on_hover_text(d.doc);
+                    for m in &formation {
+                        ui.monospace(d.show(m));
+                    }
+                    ui.end_row();
+                }
+                ui.label("order").on_hover_text(
+                    "Whether the vehicles' cyclic order along the motion is the one the graph's \
+                     leads ask for",
+                );
+                for m in &formation {
+                    ui.monospace(if m.order_ok { "kept" } else { "broken" });
+                }
+                ui.end_row();
+                ui.label(RichText::new(format!("vehicle #{vehicle}")).strong());
+                ui.end_row();
+            }
             for d in LawMetrics::METRICS {
                 ui.label(d.label).on_hover_text(d.doc);
                 for m in metrics {

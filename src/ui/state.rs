@@ -262,6 +262,45 @@ pub const HISTORY_CAP: usize = 4096;
 /// but never more than this many steps (beyond it the flight restarts).
 pub const REPLAY_MAX_STEPS: u64 = 20_000;
 
+/// The most edges of one law whose phase errors are plotted one by one;
+/// a larger formation plots its law's largest `|e_ij|` instead.
+pub const PHASE_PLOT_EDGES: usize = 16;
+
+/// One law's phase errors as plotted, degrees: each edge's
+/// ([`PhaseSeries::Edges`], [`crate::sim::World::formation_edges`] order),
+/// or the largest `|e_ij|` of many edges.
+#[derive(Clone, Debug)]
+pub enum PhaseSeries {
+    /// One history per edge.
+    Edges(Vec<History>),
+    /// The largest `|e_ij|` over the law's edges.
+    Largest(History),
+}
+
+impl PhaseSeries {
+    fn new(edges: usize) -> Self {
+        if edges <= PHASE_PLOT_EDGES {
+            Self::Edges((0..edges).map(|_| History::new(HISTORY_CAP)).collect())
+        } else {
+            Self::Largest(History::new(HISTORY_CAP))
+        }
+    }
+
+    fn push(&mut self, t: f64, errors_rad: &[f64]) {
+        match self {
+            Self::Edges(h) => {
+                for (h, e) in h.iter_mut().zip(errors_rad) {
+                    h.push(t, e.to_degrees());
+                }
+            }
+            Self::Largest(h) => {
+                let m = errors_rad.iter().fold(0.0f64, |m, e| m.max(e.abs()));
+                h.push(t, m.to_degrees());
+            }
+        }
+    }
+}
+
 /// The flight in progress and what is drawn of its past.
 pub struct Flying {
     /// The world.
@@ -272,6 +311,8 @@ pub struct Flying {
     pub target_trail: Trail,
     /// One error history per flight, in the world's order.
     pub history: Vec<History>,
+    /// In a formation, each law's phase errors (empty without one).
+    pub phase_history: Vec<PhaseSeries>,
     /// The scenario's feasibility warnings.
     pub warnings: Vec<Warning>,
 }
@@ -300,7 +341,16 @@ impl Flying {
         for (t, f) in trails.iter_mut().zip(world.flights()) {
             t.push(f.vehicle.position);
         }
+        let phase_history = if world.vehicles_per_law() > 1 {
+            let edges = world.formation_edges().len();
+            (0..n / world.vehicles_per_law())
+                .map(|_| PhaseSeries::new(edges))
+                .collect()
+        } else {
+            Vec::new()
+        };
         let mut me = Self {
+            phase_history,
             world,
             trails,
             target_trail,
@@ -332,6 +382,12 @@ impl Flying {
             trail.push(f.vehicle.position);
             if let Some(s) = f.last {
                 hist.push(s.t, s.radial_error);
+            }
+        }
+        let t = self.world.time();
+        for (law, series) in self.phase_history.iter_mut().enumerate() {
+            if let Some(e) = self.world.formation_phase_errors(law) {
+                series.push(t, &e);
             }
         }
     }

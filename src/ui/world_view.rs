@@ -125,6 +125,8 @@ pub struct WorldViewState {
     /// The basin level drawn in the last frame: `(generation, cells a
     /// side)`.
     pub basin_drawn: Option<(u64, u32)>,
+    /// The radio links drawn in the last frame (half-links, every law's).
+    pub links_drawn: usize,
 }
 
 /// What the world view reads.
@@ -452,6 +454,11 @@ fn draw(
         scene.ghost_trails(g, limit);
     }
     scene.retain(|role| !state.leave_out.0.contains(&role));
+    state.links_drawn = scene
+        .items
+        .iter()
+        .filter(|i| matches!(i.role, Role::Links(_)))
+        .count();
     let frame = std::sync::Arc::new(WorldFrame {
         view: *v,
         quiver: state.quiver.quiver.clone(),
@@ -500,10 +507,11 @@ fn draw(
                 .cell_at(v.to_world(rect, h))
                 .map(basin_overlay::cell_readout)
         });
-        let extra = match (singular, basin) {
-            (Some(a), Some(b)) => Some(format!("{a}\n{b}")),
-            (a, b) => a.or(b),
-        };
+        let vehicle = vehicle_at(world, rect, v, h);
+        let extra = [vehicle, singular, basin]
+            .into_iter()
+            .flatten()
+            .reduce(|a, b| format!("{a}\n{b}"));
         readout(&painter, rect, v, world, view, h, extra);
     }
     if let Some(end) = input.end_mark {
@@ -521,6 +529,46 @@ fn draw(
         );
         painter.galley(pos, galley, to_color32(palette::UI_BANNER_TEXT));
     }
+}
+
+/// Screen points from a vehicle within which the hover names it.
+pub const VEHICLE_HOVER_POINTS: f32 = 10.0;
+
+/// The vehicle nearest the cursor `at`, within [`VEHICLE_HOVER_POINTS`]:
+/// its label (in a formation with its index, `gvf-sum #2`) and what it
+/// flies.
+pub fn vehicle_at(
+    world: &crate::sim::World,
+    rect: Rect,
+    v: &WorldView,
+    at: Pos2,
+) -> Option<String> {
+    let n = world.vehicles_per_law();
+    let (f, d) = world
+        .flights()
+        .iter()
+        .map(|f| (f, v.to_screen(rect, f.vehicle.position).distance(at)))
+        .filter(|(_, d)| d.is_finite())
+        .min_by(|a, b| a.1.total_cmp(&b.1))?;
+    if d > VEHICLE_HOVER_POINTS {
+        return None;
+    }
+    let label = crate::picture::scene::flight_label(f.name(), f.id, n);
+    let flown = f
+        .formation_command()
+        .map(|c| {
+            format!(
+                "  radius {:.3}  speed {:.3}  Σe {:.1}°",
+                c.radius,
+                c.speed,
+                c.correction.to_degrees()
+            )
+        })
+        .unwrap_or_default();
+    Some(format!(
+        "{label}: x {:.2}  y {:.2}{flown}",
+        f.vehicle.position.x, f.vehicle.position.y
+    ))
 }
 
 fn readout(

@@ -22,6 +22,7 @@ mod app_end_of_duration_pauses;
 mod app_error_axis_and_beta_slider_follow_the_path;
 mod app_exit_after_stops_at_sim_time;
 mod app_follow_target_keeps_view;
+mod app_formation_links_and_phase_plot;
 mod app_formation_section;
 mod app_g_slider_changes_field;
 mod app_ghost_flights_fly_and_restart;

@@ -32,6 +32,7 @@ mod field_never_nan;
 mod field_spec_properties;
 mod first_entry_null_when_the_band_is_never_entered;
 mod formation_bad_input_exit_2;
+mod formation_links_coloured_by_news_age;
 mod formation_one_vehicle_is_the_plain_flight;
 mod formation_out_of_order_reported;
 mod formation_perfect_spacing_no_correction;

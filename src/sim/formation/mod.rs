@@ -25,7 +25,7 @@ mod radio;
 
 pub use graph::{PhaseLink, Plan, along_sign, edges, links};
 pub use measure::{FormationAccumulator, FormationMetrics, edge_error, order_ok};
-pub use radio::{Coordinator, Correction, News, lost};
+pub use radio::{Coordinator, Correction, News, NewsAge, lost};
 
 /// The most vehicles one law's formation may have.
 pub const MAX_VEHICLES: u64 = 64;

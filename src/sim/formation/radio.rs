@@ -33,6 +33,31 @@ pub struct News {
     pub sent_s: f64,
 }
 
+/// How old a link's latest news is, as the app and the recordings colour it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, strum::VariantArray, strum::IntoStaticStr)]
+#[strum(serialize_all = "kebab-case")]
+pub enum NewsAge {
+    /// No older than one broadcast period after the delay (and one step, as
+    /// the radio is heard at the start of a step): nothing was lost since.
+    Fresh,
+    /// Older (a message or more was lost), but within the timeout: still used.
+    Stale,
+    /// None yet, or older than the timeout: not used.
+    Dropped,
+}
+
+impl NewsAge {
+    /// The class of news `age` seconds old (`None`: none arrived yet) on a
+    /// `radio` heard every `dt_s`.
+    pub fn of(age: Option<f64>, radio: &RadioSpec, dt_s: f64) -> Self {
+        match age {
+            Some(a) if a <= radio.delay_s + radio.period_s + dt_s + 1e-9 * dt_s => Self::Fresh,
+            Some(a) if a <= radio.timeout_s => Self::Stale,
+            _ => Self::Dropped,
+        }
+    }
+}
+
 /// One link's radio state: messages on their way, the latest arrived.
 #[derive(Clone, Debug)]
 struct Channel {
