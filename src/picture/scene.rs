@@ -205,6 +205,13 @@ pub fn flight_label(name: &str, id: FlightId, vehicles_per_law: usize) -> String
     }
 }
 
+/// What a formation's edge `(i, j)` (vehicle indices) of law `law` is
+/// called in the app's phase-error legend and the recording's series:
+/// `gvf-sum e(0,1)`.
+pub fn edge_label(law: &str, i: usize, j: usize) -> String {
+    format!("{law} e({i},{j})")
+}
+
 /// One thing drawn: what it is, its colour and its geometry.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Item {

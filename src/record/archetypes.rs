@@ -85,6 +85,12 @@ pub fn log_marker_style(
     Ok(())
 }
 
+/// Law `law`'s radio links in `scene` ([`Role::Links`]) as line strips,
+/// each in its news age's colour; `None` when there are none.
+pub fn links(scene: &Scene, law: usize) -> Option<rerun::LineStrips2D> {
+    strips(scene.items_of(Role::Links(law)), DVec2::ZERO)
+}
+
 /// The scene's parts that stand still or move with the target, as static
 /// entities: the obstacles (outlines and rings; centres named by their
 /// labels) and the path with its band, around the origin (the recorder

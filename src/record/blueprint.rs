@@ -75,8 +75,9 @@ fn container(kind: ContainerKind, shares: &[f32], children: Vec<Node>) -> Node {
     }
 }
 
-/// The layout for a run of these flights (their [`entities::flight`] names).
-fn layout(flights: &[String]) -> Node {
+/// The layout for a run of these flights (their [`entities::flight`]
+/// names); a formation's phase errors beside the error plot.
+fn layout(flights: &[String], formation: bool) -> Node {
     let mut trails: Vec<String> = flights.iter().map(|f| entities::vehicle(f)).collect();
     trails.push(entities::TARGET.to_owned());
     let world = view("2D", "World", &["+ /world/**"], trails);
@@ -104,6 +105,17 @@ fn layout(flights: &[String]) -> Node {
         &["+ /plots/blend_weight/**"],
         Vec::new(),
     );
+    let error = if formation {
+        let phase = view(
+            "TimeSeries",
+            "Phase errors e_ij (°), each edge",
+            &["+ /plots/phase_error/**"],
+            Vec::new(),
+        );
+        container(ContainerKind::Horizontal, &[1.0, 1.0], vec![error, phase])
+    } else {
+        error
+    };
     let events = view("TextLog", "Events", &["+ /events/**"], Vec::new());
     let scenario = view("TextDocument", "Scenario", &["+ /scenario"], Vec::new());
     container(
@@ -197,10 +209,16 @@ fn log_node(node: &Node, bp: &RecordingStream, dt_s: f64) -> RecordingStreamResu
     Ok(())
 }
 
-/// Sends the layout for these flights (their [`entities::flight`] names) to
-/// `rec` and makes it active (and the default).
-pub fn send(rec: &RecordingStream, flights: &[String], dt_s: f64) -> RecordingStreamResult<()> {
-    send_root(rec, layout(flights), dt_s)
+/// Sends the layout for these flights (their [`entities::flight`] names,
+/// with a phase-error view for a `formation`) to `rec` and makes it active
+/// (and the default).
+pub fn send(
+    rec: &RecordingStream,
+    flights: &[String],
+    dt_s: f64,
+    formation: bool,
+) -> RecordingStreamResult<()> {
+    send_root(rec, layout(flights, formation), dt_s)
 }
 
 /// Sends a grid of views — each its class (`"2D"`, …), name and query

@@ -71,6 +71,19 @@ pub fn heading_error(flight: &str) -> String {
     format!("plots/heading_error/{flight}")
 }
 
+/// Per step, in a formation: law `law`'s radio links (its
+/// [`flight`] name for vehicle 0), half a strip per directed link coloured
+/// by its news age, as the app draws them.
+pub fn links(law: &str) -> String {
+    format!("world/links/{law}")
+}
+
+/// Per step, in a formation: law `law`'s true phase error `e_ij` (degrees)
+/// on the edge from vehicle `i` to vehicle `j`.
+pub fn phase_error(law: &str, i: usize, j: usize) -> String {
+    format!("plots/phase_error/{law}/e_{i}_{j}")
+}
+
 /// Every second of simulated time and at the end: metric `key` of a flight
 /// over the samples so far (one series per declared metric).
 pub fn metric(flight: &str, key: &str) -> String {

@@ -37,6 +37,77 @@ pub(super) struct FlightLog {
     inside: Vec<bool>,
 }
 
+/// One law's formation entities: its links and each edge's phase error.
+pub(super) struct FormationLog {
+    links: String,
+    phase_errors: Vec<String>,
+}
+
+/// In a formation, each law's [`FormationLog`] with the phase series'
+/// styles (each edge in a shade of the law's colour, named as the app's
+/// legend names it); empty without one.
+pub(super) fn log_formation_static(
+    rec: &RecordingStream,
+    world: &World,
+) -> Result<Vec<FormationLog>, RecordError> {
+    if world.formation_plan().is_none() {
+        return Ok(Vec::new());
+    }
+    let edges = world.formation_edges();
+    let mut out = Vec::new();
+    for law in 0..world.flights().len() / world.vehicles_per_law() {
+        let Some(first) = world.law_flights(law).first() else {
+            continue;
+        };
+        let key = entities::flight(first.name(), first.id);
+        let hue = palette::LawHue::in_world(world, law);
+        let mut phase_errors = Vec::new();
+        for (j, e) in edges.iter().enumerate() {
+            let path = entities::phase_error(&key, e.receiver, e.sender);
+            rec.log_static(
+                path.as_str(),
+                &rerun::SeriesLines::new()
+                    .with_colors([archetypes::color(palette::vehicle_color(hue, j))])
+                    .with_names([crate::picture::scene::edge_label(
+                        first.name(),
+                        e.receiver,
+                        e.sender,
+                    )]),
+            )?;
+            phase_errors.push(path);
+        }
+        out.push(FormationLog {
+            links: entities::links(&key),
+            phase_errors,
+        });
+    }
+    Ok(out)
+}
+
+/// One step of each law's formation: the links at the world's clock and
+/// each edge's phase error in degrees.
+fn log_formation(
+    rec: &RecordingStream,
+    world: &World,
+    laws: &[FormationLog],
+) -> Result<(), RecordError> {
+    for (law, log) in laws.iter().enumerate() {
+        let mut scene = Scene::default();
+        scene.links(world, law);
+        if let Some(strips) = archetypes::links(&scene, law) {
+            rec.log(log.links.as_str(), &strips)?;
+        }
+        for (path, e) in log
+            .phase_errors
+            .iter()
+            .zip(world.formation_phase_errors(law).unwrap_or_default())
+        {
+            rec.log(path.as_str(), &rerun::Scalars::single(e.to_degrees()))?;
+        }
+    }
+    Ok(())
+}
+
 /// The static part: the scenario's text, the frame, the layout, the world's
 /// scene (its still parts, the styles of what moves) and each flight's
 /// series styles, in the flight's colour.
@@ -106,7 +177,7 @@ pub(super) fn log_static(
         flights.push((key, log));
     }
     let keys: Vec<String> = flights.iter().map(|(k, _)| k.clone()).collect();
-    blueprint::send(rec, &keys, scenario.dt_s)?;
+    blueprint::send(rec, &keys, scenario.dt_s, world.formation_plan().is_some())?;
     Ok(flights.into_iter().map(|(_, l)| l).collect())
 }
 
@@ -183,6 +254,7 @@ pub(super) fn fly_logged(
     rec: &RecordingStream,
     world: &mut World,
     flights: Vec<FlightLog>,
+    formation: &[FormationLog],
     field: &QuiverShown<'_>,
     interrupt: &AtomicBool,
 ) -> Result<RecordingEnd, RecordError> {
@@ -313,6 +385,7 @@ pub(super) fn fly_logged(
                 }
             }
         }
+        log_formation(rec, world, formation)?;
         if every.is_some_and(|e| k.is_multiple_of(e)) {
             log_field(rec, world, field)?;
         }

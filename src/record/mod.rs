@@ -45,7 +45,7 @@ use crate::field::{GuidanceLaw, LawKind, Part};
 use crate::output::AtomicFile;
 use crate::sim::{Scenario, World};
 
-use logging::{QuiverShown, fly_logged, log_static};
+use logging::{QuiverShown, fly_logged, log_formation_static, log_static};
 
 /// The application id recordings are filed under in the viewer.
 pub const APPLICATION_ID: &str = "circumnav";
@@ -448,7 +448,8 @@ impl Recorder {
                 .unwrap_or_else(|| options.field.law_for(world.scenario()).law()),
         };
         let flights = log_static(&rec, world)?;
-        let outcome = fly_logged(&rec, world, flights, &field, &interrupt)?;
+        let formation = log_formation_static(&rec, world)?;
+        let outcome = fly_logged(&rec, world, flights, &formation, &field, &interrupt)?;
         // Dropping the stream flushes it and writes the footer; only then is
         // the file complete and may be moved into place.
         drop(rec);

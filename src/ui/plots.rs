@@ -11,7 +11,7 @@ use egui_plot::{Axis, Legend, Line, LineStyle, Plot, Span, VLine};
 
 use crate::decl::Metrics as _;
 use crate::picture::palette::{self, LawHue};
-use crate::picture::scene::flight_label;
+use crate::picture::scene::{edge_label, flight_label};
 use crate::render::painter::to_color32;
 use crate::sim::formation::FormationMetrics;
 use crate::sim::{LawMetrics, ObstacleClearance, Scenario};
@@ -183,12 +183,6 @@ fn error_plot(
 /// The phase-error plot's axis.
 pub const PHASE_AXIS_LABEL: &str = "phase error e_ij (°) (tolerance band)";
 
-/// What a phase-error line is called in the legend: the law and the edge
-/// `(i, j)` (vehicle indices).
-pub fn phase_line_name(law: &str, i: usize, j: usize) -> String {
-    format!("{law} e({i},{j})")
-}
-
 /// Each law's phase errors (degrees) against time, each edge in a shade of
 /// the law's colour ([`palette::vehicle_color`] by the edge's place), the
 /// ±tolerance band, each law's formation time marked.
@@ -212,7 +206,7 @@ fn phase_plot(ui: &mut egui::Ui, scenario: &Scenario, flying: &Flying, end_mark:
             PhaseSeries::Edges(hs) => {
                 for (j, (e, h)) in edges.iter().zip(hs).enumerate() {
                     lines.push((
-                        phase_line_name(name, e.receiver, e.sender),
+                        edge_label(name, e.receiver, e.sender),
                         to_color32(palette::vehicle_color(hue, j)),
                         h.points().to_vec(),
                     ));

@@ -6,7 +6,8 @@
 
 use crate::app_support;
 
-use circumnav::ui::plots::{VEHICLE_PICKER_LABEL, phase_line_name};
+use circumnav::picture::scene::edge_label;
+use circumnav::ui::plots::VEHICLE_PICKER_LABEL;
 use circumnav::ui::world_view::vehicle_at;
 use circumnav::ui::{App, Command};
 use eframe::egui::accesskit;
@@ -35,7 +36,7 @@ fn links_and_phase_plot_for_n_above_one_and_not_for_one() {
     assert_eq!(h.state().links_drawn(), 3 * 6, "the radio links");
     for law in ["gvf-sum", "gvf-normalized", "lyapunov"] {
         for (i, j) in [(0, 1), (0, 2), (1, 2)] {
-            let name = phase_line_name(law, i, j);
+            let name = edge_label(law, i, j);
             assert!(legend_entry(&h, &name), "no phase line `{name}`");
         }
     }
@@ -58,7 +59,7 @@ fn links_and_phase_plot_for_n_above_one_and_not_for_one() {
     fly(&mut h, 30);
     assert_eq!(h.state().world().vehicles_per_law(), 1);
     assert_eq!(h.state().links_drawn(), 0);
-    assert!(!legend_entry(&h, &phase_line_name("gvf-sum", 0, 1)));
+    assert!(!legend_entry(&h, &edge_label("gvf-sum", 0, 1)));
     assert!(h.query_by_label("formation time (s)").is_none());
     assert!(h.query_by_label(VEHICLE_PICKER_LABEL).is_none());
     let w = h.state().world();

@@ -10,6 +10,7 @@ mod rerun_common;
 
 mod basin_recording_reads_back;
 mod every_preset_records;
+mod formation_recording_links_and_phase_errors;
 mod rerun_bad_output_path;
 mod rerun_ctrl_c_finishes_recording;
 mod rerun_env_off_still_records;
