@@ -7,7 +7,7 @@
 
 use eframe::egui;
 use egui::{Color32, RichText};
-use egui_plot::{Axis, Legend, Line, LineStyle, Plot, Span, VLine};
+use egui_plot::{Axis, ColorConflictHandling, Legend, Line, LineStyle, Plot, Span, VLine};
 
 use crate::decl::Metrics as _;
 use crate::picture::palette::{self, LawHue};
@@ -100,14 +100,22 @@ pub fn show(ui: &mut egui::Ui, scenario: &Scenario, flying: &Flying, end_mark: O
     });
 }
 
-/// A plot's legend: in a formation, of many lines, in small type.
+/// A plot's legend: in a formation, of many lines, in small type, and the
+/// lines of one name (a law's vehicles, or its edges beyond
+/// [`PHASE_LEGEND_EDGES`]) one entry in the first one's colour.
 fn legend(flying: &Flying) -> Legend {
     if flying.phase_history.is_empty() {
         Legend::default()
     } else {
-        Legend::default().text_style(egui::TextStyle::Small)
+        Legend::default()
+            .text_style(egui::TextStyle::Small)
+            .color_conflict_handling(ColorConflictHandling::PickFirst)
     }
 }
+
+/// The most phase-error lines (all laws together) the legend names one by
+/// one (`gvf-sum e(0,1)`); beyond, one entry per law (`gvf-sum e_ij`).
+pub const PHASE_LEGEND_EDGES: usize = 12;
 
 /// The error plot's axis: on a circle the radial error `ρ − r`, on any
 /// other path the (signed) distance to the path.
@@ -129,18 +137,31 @@ fn error_plot(
     let eps = scenario.epsilon();
     let duration = scenario.duration_s;
     let height = ui.available_height().max(80.0);
-    let flights = flights(flying);
-    let lines: Vec<(String, Color32, Vec<[f64; 2]>)> = flights
+    // In a formation, a law's vehicles share one legend entry (the law's
+    // name, its first vehicle's colour): the world view's legend and the
+    // hover tell them apart.
+    let formation = !flying.phase_history.is_empty();
+    let lines: Vec<(String, Color32, Vec<[f64; 2]>)> = flying
+        .world
+        .flights()
         .iter()
+        .zip(flights(flying))
         .zip(&flying.history)
-        .map(|((name, c), h)| (name.clone(), *c, h.points().to_vec()))
+        .map(|((f, (label, c)), h)| {
+            let name = if formation {
+                f.name().to_owned()
+            } else {
+                label
+            };
+            (name, c, h.points().to_vec())
+        })
         .collect();
-    let conv: Vec<(String, Color32, f64)> = flights
-        .iter()
+    let conv: Vec<(String, Color32, f64)> = laws(flying)
+        .into_iter()
         .zip(metrics)
         .filter_map(|((name, c), m)| {
             m.convergence_time_s
-                .map(|t| (format!("{name} converged"), *c, t))
+                .map(|t| (format!("{name} converged"), c, t))
         })
         .collect();
     Plot::new("radial-error")
@@ -196,6 +217,7 @@ fn phase_plot(ui: &mut egui::Ui, scenario: &Scenario, flying: &Flying, end_mark:
     let edges = world.formation_edges();
     let mut lines: Vec<(String, Color32, Vec<[f64; 2]>)> = Vec::new();
     let mut formed: Vec<(String, Color32, f64)> = Vec::new();
+    let one_by_one = flying.phase_history.len() * edges.len() <= PHASE_LEGEND_EDGES;
     for (law, series) in flying.phase_history.iter().enumerate() {
         let Some(first) = world.law_flights(law).first() else {
             continue;
@@ -206,7 +228,11 @@ fn phase_plot(ui: &mut egui::Ui, scenario: &Scenario, flying: &Flying, end_mark:
             PhaseSeries::Edges(hs) => {
                 for (j, (e, h)) in edges.iter().zip(hs).enumerate() {
                     lines.push((
-                        edge_label(name, e.receiver, e.sender),
+                        if one_by_one {
+                            edge_label(name, e.receiver, e.sender)
+                        } else {
+                            format!("{name} e_ij")
+                        },
                         to_color32(palette::vehicle_color(hue, j)),
                         h.points().to_vec(),
                     ));
