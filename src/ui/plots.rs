@@ -72,7 +72,11 @@ pub fn warnings(ui: &mut egui::Ui, flying: &Flying) -> bool {
 /// The error plot and the metrics table, side by side.
 pub fn show(ui: &mut egui::Ui, scenario: &Scenario, flying: &Flying, end_mark: Option<f64>) {
     let metrics: Vec<LawMetrics> = flying.world.metrics();
-    let table_width = 150.0 + 110.0 * metrics.len() as f32;
+    let mut table_width = 150.0 + 110.0 * metrics.len() as f32;
+    if !flying.phase_history.is_empty() {
+        // Two plots side by side: the table gives up width (it scrolls).
+        table_width = table_width.min(0.36 * ui.available_width()).max(260.0);
+    }
     let plot_width = (ui.available_width() - table_width - 12.0).max(200.0);
     ui.horizontal_top(|ui| {
         ui.vertical(|ui| {
@@ -94,7 +98,7 @@ pub fn show(ui: &mut egui::Ui, scenario: &Scenario, flying: &Flying, end_mark: O
             }
         });
         ui.separator();
-        egui::ScrollArea::vertical()
+        egui::ScrollArea::new([!flying.phase_history.is_empty(), true])
             .id_salt("metrics-scroll")
             .show(ui, |ui| metrics_table(ui, flying, &metrics));
     });
