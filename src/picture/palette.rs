@@ -240,20 +240,33 @@ pub fn law_color(law: LawKind) -> Rgba {
     LawHue::Builtin(law).color()
 }
 
-/// The colour of a vehicle's marker, trail and plot lines: its law's hue
-/// for the law's first vehicle, and lighter shades of it for the next ones
-/// (15% more white each, up to 75%).
-pub fn vehicle_color(hue: LawHue, vehicle: usize) -> Rgba {
+/// The most white a law's last vehicle's shade is mixed with.
+pub const SHADE_RANGE: f32 = 0.7;
+
+/// The colour of vehicle `vehicle` of a law's `vehicles` (its marker,
+/// trail and plot lines; likewise an edge's phase-error line): the law's
+/// hue for the first, and lighter shades of it spread evenly up to
+/// [`SHADE_RANGE`] of white for the last, so that three vehicles differ
+/// by a third of the range each and 64 still differ in 8-bit colour.
+pub fn vehicle_color(hue: LawHue, vehicle: usize, vehicles: usize) -> Rgba {
     let hue = hue.color();
-    let amount = (0.15 * vehicle as f32).min(0.75);
+    let amount = if vehicles > 1 {
+        SHADE_RANGE * vehicle.min(vehicles - 1) as f32 / (vehicles - 1) as f32
+    } else {
+        0.0
+    };
     let mix = |c: f32| c + (1.0 - c) * amount;
     [mix(hue[0]), mix(hue[1]), mix(hue[2]), hue[3]]
 }
 
 /// The colour of the world's flight `id` ([`vehicle_color`] of its law's
-/// [`LawHue::in_world`]).
+/// [`LawHue::in_world`] among the law's vehicles).
 pub fn flight_color(world: &World, id: FlightId) -> Rgba {
-    vehicle_color(LawHue::in_world(world, id.law), id.vehicle)
+    vehicle_color(
+        LawHue::in_world(world, id.law),
+        id.vehicle,
+        world.vehicles_per_law(),
+    )
 }
 
 /// A colour as 8-bit sRGB with straight alpha (what a PNG pixel, egui's
@@ -270,11 +283,14 @@ mod tests {
     #[test]
     fn flights_of_one_law_share_its_hue_and_differ() {
         for hue in [LawHue::Builtin(LawKind::GvfNormalized), LawHue::Custom(0)] {
-            assert_eq!(vehicle_color(hue, 0), hue.color());
-            let shades: Vec<Rgba> = (0..6).map(|v| vehicle_color(hue, v)).collect();
-            for (i, a) in shades.iter().enumerate() {
-                for b in &shades[i + 1..] {
-                    assert_ne!(to_u8(*a), to_u8(*b), "{hue:?}: {shades:?}");
+            assert_eq!(vehicle_color(hue, 0, 1), hue.color());
+            for n in [2, 3, 6, 64] {
+                assert_eq!(vehicle_color(hue, 0, n), hue.color());
+                let shades: Vec<Rgba> = (0..n).map(|v| vehicle_color(hue, v, n)).collect();
+                for (i, a) in shades.iter().enumerate() {
+                    for b in &shades[i + 1..] {
+                        assert_ne!(to_u8(*a), to_u8(*b), "{hue:?}, {n}: {shades:?}");
+                    }
                 }
             }
         }

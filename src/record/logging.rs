@@ -67,7 +67,11 @@ pub(super) fn log_formation_static(
             rec.log_static(
                 path.as_str(),
                 &rerun::SeriesLines::new()
-                    .with_colors([archetypes::color(palette::vehicle_color(hue, j))])
+                    .with_colors([archetypes::color(palette::vehicle_color(
+                        hue,
+                        j,
+                        edges.len(),
+                    ))])
                     .with_names([crate::picture::scene::edge_label(
                         first.name(),
                         e.receiver,

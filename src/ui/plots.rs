@@ -237,7 +237,7 @@ fn phase_plot(ui: &mut egui::Ui, scenario: &Scenario, flying: &Flying, end_mark:
                         } else {
                             format!("{name} e_ij")
                         },
-                        to_color32(palette::vehicle_color(hue, j)),
+                        to_color32(palette::vehicle_color(hue, j, edges.len())),
                         h.points().to_vec(),
                     ));
                 }

@@ -50,7 +50,11 @@ fn scene_colours(mut world: World) -> BTreeMap<String, Rgba> {
             let first = out[f.name()];
             assert_eq!(
                 vehicle[0],
-                palette::vehicle_color(LawHue::in_world(world, f.id.law), f.id.vehicle)
+                palette::vehicle_color(
+                    LawHue::in_world(world, f.id.law),
+                    f.id.vehicle,
+                    world.vehicles_per_law()
+                )
             );
             assert_ne!(vehicle[0], first, "{}: vehicle {}", f.name(), f.id.vehicle);
         }
