@@ -584,7 +584,7 @@ impl Scene {
         }
         s.legend.push(("target".to_owned(), palette::TARGET_TRAIL));
         if world.formation_plan().is_some() {
-            for law in 0..world.flights().len() / world.vehicles_per_law() {
+            for law in 0..world.law_count() {
                 s.links(world, law);
             }
             s.links_legend();

@@ -55,7 +55,7 @@ pub(super) fn log_formation_static(
     }
     let edges = world.formation_edges();
     let mut out = Vec::new();
-    for law in 0..world.flights().len() / world.vehicles_per_law() {
+    for law in 0..world.law_count() {
         let Some(first) = world.law_flights(law).first() else {
             continue;
         };

@@ -623,6 +623,11 @@ impl World {
         self.formations.as_ref().map_or(1, |f| f.plan.vehicles)
     }
 
+    /// How many laws fly (each by [`World::vehicles_per_law`] vehicles).
+    pub fn law_count(&self) -> usize {
+        self.flights.len() / self.vehicles_per_law()
+    }
+
     /// The vehicles of law `law`.
     pub fn law_flights(&self, law: usize) -> &[Flight] {
         let n = self.vehicles_per_law();

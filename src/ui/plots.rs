@@ -37,7 +37,7 @@ fn flights(flying: &Flying) -> Vec<(String, Color32)> {
 /// Each law's name and colour (its first vehicle's), in the world's order.
 fn laws(flying: &Flying) -> Vec<(String, Color32)> {
     let world = &flying.world;
-    (0..world.flights().len() / world.vehicles_per_law())
+    (0..world.law_count())
         .filter_map(|law| world.law_flights(law).first())
         .map(|f| {
             let c = to_color32(palette::flight_color(world, f.id));
@@ -69,7 +69,8 @@ pub fn warnings(ui: &mut egui::Ui, flying: &Flying) -> bool {
     true
 }
 
-/// The error plot and the metrics table, side by side.
+/// The error plot (in a formation with the phase-error plot beside it) and
+/// the metrics table, side by side.
 pub fn show(ui: &mut egui::Ui, scenario: &Scenario, flying: &Flying, end_mark: Option<f64>) {
     let metrics: Vec<LawMetrics> = flying.world.metrics();
     let mut table_width = 150.0 + 110.0 * metrics.len() as f32;

@@ -343,7 +343,7 @@ impl Flying {
         }
         let phase_history = if world.vehicles_per_law() > 1 {
             let edges = world.formation_edges().len();
-            (0..n / world.vehicles_per_law())
+            (0..world.law_count())
                 .map(|_| PhaseSeries::new(edges))
                 .collect()
         } else {
