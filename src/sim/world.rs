@@ -623,6 +623,11 @@ impl World {
         self.formations.as_ref().map_or(1, |f| f.plan.vehicles)
     }
 
+    /// How many laws fly (each by [`World::vehicles_per_law`] vehicles).
+    pub fn law_count(&self) -> usize {
+        self.flights.len() / self.vehicles_per_law()
+    }
+
     /// The vehicles of law `law`.
     pub fn law_flights(&self, law: usize) -> &[Flight] {
         let n = self.vehicles_per_law();
@@ -646,6 +651,21 @@ impl World {
             .laws
             .get(law)
             .map(|l| &l.coordinator)
+    }
+
+    /// Law `law`'s true phase error `e_ij` (radians) on each edge, in
+    /// [`World::formation_edges`] order, against the true target after the
+    /// last step (`None` without a formation or before the first step).
+    pub fn formation_phase_errors(&self, law: usize) -> Option<Vec<f64>> {
+        let fm = self.formations.as_ref()?;
+        let l = fm.laws.get(law).filter(|l| l.phases_at.is_some())?;
+        Some(
+            fm.plan
+                .edges
+                .iter()
+                .map(|e| super::formation::edge_error(&l.phases, e))
+                .collect(),
+        )
     }
 
     /// Law `law`'s formation metrics so far, with each vehicle's (`None`
