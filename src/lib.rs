@@ -64,5 +64,6 @@ pub mod render;
 pub mod report;
 pub mod sim;
 pub mod sweep;
+pub mod tune;
 #[cfg(feature = "app")]
 pub mod ui;

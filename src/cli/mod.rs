@@ -18,6 +18,7 @@ pub mod basin;
 pub mod field;
 mod run;
 mod sweep;
+mod tune;
 
 use std::process::ExitCode;
 use std::sync::Arc;
@@ -63,16 +64,23 @@ enum Verb {
     /// The singular points of a law's field (maths §11): position, Poincaré
     /// index, kind.
     Singular(basin::SingularFlags),
+    /// Search scenario parameters for one law (particle swarm): the lowest
+    /// objective over metric names, or the front of two metrics.
+    Tune(tune::TuneArgs),
 }
 
 impl Cli {
     /// Whether the command answers Ctrl-C by itself (a run stops, reports
     /// the steps flown and exits 130; a basin stops with nothing written
-    /// and exits 130), so the binary should catch it and
+    /// and exits 130; a tuning stops between flights, writes what was
+    /// flown and exits 130), so the binary should catch it and
     /// set the flag given to [`Cli::run`]; every other command is left to
     /// the default, which ends the process.
     pub fn is_interruptible(&self) -> bool {
-        matches!(self.command, Some(Verb::Run(_) | Verb::Basin(_)))
+        matches!(
+            self.command,
+            Some(Verb::Run(_) | Verb::Basin(_) | Verb::Tune(_))
+        )
     }
 
     /// Whether the command runs without a window (every subcommand; only
@@ -92,6 +100,7 @@ impl Cli {
             Some(Verb::Merge(args)) => sweep::merge(args),
             Some(Verb::Basin(args)) => basin::basin(args, interrupt),
             Some(Verb::Singular(args)) => basin::singular(args),
+            Some(Verb::Tune(args)) => tune::tune(args, interrupt),
             Some(Verb::Presets) => {
                 for (name, description) in crate::presets::describe_presets() {
                     println!("{name:16} {description}");

@@ -27,6 +27,9 @@ pub enum Slot<'a> {
     Point(&'a mut DVec2),
     /// A whole number.
     Whole(&'a mut u64),
+    /// Knots `[[distance, value], …]` (a gain schedule), addressed
+    /// `[i][0]` and `[i][1]`, at most `max` of them; each number ≥ 0.
+    Knots(&'a mut [[f64; 2]], usize),
     /// A named choice.
     Choice(&'a mut dyn AnyChoice),
     /// A section.
@@ -387,6 +390,9 @@ pub enum PathError {
     /// A point's coordinate was expected.
     #[error("is a point: address its coordinates as [0] and [1]")]
     Point,
+    /// A knot's distance or value was expected.
+    #[error("is a schedule: address knot i's distance as [i][0] and its value as [i][1]")]
+    Knot,
     /// A list's item was expected.
     #[error("is a list: address an item as [i]")]
     List,
@@ -530,6 +536,34 @@ fn reach(
             },
             _ => Err(PathError::Point),
         },
+        Slot::Knots(knots, max) => match rest {
+            [Seg::Index(i), Seg::Index(j)] if *j < 2 => {
+                let len = knots.len();
+                let beyond = PathError::Beyond {
+                    key: d.key.to_owned(),
+                    index: *i,
+                    len,
+                };
+                match op {
+                    Op::Info(m) if *i < max => {
+                        **m = d.meta;
+                        m.rule = Rule::NonNegative;
+                        Ok(())
+                    }
+                    Op::Info(_) => Err(beyond),
+                    Op::Get(out) => {
+                        **out = knots.get(*i).ok_or(beyond)?[*j];
+                        Ok(())
+                    }
+                    Op::Set(x) => {
+                        knots.get_mut(*i).ok_or(beyond)?[*j] = *x;
+                        Ok(())
+                    }
+                    Op::Choice(_) | Op::SetChoice(_) => Err(PathError::NotChoice),
+                }
+            }
+            _ => Err(PathError::Knot),
+        },
         Slot::Whole(w) => {
             leaf(rest)?;
             match op {
@@ -645,6 +679,10 @@ pub fn all_paths<S: Fields + Default>(with_numbers: bool) -> Vec<String> {
                 Slot::Point(_) if numbers => {
                     out.push(format!("{p}[0]"));
                     out.push(format!("{p}[1]"));
+                }
+                Slot::Knots(..) if numbers => {
+                    out.push(format!("{p}[i][0]"));
+                    out.push(format!("{p}[i][1]"));
                 }
                 Slot::Choice(_) if !numbers => out.push(p),
                 Slot::Table(t) => go(t, &p, numbers, out),

@@ -7,7 +7,7 @@
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use crate::decl::{Decl, Invalid, Node, fmt_num};
+use crate::decl::{Decl, Invalid, Node, Slot, fmt_num};
 
 /// The most knots a schedule may have.
 pub const MAX_KNOTS: usize = 8;
@@ -94,6 +94,9 @@ impl<'de> Deserialize<'de> for Schedule {
 }
 
 impl Node for Schedule {
+    fn slot(&mut self) -> Slot<'_> {
+        Slot::Knots(&mut self.knots[..self.len], MAX_KNOTS)
+    }
     fn check(&self, _: &Decl, at: &str) -> Result<(), Invalid> {
         let bad = |i: usize, why: &str| {
             let [d, v] = self.knots[i];

@@ -57,7 +57,7 @@ struct Token {
 
 /// What the check found, for the next stage.
 #[derive(Debug)]
-pub(super) struct Checked {
+pub(crate) struct Checked {
     /// The text for exmex.
     pub text: String,
 }
@@ -152,8 +152,11 @@ fn lex(text: &str) -> Result<(Vec<Token>, usize), ExprError> {
     Ok((toks, chars.len() + 1))
 }
 
-struct Parser {
+struct Parser<'v> {
     toks: Vec<Token>,
+    /// Whether a name is a variable (`x`, `y` for a path's φ; metric names
+    /// for a tuner's objective).
+    is_var: &'v dyn Fn(&str) -> bool,
     i: usize,
     /// The column just past the text (where a missing operand is).
     end_col: usize,
@@ -161,7 +164,7 @@ struct Parser {
     depth: usize,
 }
 
-impl Parser {
+impl Parser<'_> {
     fn peek(&self) -> Option<&Token> {
         self.toks.get(self.i)
     }
@@ -321,7 +324,7 @@ impl Parser {
     fn ident(&mut self, name: &str, col: usize) -> Result<(), ExprError> {
         self.i += 1;
         let call = matches!(self.peek(), Some(Token { tok: Tok::Open, .. }));
-        if name == "x" || name == "y" {
+        if (self.is_var)(name) {
             self.emit(name);
             return Ok(());
         }
@@ -380,14 +383,22 @@ impl Parser {
     }
 }
 
-/// Checks `text` and writes the text exmex is given.
+/// Checks `text`, a function of `x` and `y`, and writes the text exmex is
+/// given.
 pub(super) fn check(text: &str) -> Result<Checked, ExprError> {
+    check_over(text, &|n| n == "x" || n == "y")
+}
+
+/// Checks `text`, a function of the variables `is_var` accepts, and writes
+/// the text exmex is given (the same grammar and columns as a path's φ).
+pub(crate) fn check_over(text: &str, is_var: &dyn Fn(&str) -> bool) -> Result<Checked, ExprError> {
     let (toks, end_col) = lex(text)?;
     if toks.is_empty() {
         return Err(err(1, ExprErrorKind::Empty));
     }
     let mut p = Parser {
         toks,
+        is_var,
         i: 0,
         end_col,
         out: String::new(),

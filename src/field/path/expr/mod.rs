@@ -7,6 +7,7 @@
 //! elementary operation), never a finite difference.
 
 mod check;
+pub(crate) use check::check_over;
 mod sym;
 pub(crate) mod tape;
 
