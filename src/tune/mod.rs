@@ -213,6 +213,9 @@ pub struct Tune {
     pub seed: u64,
 }
 
+/// A particle's cost of a flight: `cost(particle, flight)`, lower better.
+type Cost<'a> = Box<dyn Fn(usize, &Evaluation) -> f64 + 'a>;
+
 /// One flight of the tuning.
 #[derive(Clone, Debug)]
 pub struct Evaluation {
@@ -390,7 +393,8 @@ impl Tune {
     pub fn run(&self, interrupt: Option<&AtomicBool>, done: Option<&AtomicU64>) -> Outcome {
         let bounds: Vec<[f64; 2]> = self.params.iter().map(|p| p.range).collect();
         let mut swarm = swarm::Swarm::new(&bounds, self.particles, self.seed);
-        let mut evaluations: Vec<Evaluation> = Vec::with_capacity(self.evaluations);
+        // Not sized by the budget: an interrupted run of 10⁹ flights is fine.
+        let mut evaluations: Vec<Evaluation> = Vec::new();
         let stopped = || interrupt.is_some_and(|f| f.load(Ordering::Relaxed));
         let mut interrupted = false;
         for round in 0..self.rounds() {
@@ -443,7 +447,7 @@ impl Tune {
     /// seen so far), so the swarm spreads along the front.
     fn guides(&self, evals: &[Evaluation], now: &[Vec<f64>]) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
         let p = self.particles;
-        let cost: Box<dyn Fn(usize, &Evaluation) -> f64> = match self.goal {
+        let cost: Cost<'_> = match self.goal {
             Goal::Minimize(_) => Box::new(|_, e| e.objective.unwrap_or(f64::INFINITY)),
             Goal::Pareto(_) => {
                 let mut lo = [f64::INFINITY; 2];
@@ -483,11 +487,11 @@ impl Tune {
         };
         let mut own = Vec::with_capacity(p);
         let mut guide = Vec::with_capacity(p);
-        for k in 0..p {
+        for (k, here) in now.iter().enumerate() {
             let mine = argmin(k, &mut evals.iter().filter(|e| e.particle == k));
             let all = argmin(k, &mut evals.iter());
-            own.push(mine.clone().unwrap_or_else(|| now[k].clone()));
-            guide.push(all.or(mine).unwrap_or_else(|| now[k].clone()));
+            own.push(mine.clone().unwrap_or_else(|| here.clone()));
+            guide.push(all.or(mine).unwrap_or_else(|| here.clone()));
         }
         (own, guide)
     }

@@ -52,7 +52,8 @@ pub enum ObjectiveError {
 #[derive(Clone, Debug)]
 pub struct Objective {
     text: String,
-    flat: FlatEx<f64>,
+    /// Boxed: exmex's flat expression is about 19 KB inline.
+    flat: Box<FlatEx<f64>>,
     /// The metric names exmex's variables stand for, in its order.
     metrics: Vec<String>,
 }
@@ -100,7 +101,7 @@ impl Objective {
         }
         Ok(Self {
             text: text.to_owned(),
-            flat,
+            flat: Box::new(flat),
             metrics,
         })
     }

@@ -112,6 +112,21 @@ pub fn staircase(front: &[[f64; 2]]) -> Vec<[f64; 2]> {
     out
 }
 
+/// Whether a point lies within the front's box widened by half its size
+/// on each side.
+fn near_box(front: &[[f64; 2]]) -> impl Fn(&[f64; 2]) -> bool + use<> {
+    let mut lo = [f64::INFINITY; 2];
+    let mut hi = [f64::NEG_INFINITY; 2];
+    for p in front {
+        for j in 0..2 {
+            lo[j] = lo[j].min(p[j]);
+            hi[j] = hi[j].max(p[j]);
+        }
+    }
+    let m = [0, 1].map(|j| 0.5 * (hi[j] - lo[j]).max(1e-9 * hi[j].abs().max(1.0)));
+    move |p| (0..2).all(|j| p[j] >= lo[j] - m[j] && p[j] <= hi[j] + m[j])
+}
+
 /// The tuning's picture: the objective against the flight's number with
 /// the best so far, or the front over every flight's point. A front's
 /// metrics are drawn as the metrics read (a higher-is-better one is not
@@ -170,12 +185,20 @@ pub fn render(tune: &Tune, outcome: &Outcome) -> Result<image::RgbaImage, Render
                     .and_then(|r| crate::sweep::metric_value(r, m))
             };
             let point = |e: &super::Evaluation| value(e, a).zip(value(e, b)).map(|(x, y)| [x, y]);
-            let all: Vec<[f64; 2]> = outcome.evaluations.iter().filter_map(point).collect();
             let mut front: Vec<[f64; 2]> = outcome.front().into_iter().filter_map(point).collect();
             front.sort_by(|p, q| p[0].total_cmp(&q[0]));
+            // The other flights near the front only: a flight far off (a
+            // gain that never converges) would squash the front to a dot.
+            let near = near_box(&front);
+            let all: Vec<[f64; 2]> = outcome
+                .evaluations
+                .iter()
+                .filter_map(point)
+                .filter(|p| near(p))
+                .collect();
             let series = [
                 Series {
-                    label: "every flight".to_owned(),
+                    label: "other flights (near the front)".to_owned(),
                     color: palette::SHADE_LEGEND,
                     points: all,
                     line: false,

@@ -95,6 +95,8 @@ pub enum Command {
     SetQuiver(String, Part),
     /// Fit the view to the scenario.
     ResetView,
+    /// Set a gain's schedule to these knots (none: the constant gain).
+    SetSchedule(super::schedule_blend::Gain, Vec<[f64; 2]>),
 }
 
 impl App {
@@ -143,6 +145,21 @@ impl App {
                     ..FormationSpec::default()
                 });
             }),
+            Command::SetSchedule(gain, knots) => {
+                match crate::field::schedule::Schedule::new(&knots) {
+                    Some(k) => self.edit(|s| *gain.schedule_mut(&mut s.guidance) = k),
+                    None => {
+                        self.message = Some((
+                            true,
+                            format!(
+                                "{}: at most {} knots",
+                                gain.label(),
+                                crate::field::schedule::MAX_KNOTS
+                            ),
+                        ));
+                    }
+                }
+            }
             Command::SetChoice(path, name) => self.edit(|s| {
                 if let Err(e) = crate::sim::params::set_choice(s, &path, &name) {
                     debug_assert!(false, "choice {path}: {e}");

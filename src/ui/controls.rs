@@ -337,6 +337,7 @@ pub fn show(
             for path in choices.iter().filter(|p| guidance(p)) {
                 choice_radios(ui, s, path, cmds);
             }
+            super::schedule_blend::controls(ui, s, input.world, cmds);
         });
 
         section(ui, "Formation", |ui| {

@@ -13,6 +13,8 @@
 //! - [`basin_overlay`]: the basin map under the quiver, computed off the
 //!   UI thread coarse to fine; [`singular_overlay`]: the singular points of
 //!   the quiver's field; [`ghost_overlay`]: ghost flights as fading trails.
+//! - [`schedule_blend`]: the gain schedules' knots and the blend's weight
+//!   `w`, in the guidance section.
 //!
 //! Data flows one way: panels read the state and push commands; the app
 //! applies them after the layout, rebuilding the [`crate::sim::World`] from
@@ -25,6 +27,7 @@ pub mod commands;
 pub mod controls;
 pub mod ghost_overlay;
 pub mod plots;
+pub mod schedule_blend;
 pub mod screenshot;
 pub mod singular_overlay;
 pub mod state;

@@ -33,6 +33,7 @@ mod app_obstacle_resize_by_rim;
 mod app_path_picker_and_expression_box;
 mod app_pause_single_step;
 mod app_preset_picker_loads;
+mod app_schedule_boxes_and_blend_weight;
 mod app_settings_persist;
 mod app_singular_points_marked;
 mod app_slider_extremes_no_nan;
