@@ -1,9 +1,12 @@
 //! Batch field evaluation on one million random points (f32 and f64), every
 //! law, beside a plain copy of the same bytes (the bandwidth bound). The
-//! ratios, with the numpy baseline, come from `cargo run --release --example speed`.
+//! ratios, with the numpy baseline, come from `cargo run --release --example speed`;
+//! the scheduled and blended laws' against gvf-normalized's from
+//! `cargo run --release --example tune_speed`.
 
 use circumnav::choice::Choice as _;
 use circumnav::field::bulk::{BulkSpec, copy_par};
+use circumnav::field::schedule::Schedule;
 use circumnav::field::{FieldConfig, GuidanceParams, LawKind, Part, TargetState};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec2;
@@ -73,6 +76,38 @@ fn bench(c: &mut Criterion) {
     g.bench_function("gvf-sum/law", |b| {
         b.iter(|| spec.eval_par(&xd, &yd, &mut dx, &mut dy))
     });
+    // Issue 21: the scheduled and blended laws within 2× of gvf-normalized
+    // per point (the ratios printed by `--example tune_speed`).
+    let schedule = Schedule::new(&[[0.0, 2.0], [3.0, 0.5]]).expect("two knots");
+    let scheduled = FieldConfig {
+        guidance: GuidanceParams {
+            g_schedule: schedule,
+            h_schedule: schedule,
+            ..config.guidance
+        },
+        ..config.clone()
+    };
+    for (name, law, c) in [
+        ("gvf-normalized/law", LawKind::GvfNormalized, &config),
+        (
+            "gvf-normalized-scheduled/law",
+            LawKind::GvfNormalized,
+            &scheduled,
+        ),
+        ("gvf-sum-scheduled/law", LawKind::GvfSum, &scheduled),
+        ("gvf-blend/law", LawKind::GvfBlend, &config),
+        ("gvf-blend-scheduled/law", LawKind::GvfBlend, &scheduled),
+    ] {
+        let spec = BulkSpec {
+            config: c,
+            target,
+            law: law.law(),
+            part: Part::Law,
+        };
+        g.bench_function(name, |b| {
+            b.iter(|| spec.eval_par(&xd, &yd, &mut dx, &mut dy))
+        });
+    }
     g.finish();
 }
 

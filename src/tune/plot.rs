@@ -29,6 +29,8 @@ pub struct Series {
     pub points: Vec<[f64; 2]>,
     /// Joined by a line (in the order given).
     pub line: bool,
+    /// The line's width in pixels.
+    pub width_px: f32,
     /// The dots' size in pixels (0: none).
     pub dot_px: f32,
 }
@@ -65,7 +67,7 @@ pub fn figure(title: &str, axes: [&str; 2], series: &[Series]) -> Figure {
             .map(|p| DVec2::new(p[0], p[1]))
             .collect();
         if s.line {
-            scene.polyline(Role::Plot, &points, s.color, 2.0);
+            scene.polyline(Role::Plot, &points, s.color, s.width_px);
         }
         if s.dot_px > 0.0 {
             for &at in &points {
@@ -161,6 +163,7 @@ pub fn render(tune: &Tune, outcome: &Outcome) -> Result<image::RgbaImage, Render
                     color,
                     points: dots,
                     line: false,
+                    width_px: 0.0,
                     dot_px: 3.5,
                 },
                 Series {
@@ -168,6 +171,7 @@ pub fn render(tune: &Tune, outcome: &Outcome) -> Result<image::RgbaImage, Render
                     color: palette::TEXT,
                     points: best,
                     line: true,
+                    width_px: 2.0,
                     dot_px: 0.0,
                 },
             ];
@@ -202,6 +206,7 @@ pub fn render(tune: &Tune, outcome: &Outcome) -> Result<image::RgbaImage, Render
                     color: palette::SHADE_LEGEND,
                     points: all,
                     line: false,
+                    width_px: 0.0,
                     dot_px: 3.0,
                 },
                 Series {
@@ -209,6 +214,7 @@ pub fn render(tune: &Tune, outcome: &Outcome) -> Result<image::RgbaImage, Render
                     color,
                     points: staircase(&front),
                     line: true,
+                    width_px: 2.0,
                     dot_px: 0.0,
                 },
                 Series {
@@ -216,6 +222,7 @@ pub fn render(tune: &Tune, outcome: &Outcome) -> Result<image::RgbaImage, Render
                     color,
                     points: front,
                     line: false,
+                    width_px: 0.0,
                     dot_px: 5.0,
                 },
             ];
