@@ -9,9 +9,11 @@
 //!
 //! with the deadband mode's `heading_deadband_deg` tuned beside (0 to 10°),
 //! and Lyapunov's two modes as points. Each front's hypervolume (the area
-//! it dominates inside the box rms ≤ 0.1, flips ≤ 4/s, as a share of the
-//! box) ranks them; the best front of the best mode is then tuned again on
-//! `seed-obstacles` and `ellipse-convoy` against the paper's two laws there.
+//! it dominates inside a box, as a share of the box: 1.5 times the larger
+//! steady rms and sign-flip rate of the paper's two laws at the scenario's
+//! own gains in bang-bang) ranks them; each mode's best front is then tuned
+//! again on `seed-obstacles` and `ellipse-convoy` against the paper's two
+//! laws there.
 //!
 //! ```text
 //! cargo run --release --example dilemma_fronts -- [--evaluations N] [--png FILE]
@@ -29,8 +31,6 @@ use circumnav::tune::{Goal, Tune, TuneParam};
 
 const A: &str = "steady_rms_error";
 const B: &str = "steady_turn_rate_sign_flips_per_s";
-/// The box the hypervolume is measured in.
-const REF: [f64; 2] = [0.1, 4.0];
 
 /// A heading mode's fronts (one per configuration) and Lyapunov's points.
 type ModeFronts = (
@@ -128,20 +128,20 @@ fn front(
     Ok(f)
 }
 
-/// The share of the box `REF` that `front` dominates.
-fn hypervolume(front: &[[f64; 2]]) -> f64 {
+/// The share of the box `[0, r[0]] × [0, r[1]]` that `front` dominates.
+fn hypervolume(front: &[[f64; 2]], r: [f64; 2]) -> f64 {
     let mut area = 0.0;
-    let mut y_prev = REF[1];
+    let mut y_prev = r[1];
     for p in front {
-        if p[0] >= REF[0] {
+        if p[0] >= r[0] {
             break;
         }
         if p[1] < y_prev {
-            area += (REF[0] - p[0]) * (y_prev - p[1]);
+            area += (r[0] - p[0]) * (y_prev - p[1]);
             y_prev = p[1];
         }
     }
-    area / (REF[0] * REF[1])
+    area / (r[0] * r[1])
 }
 
 /// Whether some point of `by` dominates `p`.
@@ -151,18 +151,18 @@ fn dominated(p: [f64; 2], by: &[[f64; 2]]) -> bool {
 }
 
 /// The points of `f` no point of `paper` dominates, inside the box.
-fn beyond(f: &[[f64; 2]], paper: &[[f64; 2]]) -> Vec<[f64; 2]> {
+fn beyond(f: &[[f64; 2]], paper: &[[f64; 2]], r: [f64; 2]) -> Vec<[f64; 2]> {
     f.iter()
         .copied()
-        .filter(|&p| p[0] < REF[0] && p[1] < REF[1] && !dominated(p, paper))
+        .filter(|&p| p[0] < r[0] && p[1] < r[1] && !dominated(p, paper))
         .filter(|&p| !paper.contains(&p))
         .collect()
 }
 
-fn show(points: &[[f64; 2]]) -> String {
+fn show(points: &[[f64; 2]], r: [f64; 2]) -> String {
     let inside: Vec<String> = points
         .iter()
-        .filter(|p| p[0] < REF[0] && p[1] < REF[1])
+        .filter(|p| p[0] < r[0] && p[1] < r[1])
         .map(|p| format!("({:.4}, {:.3})", p[0], p[1]))
         .collect();
     if inside.is_empty() {
@@ -170,6 +170,23 @@ fn show(points: &[[f64; 2]]) -> String {
     } else {
         inside.join(" ")
     }
+}
+
+/// The hypervolume's box for `base`: 1.5 times the larger steady rms error
+/// and the larger steady sign-flip rate of the paper's two laws at the
+/// scenario's own gains in the seed's bang-bang mode.
+fn reference(base: &Scenario) -> [f64; 2] {
+    let mut s = base.clone();
+    s.vehicle.heading_mode = HeadingMode::BangBang;
+    s.laws = vec![LawKind::GvfSum, LawKind::GvfNormalized];
+    let mut w = World::new(&s);
+    w.run_to_end();
+    let mut r = [0.0f64; 2];
+    for m in w.metrics() {
+        r[0] = r[0].max(m.steady_rms_error.unwrap_or(0.0));
+        r[1] = r[1].max(m.steady_turn_rate_sign_flips_per_s.unwrap_or(0.0));
+    }
+    [1.5 * r[0], 1.5 * r[1]]
 }
 
 fn lyapunov(base: &Scenario, mode: HeadingMode, lm: LyapunovMode) -> Option<[f64; 2]> {
@@ -198,23 +215,23 @@ fn main() -> anyhow::Result<()> {
     }
     let started = std::time::Instant::now();
     let pulse = circumnav::presets::load_scenario("seed-pulse")?.scenario;
+    let r = reference(&pulse);
     println!(
-        "seed-pulse, {evals} flights per front (30 particles, seed 1), steady window from {} s; hypervolume: share of rms ≤ {}, flips ≤ {}/s dominated",
-        pulse.duration_s * 2.0 / 3.0,
-        REF[0],
-        REF[1]
+        "seed-pulse, {evals} flights per front (30 particles, seed 1); hypervolume: the share of the box rms ≤ {:.4}, flips ≤ {:.3}/s dominated (1.5 × the paper's laws at the scenario's gains, bang-bang)",
+        r[0], r[1]
     );
     let mut all: Vec<ModeFronts> = Vec::new();
-    let mut best: Option<(f64, HeadingMode, usize)> = None;
+    let mut winners = Vec::new();
     for mode in MODES {
         println!("\n== heading mode {}", mode.name());
         let mut fronts = Vec::new();
+        let mut best: Option<(f64, usize)> = None;
         for (i, c) in CONFIGS.iter().enumerate() {
             let f = front(&pulse, c, mode, evals)?;
-            let hv = hypervolume(&f);
-            println!("{:26} hypervolume {hv:.4}  front: {}", c.name, show(&f));
-            if best.is_none_or(|(b, _, _)| hv > b) {
-                best = Some((hv, mode, i));
+            let hv = hypervolume(&f, r);
+            println!("{:26} hypervolume {hv:.4}  front: {}", c.name, show(&f, r));
+            if best.is_none_or(|(b, _)| hv > b) {
+                best = Some((hv, i));
             }
             fronts.push(f);
         }
@@ -223,7 +240,7 @@ fn main() -> anyhow::Result<()> {
             println!(
                 "{:26} beyond both paper laws' tuned fronts: {}",
                 c.name,
-                show(&beyond(f, &paper))
+                show(&beyond(f, &paper, r), r)
             );
         }
         let mut lyap = Vec::new();
@@ -238,42 +255,54 @@ fn main() -> anyhow::Result<()> {
                 lyap.push((lm, p));
             }
         }
+        let (hv, win) = best.context("no front")?;
+        println!(
+            "largest hypervolume in {}: {} ({hv:.4})",
+            mode.name(),
+            CONFIGS[win].name
+        );
+        winners.push((mode, win));
         all.push((mode, fronts, lyap));
     }
-    let (hv, mode, win) = best.context("no front")?;
-    println!(
-        "\nlargest hypervolume: {} in {} ({hv:.4})",
-        CONFIGS[win].name,
-        mode.name()
-    );
     for name in ["seed-obstacles", "ellipse-convoy"] {
         let base = circumnav::presets::load_scenario(name)?.scenario;
-        println!("\n== confirmation on {name}, heading mode {}", mode.name());
-        let mut fronts = Vec::new();
-        for i in [0, 1, win] {
-            let c = &CONFIGS[i];
-            let f = front(&base, c, mode, evals)?;
+        let r = reference(&base);
+        for &(mode, win) in &winners {
             println!(
-                "{:26} hypervolume {:.4}  front: {}",
-                c.name,
-                hypervolume(&f),
-                show(&f)
+                "\n== confirmation on {name}, heading mode {} (box rms ≤ {:.4}, flips ≤ {:.3}/s)",
+                mode.name(),
+                r[0],
+                r[1]
             );
-            fronts.push(f);
-        }
-        if win > 1 {
-            let paper: Vec<[f64; 2]> = fronts[0].iter().chain(&fronts[1]).copied().collect();
-            println!(
-                "{:26} beyond both paper laws' tuned fronts: {}",
-                CONFIGS[win].name,
-                show(&beyond(&fronts[2], &paper))
-            );
+            let mut fronts = Vec::new();
+            for i in [0, 1, win] {
+                let c = &CONFIGS[i];
+                if i == win && win < 2 {
+                    break;
+                }
+                let f = front(&base, c, mode, evals)?;
+                println!(
+                    "{:26} hypervolume {:.4}  front: {}",
+                    c.name,
+                    hypervolume(&f, r),
+                    show(&f, r)
+                );
+                fronts.push(f);
+            }
+            if win > 1 {
+                let paper: Vec<[f64; 2]> = fronts[0].iter().chain(&fronts[1]).copied().collect();
+                println!(
+                    "{:26} beyond both paper laws' tuned fronts: {}",
+                    CONFIGS[win].name,
+                    show(&beyond(&fronts[2], &paper, r), r)
+                );
+            }
         }
     }
     println!("\n({:.1} s in all)", started.elapsed().as_secs_f64());
     #[cfg(feature = "app")]
     if let Some(path) = png {
-        draw(&all, &path)?;
+        draw(&all, r, &path)?;
         println!("wrote {}", path.display());
     }
     #[cfg(not(feature = "app"))]
@@ -284,13 +313,13 @@ fn main() -> anyhow::Result<()> {
 }
 
 #[cfg(feature = "app")]
-fn draw(all: &[ModeFronts], path: &std::path::Path) -> anyhow::Result<()> {
+fn draw(all: &[ModeFronts], r: [f64; 2], path: &std::path::Path) -> anyhow::Result<()> {
     use circumnav::picture::palette;
     use circumnav::tune::plot::{Series, fronts, staircase};
     let clip = |f: &[[f64; 2]]| -> Vec<[f64; 2]> {
         f.iter()
             .copied()
-            .filter(|p| p[0] < REF[0] && p[1] < REF[1])
+            .filter(|p| p[0] < r[0] && p[1] < r[1])
             .collect()
     };
     let mut panels = Vec::new();
@@ -330,7 +359,7 @@ fn draw(all: &[ModeFronts], path: &std::path::Path) -> anyhow::Result<()> {
         series.push(Series {
             label: String::new(),
             color: palette::GRID,
-            points: vec![[0.0, 0.0], REF],
+            points: vec![[0.0, 0.0], r],
             line: false,
             width_px: 0.0,
             dot_px: 0.1,

@@ -6,7 +6,9 @@
 //! - the scheduled and blended laws' field per point against
 //!   gvf-normalized's, target ≤ 2×: one million random points in f64 on
 //!   rayon's pool (`field::bulk`), the scheduled gains a two-knot G and H
-//!   schedule, alternating the laws in each round.
+//!   schedule, alternating the laws in each round; and the same laws point
+//!   by point through `GuidanceLaw::law_vector` (the path a flight takes)
+//!   on one thread.
 //!
 //! ```text
 //! cargo build --release && cargo run --release --example tune_speed -- [--rounds R]
@@ -151,11 +153,37 @@ fn main() -> anyhow::Result<()> {
             times[i].push(t.elapsed().as_secs_f64() / 3.0 / N as f64 * 1e9);
         }
     }
+    // The same laws point by point through `GuidanceLaw::law_vector` on
+    // one thread (the scalar path every flight takes), on the first 200 000
+    // points.
+    let m = 200_000;
+    let mut scalar = vec![Vec::new(); cases.len()];
+    for _ in 0..rounds {
+        for (i, (_, law, c)) in cases.iter().enumerate() {
+            let l = law.law();
+            let t = Instant::now();
+            let mut sum = DVec2::ZERO;
+            for k in 0..m {
+                sum += l.law_vector(c, &target, DVec2::new(xs[k], ys[k])).vector;
+            }
+            std::hint::black_box(sum);
+            scalar[i].push(t.elapsed().as_secs_f64() / m as f64 * 1e9);
+        }
+    }
+    let (base, _, _) = median_spread(&scalar[0]);
+    for ((name, law, _), t) in cases.iter().zip(&scalar) {
+        let (m, lo, hi) = median_spread(t);
+        println!(
+            "law_vector {name:21} ({}): {m:6.2} ns/point (min {lo:.2}, max {hi:.2}), {:.2}× gvf-normalized, one thread, point by point [target ≤ 2×]",
+            law.name(),
+            m / base
+        );
+    }
     let (base, _, _) = median_spread(&times[0]);
     for ((name, law, _), t) in cases.iter().zip(&times) {
         let (m, lo, hi) = median_spread(t);
         println!(
-            "field {name:26} ({}): {m:6.2} ns/point (min {lo:.2}, max {hi:.2}), {:.2}× gvf-normalized [target ≤ 2×]",
+            "bulk field {name:21} ({}): {m:6.2} ns/point (min {lo:.2}, max {hi:.2}), {:.2}× gvf-normalized, f64 batch on rayon's pool [target ≤ 2×]",
             law.name(),
             m / base
         );
