@@ -110,10 +110,10 @@ pub fn run_sweep_until(
             let mut w = World::new(&s);
             w.run_to_end();
             let mut laws = crate::report::law_reports(&w);
-            if let Some(b) = &sweep.basin {
-                if !fly_basins(sweep, b, &s, &mut laws, interrupt)? {
-                    return Ok(None);
-                }
+            if let Some(b) = &sweep.basin
+                && !fly_basins(sweep, b, &s, &mut laws, interrupt)?
+            {
+                return Ok(None);
             }
             Ok(Some(PointResult {
                 index: i,
