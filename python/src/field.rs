@@ -6,7 +6,7 @@ use circumnav::field::bulk::BulkSpec;
 use circumnav::field::path::PathFloat;
 use circumnav::field::{LawKind, Part};
 use circumnav::sim::TargetTrack;
-use numpy::ndarray::{ArrayD, IxDyn};
+use numpy::ndarray::IxDyn;
 use numpy::{Element, PyArrayDyn, PyArrayMethods as _, PyUntypedArrayMethods as _};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -47,23 +47,31 @@ fn eval<'py, T: PathFloat + Element + Default + Send + Sync>(
         Ok(s) => s.into(),
         Err(_) => std::borrow::Cow::Owned(owned(&y)),
     };
-    if let Some(out) = out {
-        let (u, v): (Bound<'py, PyAny>, Bound<'py, PyAny>) = out
+    // Without `out`, numpy's own new arrays (its allocator asks the kernel
+    // for huge pages for large ones, so the first touch costs little).
+    let (u, v) = match out {
+        Some(out) => out
             .extract()
-            .map_err(|_| PyTypeError::new_err("out: expected a pair of arrays (u, v)"))?;
-        let wrong = || {
-            PyTypeError::new_err(format!(
-                "out: expected two {} arrays of shape {shape:?}, C-contiguous and writeable",
-                std::any::type_name::<T>()
-            ))
-        };
-        let (ua, va) = (
-            u.cast::<PyArrayDyn<T>>().map_err(|_| wrong())?,
-            v.cast::<PyArrayDyn<T>>().map_err(|_| wrong())?,
-        );
-        if ua.shape() != shape.as_slice() || va.shape() != shape.as_slice() || ua.is(va) {
-            return Err(wrong());
-        }
+            .map_err(|_| PyTypeError::new_err("out: expected a pair of arrays (u, v)"))?,
+        None => (
+            PyArrayDyn::<T>::zeros(py, IxDyn(&shape), false).into_any(),
+            PyArrayDyn::<T>::zeros(py, IxDyn(&shape), false).into_any(),
+        ),
+    };
+    let wrong = || {
+        PyTypeError::new_err(format!(
+            "out: expected two {} arrays of shape {shape:?}, C-contiguous and writeable",
+            std::any::type_name::<T>()
+        ))
+    };
+    let (ua, va) = (
+        u.cast::<PyArrayDyn<T>>().map_err(|_| wrong())?,
+        v.cast::<PyArrayDyn<T>>().map_err(|_| wrong())?,
+    );
+    if ua.shape() != shape.as_slice() || va.shape() != shape.as_slice() || ua.is(va) {
+        return Err(wrong());
+    }
+    {
         let (mut uw, mut vw) = (
             ua.try_readwrite().map_err(|_| wrong())?,
             va.try_readwrite().map_err(|_| wrong())?,
@@ -74,17 +82,8 @@ fn eval<'py, T: PathFloat + Element + Default + Send + Sync>(
         );
         py.detach(|| spec.eval_par(&xs, &ys, ox, oy))
             .map_err(value_error)?;
-        return Ok((u.clone(), v.clone()));
     }
-    let n = xs.len();
-    let (mut ox, mut oy) = (vec![T::default(); n], vec![T::default(); n]);
-    py.detach(|| spec.eval_par(&xs, &ys, &mut ox, &mut oy))
-        .map_err(value_error)?;
-    let array = |v: Vec<T>| -> PyResult<Bound<'py, PyAny>> {
-        let a = ArrayD::from_shape_vec(IxDyn(&shape), v).map_err(value_error)?;
-        Ok(PyArrayDyn::from_owned_array(py, a).into_any())
-    };
-    Ok((array(ox)?, array(oy)?))
+    Ok((u, v))
 }
 
 /// The field of `law` (its `part`) at the points `(x, y)` at time `t`:
