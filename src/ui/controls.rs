@@ -96,12 +96,13 @@ pub fn show(
                 cmds.push(Command::LoadPreset(name.to_owned()));
             }
             ui.horizontal(|ui| {
-                ui.label("file");
+                let label = ui.label("file");
                 ui.add(
                     egui::TextEdit::singleline(path)
                         .hint_text("path/to/scenario.toml")
                         .desired_width(170.0),
-                );
+                )
+                .labelled_by(label.id);
             });
             ui.horizontal(|ui| {
                 if ui.button("Open").clicked() {

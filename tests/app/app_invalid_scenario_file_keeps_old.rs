@@ -14,7 +14,7 @@ fn invalid_file_shows_error_and_keeps_scenario() {
 
     let bad = app_support::temp_store("invalid_file_bad").with_extension("toml");
     std::fs::write(&bad, "name = \"bad\"\ndt_s = -1.0\n").expect("write");
-    let edit = h.get_by_role(eframe::egui::accesskit::Role::TextInput);
+    let edit = h.get_by_role_and_label(eframe::egui::accesskit::Role::TextInput, "file");
     edit.focus();
     edit.type_text(bad.to_str().expect("utf-8"));
     h.run_steps(2);
