@@ -252,6 +252,21 @@ impl<C: Choice + Send + Sync + Clone> clap::builder::TypedValueParser for Choice
     }
 }
 
+/// Opens `path` for writing now, so a path that cannot be written fails
+/// (exit 2) before any work; the file appears only when committed.
+fn open_output(
+    path: Option<&std::path::PathBuf>,
+    what: &str,
+) -> Result<Option<crate::output::AtomicFile>, Failure> {
+    use anyhow::Context as _;
+    path.map(|p| {
+        crate::output::AtomicFile::create(p)
+            .with_context(|| format!("cannot write the {what} file {}", p.display()))
+            .map_err(Failure::input)
+    })
+    .transpose()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -49,16 +49,6 @@ pub(super) struct MergeArgs {
     output: PathBuf,
 }
 
-/// Opens `path` for writing now (so a bad path fails before any work).
-fn open_output(path: Option<&PathBuf>, what: &str) -> Result<Option<AtomicFile>, Failure> {
-    path.map(|p| {
-        AtomicFile::create(p)
-            .with_context(|| format!("cannot write the {what} file {}", p.display()))
-            .map_err(Failure::input)
-    })
-    .transpose()
-}
-
 /// Runs `circumnav sweep`: every input checked and every output opened
 /// before the first point flies.
 pub(super) fn sweep(args: SweepArgs) -> Result<(), Failure> {
@@ -97,11 +87,11 @@ pub(super) fn sweep(args: SweepArgs) -> Result<(), Failure> {
             "--png and --rrd need the whole sweep: merge the shards' CSVs instead"
         )));
     }
-    let csv = open_output(args.csv.as_ref(), "CSV")?;
+    let csv = super::open_output(args.csv.as_ref(), "CSV")?;
     #[cfg(feature = "app")]
-    let png = open_output(args.png.as_ref(), "PNG")?;
+    let png = super::open_output(args.png.as_ref(), "PNG")?;
     #[cfg(feature = "record")]
-    let rrd = open_output(args.rrd.as_ref(), "recording")?;
+    let rrd = super::open_output(args.rrd.as_ref(), "recording")?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.unwrap_or(0))
         .build()?;

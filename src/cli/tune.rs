@@ -12,7 +12,6 @@ use anyhow::Context as _;
 use crate::choice::Choice as _;
 use crate::decl::fmt_num;
 use crate::field::LawKind;
-use crate::output::AtomicFile;
 use crate::presets;
 use crate::progress::Progress;
 use crate::tune::{Evaluation, Goal, Objective, Outcome, Tune, TuneParam};
@@ -71,16 +70,6 @@ pub(super) struct TuneArgs {
 
 fn input(e: impl Into<anyhow::Error>) -> Failure {
     Failure::input(e)
-}
-
-/// Opens `path` for writing now (so a bad path fails before any flight).
-fn open_output(path: Option<&PathBuf>, what: &str) -> Result<Option<AtomicFile>, Failure> {
-    path.map(|p| {
-        AtomicFile::create(p)
-            .with_context(|| format!("cannot write the {what} file {}", p.display()))
-            .map_err(Failure::input)
-    })
-    .transpose()
 }
 
 /// The tuning the arguments ask for, checked.
@@ -211,10 +200,10 @@ pub(super) fn tune(args: TuneArgs, interrupt: Arc<AtomicBool>) -> Result<(), Fai
         return Err(input(anyhow::anyhow!("--threads 0: need at least one")));
     }
     let tune = tuning(&args)?;
-    let best = open_output(args.best.as_ref(), "best scenario")?;
-    let csv = open_output(args.csv.as_ref(), "CSV")?;
+    let best = super::open_output(args.best.as_ref(), "best scenario")?;
+    let csv = super::open_output(args.csv.as_ref(), "CSV")?;
     #[cfg(feature = "app")]
-    let png = open_output(args.png.as_ref(), "PNG")?;
+    let png = super::open_output(args.png.as_ref(), "PNG")?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.unwrap_or(0))
         .build()?;
